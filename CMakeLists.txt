@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(hillshadow VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact terrain cast shadows and shaded relief from DEMs (SMap ray casting)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HILLSHADOW_TESTS "Build the test suite" ON)
+
+include(GNUInstallDirs)
+
+find_package(OpenImageIO REQUIRED CONFIG)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 even when OpenCV's headers are not
+# installed; drop include directories that do not exist instead of pulling in OpenCV.
+foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${_oiio_target})
+    get_target_property(_dirs ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_dirs)
+      set(_existing)
+      foreach(_d IN LISTS _dirs)
+        if(EXISTS "${_d}")
+          list(APPEND _existing "${_d}")
+        endif()
+      endforeach()
+      set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
+    endif()
+  endif()
+endforeach()
+find_package(OpenEXR REQUIRED CONFIG)
+find_package(TIFF REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(OpenMP REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_path(GEOTIFF_INCLUDE_DIR geotiff.h PATH_SUFFIXES geotiff REQUIRED)
+find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
+
+# The exactness argument (man/hillshadow.1, "EXACTNESS") relies on the reference ray cast and
+# the SMap query evaluating the same expressions with the same rounding: no FMA contraction.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+configure_file(include/hillshadow/version.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/hillshadow/version.hpp @ONLY)
+
+# Each room of src/ lists its own sources.
+set(HILLSHADOW_SOURCES)
+include(src/core/sources.cmake)
+include(src/cpu/sources.cmake)
+include(src/io/sources.cmake)
+include(src/sun/sources.cmake)
+
+add_library(hillshadow_lib STATIC ${HILLSHADOW_SOURCES})
+set_target_properties(hillshadow_lib PROPERTIES OUTPUT_NAME hillshadow)
+target_include_directories(hillshadow_lib
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR})
+target_link_libraries(hillshadow_lib
+  PUBLIC OpenMP::OpenMP_CXX
+  PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR TIFF::TIFF ${GEOTIFF_LIBRARY}
+          ${GeographicLib_LIBRARIES})
+
+include(src/cli/sources.cmake)
+add_executable(hillshadow ${HILLSHADOW_CLI_SOURCES})
+target_include_directories(hillshadow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hillshadow PRIVATE hillshadow_lib CLI11::CLI11)
+
+install(TARGETS hillshadow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/hillshadow.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+if(HILLSHADOW_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,3 @@
+#include <cstdio>
+#include "hillshadow/version.hpp"
+int main() { std::printf("%s %s\n", hillshadow::kProgramName, hillshadow::kVersion); }

@@ -1,0 +1,3 @@
+# Core algorithm room: pure, no I/O.
+list(APPEND HILLSHADOW_SOURCES
+)

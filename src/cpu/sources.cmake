@@ -1,0 +1,3 @@
+# CPU backend room: OpenMP passes and queries.
+list(APPEND HILLSHADOW_SOURCES
+)

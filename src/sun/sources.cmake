@@ -1,0 +1,3 @@
+# Sun and geodesy room.
+list(APPEND HILLSHADOW_SOURCES
+)

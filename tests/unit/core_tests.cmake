@@ -1,0 +1,1 @@
+# Core algorithm tests.
