@@ -1,3 +1,5 @@
 # CPU backend room: OpenMP passes and queries.
 list(APPEND HILLSHADOW_SOURCES
+  src/cpu/cpu_backend.cpp
+  src/cpu/shadow_mask.cpp
 )

@@ -1,3 +1,4 @@
-# Sun and geodesy room.
+# Sun and geodesy room: ground pixel sizes (GeographicLib).
 list(APPEND HILLSHADOW_SOURCES
+  src/sun/ground_pixel.cpp
 )

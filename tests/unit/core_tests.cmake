@@ -1,1 +1,4 @@
-# Core algorithm tests.
+# Core algorithm tests: exactness of every CPU backend against the reference ray cast.
+hillshadow_add_unit_test(hillshadow_core_tests
+  tests/unit/test_core_exactness.cpp
+)

@@ -1,5 +1,6 @@
 # GoogleTest suites of the library, one executable per room so that each builds on its own.
 function(hillshadow_add_unit_test name)
+  list(TRANSFORM ARGN PREPEND "${CMAKE_SOURCE_DIR}/")  # sources are given from the repository root
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hillshadow_lib GTest::gtest GTest::gtest_main)

@@ -1,0 +1,47 @@
+// hillshadow — exact cast-shadow masks.
+//
+// The definition of "exact" (the brute-force ray cast of Sakalauskas, "Hybrid Terrain Shadow
+// Ray Casting", WSCG, section 3, made precise; every backend returns exactly its result):
+//   In the canonical frame (light.hpp), a query point P = (u, v, w) is tested against the
+//   samples on the integral lines v' = floor(P.v), floor(P.v) - 1, ... toward the light, with
+//     u' = P.u - Lu * (P.v - v'),   w' = P.w + s * (P.v - v'),
+//   and terrain height h' linearly interpolated along u between the grid points floor(u') and
+//   floor(u') + 1 of line v' (only floor(u') when u' is integral). P is in shadow iff some
+//   sample has h' > w' (strict). The first sample outside the map (u' < 0, u' > W - 1 or
+//   v' < 0) ends the ray: lit. A sample touching a nodata cell never occludes. The grid query
+//   tests every pixel centre at its own height; nodata pixels are output as nodata.
+//
+// Conventions: masks are row-major in the original raster's layout; threads = 0 uses every
+// core; progress callbacks receive a fraction in [0, 1] from the calling thread.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "hillshadow/light.hpp"
+
+namespace hillshadow {
+
+inline constexpr std::uint8_t kMaskLit = 0;
+inline constexpr std::uint8_t kMaskShadow = 1;
+inline constexpr std::uint8_t kMaskNodata = 255;
+
+enum class Backend {
+    SMap,       ///< the SMap with the improved NextV links of the paper's section 9 (default)
+    SMapPaper,  ///< the SMap with the paper's plain NextV links (nearest Black line)
+    Brute,      ///< the reference ray cast, with an early exit above the highest cell
+};
+
+struct ShadowOptions {
+    Backend backend = Backend::SMap;
+    int threads = 0;
+    std::function<void(double)> progress;  ///< optional
+};
+
+/// Computes the cast-shadow mask of a DEM (nodata as NaN): kMaskShadow, kMaskLit or
+/// kMaskNodata per pixel. With light.below_horizon every valid pixel is kMaskShadow.
+std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,
+                                      const CanonicalLight& light, const ShadowOptions& options);
+
+}  // namespace hillshadow

@@ -1,0 +1,25 @@
+// The subcommands of the hillshadow binary: one file each, one setup function each, which
+// registers the subcommand's options on the application and returns what runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hillshadow::cli {
+
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run;  ///< returns the exit status; throws hillshadow::Error on failure
+};
+
+/// `hillshadow mask`: cast-shadow mask for one sun position.
+Command setup_mask(CLI::App& parent);
+
+/// The whole command line as given, for provenance in written files.
+const std::string& invocation();
+void set_invocation(int argc, char** argv);
+
+}  // namespace hillshadow::cli

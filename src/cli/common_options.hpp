@@ -1,0 +1,64 @@
+// Option groups shared by the shading subcommands, and their resolution against a DEM.
+// CLI11 validators own the per-option rules (ranges, formats); cross-option rules that need
+// the DEM (pixel size vs georeferencing) are checked here and raise UsageError.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hillshadow/io.hpp"
+#include "hillshadow/light.hpp"
+#include "hillshadow/raster.hpp"
+#include "hillshadow/shadow.hpp"
+
+namespace hillshadow::cli {
+
+struct InputOptions {
+    std::string path;
+    std::string band;        ///< "" = the only band
+    std::string pixel_size;  ///< "X[,Y]", "" = from the georeferencing (or 1)
+    bool force_pixel_size = false;
+};
+
+struct LightOptions {
+    double azimuth = 315.0;
+    double altitude = 45.0;
+    double z_factor = 1.0;
+    std::optional<double> scale;
+};
+
+struct OutputOptions {
+    std::string path;
+    std::string format;
+    std::vector<std::string> creation_options;
+};
+
+struct EngineOptions {
+    std::string backend = "smap";
+    int threads = 0;
+    bool quiet = false;
+};
+
+void add_input_options(CLI::App* app, InputOptions& in);
+void add_output_options(CLI::App* app, OutputOptions& out);
+void add_light_options(CLI::App* app, LightOptions& light);
+void add_engine_options(CLI::App* app, EngineOptions& engine);
+
+/// "hillshadow: warning: ..." on stderr, unless quiet.
+void warn(const EngineOptions& engine, const std::string& message);
+
+Backend backend_from_name(const std::string& name);
+
+/// Checks format, creation options and the target directory before any work is done.
+void check_output(const OutputOptions& out);
+WriteOptions write_options(const OutputOptions& out);
+
+/// The light parameters for a DEM: ground pixel sizes from its georeferencing (GeographicLib
+/// for geographic CRSs), --pixel-size for rasters without, and gdaldem's -z and -s.
+LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOptions& light,
+                          const EngineOptions& engine);
+
+}  // namespace hillshadow::cli

@@ -1,0 +1,26 @@
+#include "cli/legacy_spellings.hpp"
+
+#include <map>
+
+namespace hillshadow::cli {
+
+std::vector<std::string> translate_gdal_spellings(int argc, char** argv) {
+    static const std::map<std::string, std::string> kSpellings = {
+        {"-of", "--of"},   {"-co", "--co"},   {"-az", "--az"},  {"-alt", "--alt"},
+        {"-alg", "--alg"}, {"-compute_edges", "--compute-edges"},
+        {"-multidirectional", "--multidirectional"}, {"-combined", "--combined"},
+        {"-igor", "--igor"}, {"-b", "--band"},
+    };
+    std::vector<std::string> args;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto it = kSpellings.find(arg);
+        args.push_back(it == kSpellings.end() ? arg : it->second);
+        if (arg == "--") {  // everything after "--" is positional
+            for (++i; i < argc; ++i) args.emplace_back(argv[i]);
+        }
+    }
+    return args;
+}
+
+}  // namespace hillshadow::cli

@@ -1,0 +1,149 @@
+// Canonical light and grid permutation. The derivation of the light vector:
+//   A sun at azimuth A (clockwise from grid north) lies toward ground direction
+//   (east, north) = (sin A, cos A). One unit of ground length toward it moves
+//   dx = sin A / px columns and dy = -cos A / py rows (rows grow southward).
+//   The major axis (the larger of |dx|, |dy|) becomes v, stepping -1 per ray step; the minor
+//   one becomes u, stepping -Lu = -|minor/major|. One v-step covers a ground length
+//   g = hypot(major-axis pixel size, Lu * minor-axis pixel size) and the ray rises
+//   tan(altitude) * g horizontal units, i.e. s = tan(altitude) * g * scale / z vertical units
+//   (heights stay raw, so every Int16/Float32 height stays exact).
+#include "core/canonical.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "hillshadow/error.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+void require_positive(double value, const char* what) {
+    if (!(std::isfinite(value) && value > 0.0))
+        throw UsageError(std::string(what) + " must be a finite number > 0, got " +
+                         std::to_string(value));
+}
+
+double degrees_to_radians(double deg) { return deg * (std::numbers::pi / 180.0); }
+
+/// sin and cos of an angle in degrees, with exact values on the axes and the diagonals:
+/// reducing to [0, 45] degrees first makes cos 90 exactly 0 (not 6e-17) and sin 45 == cos 45.
+void sincos_degrees(double deg, double& s, double& c) {
+    double r = std::fmod(deg, 360.0);
+    if (r < 0) r += 360.0;
+    if (r >= 360.0) r = 0.0;  // fmod(-tiny, 360) + 360 rounds to 360
+    const int quadrant = int(r / 90.0) % 4;
+    double a = r - 90.0 * quadrant;  // [0, 90)
+    const bool mirror = a > 45.0;
+    if (mirror) a = 90.0 - a;
+    double sa = std::sin(degrees_to_radians(a));
+    double ca = std::cos(degrees_to_radians(a));
+    if (a == 45.0) sa = ca = std::numbers::sqrt2 / 2.0;
+    if (mirror) std::swap(sa, ca);
+    switch (quadrant) {
+        case 0: s = sa; c = ca; break;
+        case 1: s = ca; c = -sa; break;
+        case 2: s = -sa; c = -ca; break;
+        default: s = -ca; c = sa; break;
+    }
+}
+
+}  // namespace
+
+CanonicalLight canonical_light(const LightParams& p) {
+    if (!std::isfinite(p.azimuth_deg)) throw UsageError("azimuth must be a finite number");
+    if (!(p.altitude_deg >= -90.0 && p.altitude_deg <= 90.0))
+        throw UsageError("altitude must be in [-90, 90] degrees, got " +
+                         std::to_string(p.altitude_deg));
+    require_positive(p.pixel_size_x, "pixel size x");
+    require_positive(p.pixel_size_y, "pixel size y");
+    require_positive(p.z_factor, "z factor");
+    require_positive(p.scale, "scale");
+
+    double east = 0, north = 0;
+    sincos_degrees(p.azimuth_deg, east, north);
+    double dx = east / p.pixel_size_x;
+    double dy = -north / p.pixel_size_y;
+    // Snap components that are zero or equal up to rounding (a few ulps of the larger one).
+    const double big = std::max(std::abs(dx), std::abs(dy));
+    const double tiny = 8.0 * std::numeric_limits<double>::epsilon() * big;
+    if (std::abs(dx) <= tiny) dx = 0.0;
+    if (std::abs(dy) <= tiny) dy = 0.0;
+    if (std::abs(std::abs(dx) - std::abs(dy)) <= tiny) dx = std::copysign(std::abs(dy), dx);
+
+    CanonicalLight light;
+    Octant& o = light.octant;
+    o.transpose = std::abs(dx) > std::abs(dy);
+    const double major = o.transpose ? dx : dy;
+    const double minor = o.transpose ? dy : dx;
+    // Toward the light the major coordinate must decrease: flip v when it increases.
+    o.flip_v = major > 0.0;
+    // The minor coordinate must move by -Lu (Lu >= 0) per step: flip u when it increases.
+    o.flip_u = minor > 0.0;
+    light.Lu = std::min(1.0, std::abs(minor) / std::abs(major));
+
+    const double major_size = o.transpose ? p.pixel_size_x : p.pixel_size_y;
+    const double minor_size = o.transpose ? p.pixel_size_y : p.pixel_size_x;
+    const double ground_step = std::hypot(major_size, light.Lu * minor_size);
+    light.below_horizon = p.altitude_deg <= 0.0;
+    light.s = light.below_horizon
+                  ? 0.0
+                  : std::tan(degrees_to_radians(p.altitude_deg)) * ground_step * p.scale / p.z_factor;
+    return light;
+}
+
+namespace core {
+
+namespace {
+
+constexpr int kTile = 64;
+
+/// Visits every (canonical index, original index) pair tile by tile, so that both the reads
+/// and the writes stay within a few cache lines even when the grid is transposed.
+template <typename F>
+void for_each_cell_tiled(int width, int height, const Octant& o, F&& visit) {
+    const CanonicalSize c = canonical_size(width, height, o);
+#pragma omp parallel for schedule(static)
+    for (int v0 = 0; v0 < c.N; v0 += kTile) {
+        for (int u0 = 0; u0 < c.W; u0 += kTile) {
+            const int v1 = std::min(c.N, v0 + kTile), u1 = std::min(c.W, u0 + kTile);
+            for (int v = v0; v < v1; ++v)
+                for (int u = u0; u < u1; ++u) {
+                    int x, y;
+                    canonical_to_original(u, v, width, height, o, x, y);
+                    visit(std::size_t(v) * c.W + u, std::size_t(y) * width + x);
+                }
+        }
+    }
+}
+
+}  // namespace
+
+template <typename T>
+std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
+    std::vector<T> dst(src.size());
+    for_each_cell_tiled(width, height, o,
+                        [&](std::size_t ci, std::size_t oi) { dst[ci] = src[oi]; });
+    return dst;
+}
+
+template <typename T>
+std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
+    std::vector<T> dst(src.size());
+    for_each_cell_tiled(width, height, o,
+                        [&](std::size_t ci, std::size_t oi) { dst[oi] = src[ci]; });
+    return dst;
+}
+
+template std::vector<float> to_canonical(const std::vector<float>&, int, int, const Octant&);
+template std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>&, int, int,
+                                                  const Octant&);
+template std::vector<std::uint8_t> to_canonical(const std::vector<std::uint8_t>&, int, int,
+                                                const Octant&);
+
+}  // namespace core
+}  // namespace hillshadow

@@ -1,0 +1,40 @@
+// The canonical frame: the original grid flipped/transposed so that shadow rays run toward -v
+// with 0 <= Lu <= 1 (see include/hillshadow/light.hpp). Pure, no I/O.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "hillshadow/light.hpp"
+
+namespace hillshadow::core {
+
+/// Size of the canonical grid of an original width x height raster.
+struct CanonicalSize {
+    int W = 0;  ///< canonical row length (u extent)
+    int N = 0;  ///< canonical row count (v extent)
+};
+
+inline CanonicalSize canonical_size(int width, int height, const Octant& o) {
+    return o.transpose ? CanonicalSize{height, width} : CanonicalSize{width, height};
+}
+
+/// Original (x, y) of canonical (u, v).
+inline void canonical_to_original(int u, int v, int width, int height, const Octant& o, int& x,
+                                  int& y) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    const int uu = o.flip_u ? c.W - 1 - u : u;
+    const int vv = o.flip_v ? c.N - 1 - v : v;
+    x = o.transpose ? vv : uu;
+    y = o.transpose ? uu : vv;
+}
+
+/// Copies an original-layout grid into canonical layout (cache-blocked).
+template <typename T>
+std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
+
+/// Copies a canonical-layout grid back into the original layout (cache-blocked).
+template <typename T>
+std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
+
+}  // namespace hillshadow::core

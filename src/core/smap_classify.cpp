@@ -1,0 +1,292 @@
+// Pass0 of the SMap (Sakalauskas, "Hybrid Terrain Shadow Ray Casting", section 5,
+// HasSilhouette), exact and conservative; see core/smap.hpp for the argument.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/smap.hpp"
+
+namespace hillshadow::core {
+
+ElementInfo classify_element_general(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v);
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// What one line's heights do over a u-interval [lo, hi] (already inside [0, W-1]).
+struct RangeStats {
+    bool any_valid = false;   ///< some position of the interval has a valid sample
+    bool any_nodata = false;  ///< some cell touched by the interval is nodata
+    double cell_min = kInf;   ///< min of the valid touched cells (for quick bounds)
+    double cell_max = -kInf;  ///< max of the valid touched cells
+    double min = kInf;        ///< min of the interpolated heights over the interval (no nodata)
+    double max = -kInf;       ///< max of the valid interpolated heights over the interval
+};
+
+/// Linear interpolation restricted to cells i and i+1 (i+1 unused when u == i).
+double interpolate_in_cell(const float* row, int i, double u) {
+    const double h0 = row[i];
+    const double f = u - double(i);
+    if (f == 0.0) return h0;
+    return h0 + f * (double(row[i + 1]) - h0);
+}
+
+/// Interpolated height at an interval end, or NaN when a touched cell is nodata.
+double height_at(const float* row, int W, double u) {
+    int i = int(std::floor(u));
+    i = std::clamp(i, 0, W - 1);
+    if (i == W - 1) return row[i];
+    return interpolate_in_cell(row, i, u);
+}
+
+RangeStats range_stats(const float* row, int W, double lo, double hi) {
+    RangeStats r;
+    const int first = std::max(0, int(std::floor(lo)));
+    const int last = std::min(W - 1, int(std::ceil(hi)));
+    for (int i = first; i <= last; ++i) {
+        const double h = row[i];
+        if (std::isnan(h)) {
+            r.any_nodata = true;
+            continue;
+        }
+        r.any_valid = true;
+        r.cell_min = std::min(r.cell_min, h);
+        r.cell_max = std::max(r.cell_max, h);
+        // A piecewise-linear function takes its extremes at kinks or at the interval ends.
+        if (double(i) > lo && double(i) < hi) {
+            r.min = std::min(r.min, h);
+            r.max = std::max(r.max, h);
+        }
+    }
+    for (double u : {lo, hi}) {
+        const double h = height_at(row, W, u);
+        if (std::isnan(h)) continue;
+        r.min = std::min(r.min, h);
+        r.max = std::max(r.max, h);
+    }
+    if (r.any_nodata) r.min = -kInf;
+    return r;
+}
+
+/// The feasible parameter interval [lo, hi] of lambda in [0, 1] where the linear function
+/// a + lambda (b - a) is >= -delta; empty when lo > hi.
+struct Interval {
+    double lo, hi;
+};
+Interval feasible(double a, double b, double delta) {
+    const bool ok_a = a >= -delta, ok_b = b >= -delta;
+    if (ok_a && ok_b) return {0.0, 1.0};
+    if (!ok_a && !ok_b) return {1.0, 0.0};
+    const double root = (-delta - a) / (b - a);
+    return ok_a ? Interval{0.0, root} : Interval{root, 1.0};
+}
+
+/// Exact test of one element whose three segments lie inside the map and touch no nodata:
+/// is there a t in [-eps, 1+eps] with A(t) = h1 - h0 + s >= -delta (light side, non-strict)
+/// and B(t) = h1 - h2 - s >= -delta (P side)? The three heights are linear between kinks.
+bool has_silhouette(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v) {
+    const double s = geo.light.s, delta = geo.delta;
+    const std::array<double, 3> base = {beam + geo.luv[v - 1], beam + geo.luv[v], beam + geo.luv[v + 1]};
+    const std::array<const float*, 3> rows = {g.row(v - 1), g.row(v), g.row(v + 1)};
+
+    std::array<double, 11> cuts;
+    int n = 0;
+    cuts[n++] = -kEpsilonU;
+    cuts[n++] = 1.0 + kEpsilonU;
+    for (double b : base)
+        for (double m = std::ceil(b - kEpsilonU); m < b + 1.0 + kEpsilonU; m += 1.0) {
+            const double t = m - b;
+            if (t > -kEpsilonU && t < 1.0 + kEpsilonU) cuts[n++] = t;
+        }
+    std::sort(cuts.begin(), cuts.begin() + n);
+
+    for (int k = 0; k + 1 < n; ++k) {
+        const double ta = cuts[k], tb = cuts[k + 1];
+        if (!(tb > ta)) continue;
+        const double tm = 0.5 * (ta + tb);
+        std::array<double, 3> ha, hb;
+        for (int line = 0; line < 3; ++line) {
+            const int cell = std::clamp(int(std::floor(base[line] + tm)), 0, geo.W - 2);
+            ha[line] = interpolate_in_cell(rows[line], cell, base[line] + ta);
+            hb[line] = interpolate_in_cell(rows[line], cell, base[line] + tb);
+        }
+        const Interval a = feasible(ha[1] - ha[0] + s, hb[1] - hb[0] + s, delta);
+        const Interval b = feasible(ha[1] - ha[2] - s, hb[1] - hb[2] - s, delta);
+        // A small slack in lambda: Black when in doubt.
+        if (std::max(a.lo, b.lo) <= std::min(a.hi, b.hi) + 1e-9) return true;
+    }
+    return false;
+}
+
+LinePlan make_line_plan(const SMapGeometry& geo, int v) {
+    LinePlan plan;
+    const std::array<double, 3> frac = {geo.luv[v - 1] - geo.floor_luv[v - 1], geo.luv[v] - geo.floor_luv[v],
+                                        geo.luv[v + 1] - geo.floor_luv[v + 1]};
+    // Cut points: the segment ends and every t where one of the three lines crosses a cell
+    // boundary; `origin` remembers which line (and which integer) made the cut.
+    struct Cut {
+        double t;
+        int line, integer;
+    };
+    std::array<Cut, LinePlan::kMaxCuts> cuts;
+    int n = 0;
+    cuts[n++] = {-kEpsilonU, -1, 0};
+    cuts[n++] = {1.0 + kEpsilonU, -1, 0};
+    for (int k = 0; k < 3; ++k)
+        for (int m = int(std::ceil(frac[k] - kEpsilonU)); m < frac[k] + 1.0 + kEpsilonU; ++m) {
+            const double t = m - frac[k];
+            if (t > -kEpsilonU && t < 1.0 + kEpsilonU) cuts[n++] = {t, k, m};
+        }
+    std::sort(cuts.begin(), cuts.begin() + n, [](const Cut& a, const Cut& b) { return a.t < b.t; });
+    plan.cuts = n;
+    plan.first_cell.fill(1 << 30);
+    plan.last_cell.fill(-(1 << 30));
+    for (int j = 0; j < n; ++j) {
+        plan.t[j] = cuts[j].t;
+        for (int k = 0; k < 3; ++k) {
+            const double pos = frac[k] + cuts[j].t;
+            int cell = int(std::floor(pos));
+            double w = pos - cell;
+            if (cuts[j].line == k) {  // exactly on this line's kink: the cell value itself
+                cell = cuts[j].integer;
+                w = 0.0;
+            }
+            plan.cell[j][k] = cell;
+            plan.weight[j][k] = w;
+            plan.first_cell[k] = std::min(plan.first_cell[k], cell);
+            plan.last_cell[k] = std::max(plan.last_cell[k], cell + 1);
+        }
+    }
+    return plan;
+}
+
+/// The common case: a line strictly inside the map, three segments inside the map and no
+/// nodata. A = h1 - h0 + s and B = h1 - h2 - s are linear between consecutive cut points, so
+/// their values at the cuts decide everything: White when A or B stays below -delta at every
+/// cut, Black when both are >= -delta at one cut, otherwise the exact piecewise test.
+/// Returns false when the element needs the general path.
+bool classify_element_fast(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v, ElementInfo& info) {
+    if (v < 1 || v > geo.N - 2) return false;
+    const LinePlan& plan = geo.plans[v];
+    std::array<const float*, 3> rows;
+    for (int k = 0; k < 3; ++k) {
+        const int ib = beam + geo.floor_luv[v - 1 + k];
+        if (ib + plan.first_cell[k] < 0 || ib + plan.last_cell[k] > geo.W - 1) return false;
+        rows[k] = g.row(v - 1 + k) + ib;
+    }
+    const double s = geo.light.s, delta = geo.delta;
+    std::array<double, LinePlan::kMaxCuts> A, B;
+    double own_min = kInf, own_max = -kInf, a_max = -kInf, b_max = -kInf;
+    bool both = false;
+    for (int j = 0; j < plan.cuts; ++j) {
+        double h[3];
+        for (int k = 0; k < 3; ++k) {
+            const float* r = rows[k] + plan.cell[j][k];
+            const double h0 = r[0];
+            h[k] = h0 + plan.weight[j][k] * (double(r[1]) - h0);
+        }
+        if (std::isnan(h[0] + h[1] + h[2])) return false;  // nodata touched
+        own_min = std::min(own_min, h[1]);
+        own_max = std::max(own_max, h[1]);
+        A[j] = h[1] - h[0] + s;
+        B[j] = h[1] - h[2] - s;
+        a_max = std::max(a_max, A[j]);
+        b_max = std::max(b_max, B[j]);
+        both = both || (A[j] >= -delta && B[j] >= -delta);
+    }
+    // The own line's kinks are all cuts, so its extremes over the segment are at cuts.
+    const double sv = s * double(v);
+    info.q_hi = own_max + sv;
+    info.q_lo = own_min + sv;
+    if (a_max < -delta || b_max < -delta) {
+        info.black = false;
+        return true;
+    }
+    info.black = both;
+    for (int j = 0; !info.black && j + 1 < plan.cuts; ++j) {
+        const Interval a = feasible(A[j], A[j + 1], delta);
+        const Interval b = feasible(B[j], B[j + 1], delta);
+        info.black = std::max(a.lo, b.lo) <= std::min(a.hi, b.hi) + 1e-9;  // Black when in doubt
+    }
+    return true;
+}
+
+}  // namespace
+
+ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v) {
+    ElementInfo info;
+    if (classify_element_fast(g, geo, beam, v, info)) return info;
+    return classify_element_general(g, geo, beam, v);
+}
+
+SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
+    SMapGeometry geo;
+    geo.W = g.W;
+    geo.N = g.N;
+    geo.light = light;
+    geo.stride = g.W + kExtraColumns;
+    geo.luv.resize(g.N);
+    geo.floor_luv.resize(g.N);
+    for (int v = 0; v < g.N; ++v) {
+        geo.luv[v] = light.Lu * double(v);
+        geo.floor_luv[v] = int(std::floor(geo.luv[v]));
+    }
+    double lo = kInf, hi = -kInf;
+    for (float h : g.h)
+        if (!std::isnan(h)) {
+            lo = std::min(lo, double(h));
+            hi = std::max(hi, double(h));
+        }
+    const double magnitude = std::isfinite(lo) ? std::max(std::abs(lo), std::abs(hi)) + (hi - lo) : 0.0;
+    // About 1e6 times the rounding error of any q value: see the argument in core/smap.hpp.
+    geo.delta = 1e-9 * (1.0 + magnitude + light.s * double(g.N));
+    geo.plans.resize(g.N);
+    for (int v = 1; v + 1 < g.N; ++v) geo.plans[v] = make_line_plan(geo, v);
+    return geo;
+}
+
+/// Elements at the map edge or near nodata: conservative rules, then the exact test.
+ElementInfo classify_element_general(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v) {
+    ElementInfo info;
+    const double lo = beam + geo.luv[v] - kEpsilonU, hi = beam + geo.luv[v] + 1.0 + kEpsilonU;
+    if (hi < 0.0 || lo > double(g.W - 1)) return info;  // segment off the map: never sampled
+    const RangeStats own = range_stats(g.row(v), g.W, std::max(lo, 0.0), std::min(hi, double(g.W - 1)));
+    if (!own.any_valid) return info;  // every sample here touches nodata: none can occlude
+    const double sv = geo.light.s * double(v);
+    info.q_hi = own.max + sv;
+    info.q_lo = own.min + sv;  // -inf when nodata is touched
+
+    // First and last lines, segments reaching the map edge (their neighbours may be off the
+    // map, i.e. -inf), and nodata anywhere in the 3-line window: Black, conservatively.
+    const double lo0 = beam + geo.luv[v > 0 ? v - 1 : v] - kEpsilonU;
+    const double lo2 = beam + geo.luv[v + 1 < g.N ? v + 1 : v] - kEpsilonU;
+    const double edge = double(g.W - 1);
+    if (v == 0 || v == g.N - 1 || lo < 0.0 || hi > edge || lo0 < 0.0 || lo0 + 1.0 + 2 * kEpsilonU > edge ||
+        lo2 < 0.0 || lo2 + 1.0 + 2 * kEpsilonU > edge || own.any_nodata) {
+        info.black = true;
+        return info;
+    }
+    const RangeStats light_side = range_stats(g.row(v - 1), g.W, lo0, lo0 + 1.0 + 2 * kEpsilonU);
+    const RangeStats p_side = range_stats(g.row(v + 1), g.W, lo2, lo2 + 1.0 + 2 * kEpsilonU);
+    if (light_side.any_nodata || p_side.any_nodata) {
+        info.black = true;
+        return info;
+    }
+    // Quick rejections from cell bounds: A or B is below -delta everywhere.
+    const double s = geo.light.s;
+    if (own.cell_max - light_side.cell_min + s < -geo.delta ||
+        own.cell_max - p_side.cell_min - s < -geo.delta)
+        return info;
+    info.black = has_silhouette(g, geo, beam, v);
+    return info;
+}
+
+void classify_line(const CanonicalGrid& g, const SMapGeometry& geo, int v, std::uint8_t* colour) {
+    for (int t = 0; t < geo.stride; ++t) {
+        const int beam = t - geo.floor_luv[v] - kColumnOffset;
+        colour[t] = classify_element(g, geo, beam, v).black ? 1 : 0;
+    }
+}
+
+}  // namespace hillshadow::core

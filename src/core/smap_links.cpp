@@ -1,0 +1,76 @@
+// Pass1 of the SMap (Sakalauskas, "Hybrid Terrain Shadow Ray Casting", section 6 "Finding
+// black V" and section 9 "Choosing better NextV values"); see core/smap.hpp.
+#include <algorithm>
+#include <vector>
+
+#include "core/smap.hpp"
+
+namespace hillshadow::core {
+
+namespace {
+
+/// A Black line of one beam and the highest q a sample on it can have.
+struct BlackLine {
+    int v;
+    double q_hi;
+};
+
+/// Black lines below the current one, farthest first, with strictly decreasing q_hi: a line
+/// with a nearer line at least as high above it can never be a link target (section 9:
+/// "NextV value is overwritten when another silhouette that completely shadows [it] is found").
+class BlackLineStack {
+public:
+    void push(const BlackLine& line) {
+        while (!lines_.empty() && lines_.back().q_hi <= line.q_hi) lines_.pop_back();
+        lines_.push_back(line);
+    }
+    /// The nearest line with q_hi > threshold, or kNoLink.
+    std::int32_t nearest_above(double threshold) const {
+        if (lines_.empty()) return kNoLink;
+        if (lines_.back().q_hi > threshold) return lines_.back().v;  // the common case
+        const auto end = std::partition_point(lines_.begin(), lines_.end(),
+                                              [&](const BlackLine& l) { return l.q_hi > threshold; });
+        return end == lines_.begin() ? kNoLink : std::prev(end)->v;
+    }
+
+private:
+    std::vector<BlackLine> lines_;
+};
+
+}  // namespace
+
+void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end) {
+    const SMapGeometry& geo = smap.geo;
+    const double slack = 2.0 * geo.delta;
+    std::vector<BlackLineStack> stacks(std::size_t(beam_end - beam_begin));
+    // Lines in increasing v: every line's links point to lines already swept.
+    for (int v = 0; v < geo.N; ++v) {
+        for (int beam = beam_begin; beam < beam_end; ++beam) {
+            if (!geo.stored(beam, v)) continue;
+            const ElementInfo info = classify_element(g, geo, beam, v);
+            BlackLineStack& stack = stacks[std::size_t(beam - beam_begin)];
+            const double threshold = smap.kind == LinkKind::Improved
+                                         ? info.q_lo - slack
+                                         : -std::numeric_limits<double>::infinity();
+            smap.next[geo.index(beam, v)] = stack.nearest_above(threshold);
+            if (info.black) stack.push({v, info.q_hi});
+        }
+    }
+}
+
+void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int dist, int v,
+                        std::int32_t* next) {
+    if ((v / dist) % 2 != 1) return;
+    const int lookup_v = v - (v % dist) - 1;
+    const std::size_t row = std::size_t(v) * geo.stride;
+    const std::size_t lookup_row = std::size_t(lookup_v) * geo.stride;
+    for (int t = 0; t < geo.stride; ++t) {
+        if (next[row + t] != kNoLink) continue;
+        // Same beam on the lookup line, by integer arithmetic (defect (f)).
+        const int lt = t - geo.floor_luv[v] + geo.floor_luv[lookup_v];
+        if (lt < 0 || lt >= geo.stride) continue;
+        next[row + t] = colour[lookup_row + lt] ? lookup_v : next[lookup_row + lt];
+    }
+}
+
+}  // namespace hillshadow::core
