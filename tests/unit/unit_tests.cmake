@@ -13,3 +13,4 @@ endfunction()
 
 include(${CMAKE_CURRENT_LIST_DIR}/io_tests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/core_tests.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/paper_tests.cmake)

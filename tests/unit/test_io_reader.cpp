@@ -1,0 +1,199 @@
+// read_dem on generated variants of a shared DEM (sample types, layouts, compressions, BigTIFF,
+// several bands), on generated OpenEXR files, and on broken inputs.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <Imath/half.h>
+#include <OpenImageIO/imageio.h>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/raster.hpp"
+#include "unit/test_io_support.hpp"
+
+namespace hillshadow {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kSource = "luxembourg_elev_30as_nodata.tif";  // 95x90 Int16, 3942 nodata cells
+constexpr std::size_t kSourceNodata = 3942;
+
+std::string source_path() { return test::shared_dem_dir() + "/" + kSource; }
+
+bool same_heights(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+    return true;
+}
+
+// Runs f and returns the hillshadow::Error message it throws ("" if none).
+template <class F>
+std::string error_of(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+class GdalVariants : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (test::shared_dem_dir().empty()) GTEST_SKIP() << "shared DEM folder absent";
+        if (!test::have_program("gdal_translate")) GTEST_SKIP() << "gdal_translate not installed";
+        dir_ = test::scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+        original_ = read_dem(source_path());
+    }
+    std::string translate(const std::string& name, const std::string& args) {
+        const std::string out = dir_ + "/" + name + ".tif";
+        EXPECT_TRUE(test::gdal_translate(args, source_path(), out)) << args;
+        return out;
+    }
+    std::string dir_;
+    Dem original_;
+};
+
+struct Variant {
+    const char* name;
+    const char* gdal_args;
+    const char* sample_type;
+};
+
+TEST_F(GdalVariants, EverySampleTypeLayoutAndCompressionReadsTheSameHeights) {
+    // Unsigned copies clamp the -32768 voids to 0, which then is the declared nodata value.
+    const Variant variants[] = {
+        {"int32", "-ot Int32", "int32"},
+        {"uint32", "-ot UInt32 -a_nodata 0", "uint32"},
+        {"uint16", "-ot UInt16 -a_nodata 0", "uint16"},
+        {"float32", "-ot Float32", "float32"},
+        {"float64", "-ot Float64", "float64"},
+        {"tiled", "-co TILED=YES -co BLOCKXSIZE=32 -co BLOCKYSIZE=16", "int16"},
+        {"lzw", "-co COMPRESS=LZW -co PREDICTOR=2", "int16"},
+        {"packbits", "-co COMPRESS=PACKBITS", "int16"},
+        {"deflate_fp", "-ot Float32 -co COMPRESS=DEFLATE -co PREDICTOR=3", "float32"},
+        {"bigtiff", "-co BIGTIFF=YES", "int16"},
+        {"bigtiff_tiled_lzw_f64", "-ot Float64 -co BIGTIFF=YES -co TILED=YES -co COMPRESS=LZW", "float64"},
+    };
+    for (const Variant& v : variants) {
+        SCOPED_TRACE(v.name);
+        const Dem dem = read_dem(translate(v.name, v.gdal_args));
+        EXPECT_EQ(dem.sample_type, v.sample_type);
+        EXPECT_EQ(dem.nodata_count, kSourceNodata);
+        EXPECT_TRUE(same_heights(dem.heights, original_.heights));
+        EXPECT_EQ(dem.georef.geotransform, original_.georef.geotransform);
+        EXPECT_EQ(dem.georef.epsg, 4326);
+    }
+}
+
+TEST_F(GdalVariants, NanNodataIsCountedOnce) {
+    const Dem dem = read_dem(translate("nan", "-ot Float32 -a_nodata nan"));
+    ASSERT_TRUE(dem.nodata.has_value());
+    EXPECT_TRUE(std::isnan(*dem.nodata));
+    EXPECT_EQ(dem.nodata_count, 0u);  // the -32768 cells are ordinary values now
+}
+
+TEST_F(GdalVariants, SeveralBandsNeedABand) {
+    const std::string path = translate("three", "-b 1 -b 1 -b 1");
+    EXPECT_EQ(error_of([&] { read_dem(path); }), path + ": has 3 bands; choose one with --band N");
+    const Dem second = read_dem(path, "2");
+    EXPECT_EQ(second.channel, "2");
+    EXPECT_EQ(second.nodata_count, kSourceNodata);
+    EXPECT_TRUE(same_heights(second.heights, original_.heights));
+    EXPECT_EQ(error_of([&] { read_dem(path, "4"); }), path + ": no band '4' (available: 1 to 3)");
+    EXPECT_EQ(error_of([&] { read_dem(path, "0"); }), path + ": no band '0' (available: 1 to 3)");
+    EXPECT_EQ(error_of([&] { read_dem(path, "Y"); }), path + ": no band 'Y' (available: 1 to 3)");
+}
+
+TEST_F(GdalVariants, TruncatedTiffIsOneErrorLineAndNothingOnStderr) {
+    const std::string stripped = translate("deflate", "-co COMPRESS=DEFLATE");
+    const std::string tiled = translate("tiled", "-co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16");
+    for (const std::string& full : {stripped, tiled}) {
+        const std::string cut = full + ".cut.tif";
+        fs::copy_file(full, cut);
+        fs::resize_file(cut, fs::file_size(full) * 2 / 3);
+        ::testing::internal::CaptureStderr();
+        const std::string message = error_of([&] { read_dem(cut); });
+        const std::string stderr_text = ::testing::internal::GetCapturedStderr();
+        EXPECT_EQ(message.rfind(cut + ": cannot read the pixels", 0), 0u) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        EXPECT_EQ(stderr_text, "");
+    }
+}
+
+TEST(ReadDemErrors, MissingFile) {
+    const std::string path = test::scratch_dir("missing") + "/nope.tif";
+    EXPECT_EQ(error_of([&] { read_dem(path); }), path + ": no such file");
+}
+
+TEST(ReadDemErrors, DirectoryTextAndEmptyFiles) {
+    const std::string dir = test::scratch_dir("not_rasters");
+    EXPECT_EQ(error_of([&] { read_dem(dir); }), dir + ": is a directory, not a raster");
+    for (const char* name : {"notes.txt", "notes.tif", "empty.tif"}) {
+        const std::string path = dir + "/" + name;
+        std::ofstream(path) << (std::string(name) == "empty.tif" ? "" : "elevation,x,y\n1,2,3\n");
+        ::testing::internal::CaptureStderr();
+        const std::string message = error_of([&] { read_dem(path); });
+        EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
+        EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+        EXPECT_NE(message.find("raster"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+// A small OpenEXR file written through OpenImageIO.
+void write_exr(const std::string& path, const std::vector<std::string>& channels, OIIO::TypeDesc type,
+               const std::vector<float>& interleaved, int width, int height) {
+    OIIO::ImageSpec spec(width, height, int(channels.size()), type);
+    spec.channelnames = channels;
+    spec.alpha_channel = -1;
+    auto out = OIIO::ImageOutput::create("openexr");
+    ASSERT_TRUE(out && out->open(path, spec)) << OIIO::geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()));
+    ASSERT_TRUE(out->close());
+}
+
+TEST(ReadDemExr, HalfChannelIsExact) {
+    const std::string path = test::scratch_dir("half_exr") + "/half.exr";
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<float> heights = {0.0f, 1.5f, -2.25f, 1024.0f, nan, 65504.0f};  // all exact in half
+    write_exr(path, {"Y"}, OIIO::TypeDesc::HALF, heights, 3, 2);
+    const Dem dem = read_dem(path);
+    EXPECT_EQ(dem.sample_type, "half");
+    EXPECT_EQ(dem.channel, "Y");
+    EXPECT_EQ(dem.format, "openexr");
+    EXPECT_EQ(dem.nodata_count, 1u);
+    EXPECT_TRUE(same_heights(dem.heights, heights));
+}
+
+TEST(ReadDemExr, ChannelsAreChosenByNameOrNumber) {
+    const std::string path = test::scratch_dir("multi_exr") + "/multi.exr";
+    // Pixel-interleaved: channel "elevation" holds 10+i, "slope" holds 20+i.
+    std::vector<float> data;
+    for (int i = 0; i < 4; ++i) data.insert(data.end(), {10.0f + i, 20.0f + i});
+    write_exr(path, {"elevation", "slope"}, OIIO::TypeDesc::FLOAT, data, 2, 2);
+
+    const std::string ambiguous = error_of([&] { read_dem(path); });
+    EXPECT_EQ(ambiguous.rfind(path + ": has 2 channels (", 0), 0u) << ambiguous;
+    EXPECT_NE(ambiguous.find("--band"), std::string::npos) << ambiguous;
+
+    const Dem slope = read_dem(path, "slope");
+    EXPECT_EQ(slope.channel, "slope");
+    EXPECT_EQ(slope.heights, (std::vector<float>{20, 21, 22, 23}));
+    const Dem elevation = read_dem(path, "elevation");
+    EXPECT_EQ(elevation.heights, (std::vector<float>{10, 11, 12, 13}));
+    // A number picks the channel in file order and reports its name.
+    const Dem first = read_dem(path, "1");
+    EXPECT_TRUE(first.channel == "elevation" || first.channel == "slope");
+
+    const std::string unknown = error_of([&] { read_dem(path, "height"); });
+    EXPECT_EQ(unknown.rfind(path + ": no channel 'height' (available: ", 0), 0u) << unknown;
+    EXPECT_NE(unknown.find("elevation"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("slope"), std::string::npos) << unknown;
+}
+
+}  // namespace
+}  // namespace hillshadow
