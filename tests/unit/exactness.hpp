@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
 
 namespace hillshadow::test {
