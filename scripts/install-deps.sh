@@ -9,7 +9,7 @@ packages=(
   libtiff-dev libgeotiff-dev
   libgeographiclib-dev geographiclib-tools
   libcli11-dev libgtest-dev
-  gdal-bin
+  gdal-bin python3
 )
 
 missing=()

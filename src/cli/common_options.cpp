@@ -56,7 +56,8 @@ std::string describe(const PixelSize& p) {
 }  // namespace
 
 void add_input_options(CLI::App* app, InputOptions& in) {
-    app->add_option("INPUT", in.path, "Input DEM (GeoTIFF or OpenEXR)")->required()->check(CLI::ExistingFile);
+    // A missing input is an input error (exit 1, reported by the reader), not a usage error.
+    app->add_option("INPUT", in.path, "Input DEM (GeoTIFF or OpenEXR)")->required();
     app->add_option("-b,--band", in.band,
                     "Band number (1-based) or EXR channel name; required when the input has several");
     app->add_option("--pixel-size", in.pixel_size,

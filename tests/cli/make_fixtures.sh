@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the bad-input fixtures of the CLI tests from the bundled sample DEM, with GDAL.
+# usage: make_fixtures.sh SAMPLE_DEM OUT_DIR
+set -euo pipefail
+sample=$1 dir=$2
+mkdir -p "$dir"
+echo "this is not a raster" >"$dir/text.tif"
+head -c 50000 "$sample" >"$dir/truncated.tif"
+gdal_translate -q -b 1 -b 1 "$sample" "$dir/two_bands.tif"
+gdal_translate -q -a_ullr 10 20 10 20 "$sample" "$dir/zero_pixel.tif"
+cat >"$dir/rotated.vrt" <<VRT
+<VRTDataset rasterXSize="403" rasterYSize="344">
+  <SRS>EPSG:4326</SRS>
+  <GeoTransform>-84.0, 0.000833, 0.0001, 36.7, 0.0001, -0.000833</GeoTransform>
+  <VRTRasterBand dataType="Int16" band="1">
+    <SimpleSource><SourceFilename relativeToVRT="0">$(realpath "$sample")</SourceFilename><SourceBand>1</SourceBand></SimpleSource>
+  </VRTRasterBand>
+</VRTDataset>
+VRT
+gdal_translate -q "$dir/rotated.vrt" "$dir/rotated.tif"
+GDAL_PAM_ENABLED=NO gdal_translate -q -co PROFILE=BASELINE "$sample" "$dir/plain_grid.tif"  # no georeferencing
+mkdir -p "$dir/readonly" && chmod 555 "$dir/readonly"
