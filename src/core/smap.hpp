@@ -100,6 +100,12 @@ struct ElementInfo {
 /// Pass0 for element (beam, v): exact, conservative colour and the q bounds.
 ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v);
 
+/// Pass0 for the elements of beams [beam_begin, beam_end) on line v at once (at most
+/// kMaxBlock beams), into info[0 .. beam_end - beam_begin). Same results as classify_element.
+inline constexpr int kMaxBlock = 64;
+void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                    ElementInfo* info);
+
 enum class LinkKind { Improved, Plain };
 
 struct SMap {

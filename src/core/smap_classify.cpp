@@ -138,7 +138,8 @@ LinePlan make_line_plan(const SMapGeometry& geo, int v) {
             const double t = m - frac[k];
             if (t > -kEpsilonU && t < 1.0 + kEpsilonU) cuts[n++] = {t, k, m};
         }
-    std::sort(cuts.begin(), cuts.begin() + n, [](const Cut& a, const Cut& b) { return a.t < b.t; });
+    for (int i = 1; i < n; ++i)  // insertion sort of at most 8 cuts (at most 2 per line)
+        for (int j = i; j > 0 && cuts[j].t < cuts[j - 1].t; --j) std::swap(cuts[j], cuts[j - 1]);
     plan.cuts = n;
     plan.first_cell.fill(1 << 30);
     plan.last_cell.fill(-(1 << 30));
@@ -161,63 +162,105 @@ LinePlan make_line_plan(const SMapGeometry& geo, int v) {
     return plan;
 }
 
-/// The common case: a line strictly inside the map, three segments inside the map and no
-/// nodata. A = h1 - h0 + s and B = h1 - h2 - s are linear between consecutive cut points, so
-/// their values at the cuts decide everything: White when A or B stays below -delta at every
-/// cut, Black when both are >= -delta at one cut, otherwise the exact piecewise test.
-/// Returns false when the element needs the general path.
-bool classify_element_fast(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v, ElementInfo& info) {
-    if (v < 1 || v > geo.N - 2) return false;
-    const LinePlan& plan = geo.plans[v];
-    std::array<const float*, 3> rows;
+/// Whether some t has A(t) >= -delta and B(t) >= -delta, given A and B at the cut points
+/// (entry j at A[j * stride]) and linear in between: the exact piecewise test.
+bool pieces_have_silhouette(const double* A, const double* B, int cuts, std::size_t stride, double delta) {
+    for (int j = 0; j + 1 < cuts; ++j) {
+        const Interval a = feasible(A[j * stride], A[(j + 1) * stride], delta);
+        const Interval b = feasible(B[j * stride], B[(j + 1) * stride], delta);
+        if (std::max(a.lo, b.lo) <= std::min(a.hi, b.hi) + 1e-9) return true;  // Black when in doubt
+    }
+    return false;
+}
+
+/// Beams of [begin, end) whose three segments on lines v-1, v, v+1 lie inside the map (with
+/// the +1 cell the interpolation reads), as a sub-range [lo, hi).
+void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int begin, int end, int& lo, int& hi) {
+    lo = begin;
+    hi = end;
     for (int k = 0; k < 3; ++k) {
-        const int ib = beam + geo.floor_luv[v - 1 + k];
-        if (ib + plan.first_cell[k] < 0 || ib + plan.last_cell[k] > geo.W - 1) return false;
-        rows[k] = g.row(v - 1 + k) + ib;
+        const int f = geo.floor_luv[v - 1 + k];
+        lo = std::max(lo, -f - plan.first_cell[k]);
+        hi = std::min(hi, geo.W - 1 - f - plan.last_cell[k] + 1);
     }
-    const double s = geo.light.s, delta = geo.delta;
-    std::array<double, LinePlan::kMaxCuts> A, B;
-    double own_min = kInf, own_max = -kInf, a_max = -kInf, b_max = -kInf;
-    bool both = false;
-    for (int j = 0; j < plan.cuts; ++j) {
-        double h[3];
-        for (int k = 0; k < 3; ++k) {
-            const float* r = rows[k] + plan.cell[j][k];
-            const double h0 = r[0];
-            h[k] = h0 + plan.weight[j][k] * (double(r[1]) - h0);
-        }
-        if (std::isnan(h[0] + h[1] + h[2])) return false;  // nodata touched
-        own_min = std::min(own_min, h[1]);
-        own_max = std::max(own_max, h[1]);
-        A[j] = h[1] - h[0] + s;
-        B[j] = h[1] - h[2] - s;
-        a_max = std::max(a_max, A[j]);
-        b_max = std::max(b_max, B[j]);
-        both = both || (A[j] >= -delta && B[j] >= -delta);
-    }
-    // The own line's kinks are all cuts, so its extremes over the segment are at cuts.
-    const double sv = s * double(v);
-    info.q_hi = own_max + sv;
-    info.q_lo = own_min + sv;
-    if (a_max < -delta || b_max < -delta) {
-        info.black = false;
-        return true;
-    }
-    info.black = both;
-    for (int j = 0; !info.black && j + 1 < plan.cuts; ++j) {
-        const Interval a = feasible(A[j], A[j + 1], delta);
-        const Interval b = feasible(B[j], B[j + 1], delta);
-        info.black = std::max(a.lo, b.lo) <= std::min(a.hi, b.hi) + 1e-9;  // Black when in doubt
-    }
-    return true;
+    hi = std::max(hi, lo);
 }
 
 }  // namespace
 
+// The common case, for a run of consecutive beams at once: line v strictly inside the map,
+// the three segments inside the map and no nodata. A = h1 - h0 + s and B = h1 - h2 - s are
+// linear between consecutive cut points, so their values at the cuts decide everything:
+// White when A or B stays below -delta at every cut, Black when both are >= -delta at one
+// cut, otherwise the exact piecewise test. Consecutive beams read consecutive cells at the
+// same weights, so the heights at the cuts are computed as contiguous (vectorisable) loops.
+void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                    ElementInfo* info) {
+    int lo = beam_begin, hi = beam_begin;
+    if (v >= 1 && v <= geo.N - 2) interior_beams(geo, geo.plans[v], v, beam_begin, beam_end, lo, hi);
+    for (int b = beam_begin; b < beam_end; ++b)
+        if (b < lo || b >= hi) info[b - beam_begin] = classify_element_general(g, geo, b, v);
+    const int n = hi - lo;
+    if (n <= 0) return;
+
+    const LinePlan& plan = geo.plans[v];
+    const double s = geo.light.s, delta = geo.delta, sv = s * double(v);
+    constexpr std::size_t M = kMaxBlock;
+    double A[LinePlan::kMaxCuts][M], B[LinePlan::kMaxCuts][M];
+    double own_min[M], own_max[M], a_max[M], b_max[M], sums[M];
+    for (int i = 0; i < n; ++i) {
+        own_min[i] = kInf;
+        own_max[i] = a_max[i] = b_max[i] = -kInf;
+        sums[i] = 0.0;
+    }
+    // Written as plain arithmetic and compare-selects so that the compiler vectorises it; a
+    // NaN anywhere (nodata touched) propagates into sums[i].
+    for (int j = 0; j < plan.cuts; ++j) {
+        const float* __restrict p0 = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
+        const float* __restrict p1 = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
+        const float* __restrict p2 = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
+        const double w0 = plan.weight[j][0], w1 = plan.weight[j][1], w2 = plan.weight[j][2];
+        double* __restrict Aj = A[j];
+        double* __restrict Bj = B[j];
+        for (int i = 0; i < n; ++i) {
+            const double x0 = p0[i], y0 = p0[i + 1], x1 = p1[i], y1 = p1[i + 1], x2 = p2[i], y2 = p2[i + 1];
+            const double h0 = x0 + w0 * (y0 - x0);
+            const double h1 = x1 + w1 * (y1 - x1);
+            const double h2 = x2 + w2 * (y2 - x2);
+            const double a = h1 - h0 + s, bb = h1 - h2 - s;
+            Aj[i] = a;
+            Bj[i] = bb;
+            sums[i] = sums[i] + (h0 + h1 + h2);
+            own_min[i] = h1 < own_min[i] ? h1 : own_min[i];
+            own_max[i] = h1 > own_max[i] ? h1 : own_max[i];
+            a_max[i] = a > a_max[i] ? a : a_max[i];
+            b_max[i] = bb > b_max[i] ? bb : b_max[i];
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        const int b = lo + i;
+        ElementInfo& e = info[b - beam_begin];
+        if (std::isnan(sums[i])) {  // nodata touched: the conservative rules
+            e = classify_element_general(g, geo, b, v);
+            continue;
+        }
+        // The own line's kinks are all cuts, so its extremes over the segment are at cuts.
+        e.q_hi = own_max[i] + sv;
+        e.q_lo = own_min[i] + sv;
+        if (a_max[i] < -delta || b_max[i] < -delta) {
+            e.black = false;
+            continue;
+        }
+        bool both = false;  // both conditions hold at some cut
+        for (int j = 0; j < plan.cuts && !both; ++j) both = A[j][i] >= -delta && B[j][i] >= -delta;
+        e.black = both || pieces_have_silhouette(&A[0][i], &B[0][i], plan.cuts, M, delta);
+    }
+}
+
 ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v) {
     ElementInfo info;
-    if (classify_element_fast(g, geo, beam, v, info)) return info;
-    return classify_element_general(g, geo, beam, v);
+    classify_block(g, geo, v, beam, beam + 1, &info);
+    return info;
 }
 
 SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {

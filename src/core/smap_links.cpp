@@ -43,11 +43,16 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
     const SMapGeometry& geo = smap.geo;
     const double slack = 2.0 * geo.delta;
     std::vector<BlackLineStack> stacks(std::size_t(beam_end - beam_begin));
+    ElementInfo infos[kMaxBlock];
     // Lines in increasing v: every line's links point to lines already swept.
     for (int v = 0; v < geo.N; ++v) {
-        for (int beam = beam_begin; beam < beam_end; ++beam) {
-            if (!geo.stored(beam, v)) continue;
-            const ElementInfo info = classify_element(g, geo, beam, v);
+        // The beams of this block stored on line v form one run.
+        const int first = std::max(beam_begin, -geo.floor_luv[v] - kColumnOffset);
+        const int last = std::min(beam_end, geo.stride - geo.floor_luv[v] - kColumnOffset);
+        for (int begin = first; begin < last; begin += kMaxBlock)
+            classify_block(g, geo, v, begin, std::min(last, begin + kMaxBlock), infos + (begin - first));
+        for (int beam = first; beam < last; ++beam) {
+            const ElementInfo& info = infos[beam - first];
             BlackLineStack& stack = stacks[std::size_t(beam - beam_begin)];
             const double threshold = smap.kind == LinkKind::Improved
                                          ? info.q_lo - slack

@@ -15,7 +15,7 @@ namespace {
 
 /// Beams per task of the fused Pass0/Pass1 sweep: their segments on one line are contiguous,
 /// so one task reads three short runs of each row instead of walking diagonals.
-constexpr int kBeamsPerTask = 64;
+constexpr int kBeamsPerTask = core::kMaxBlock;
 constexpr int kRowsPerChunk = 8;
 
 /// Runs row(v) for every canonical row in parallel, reporting progress from thread 0.

@@ -5,6 +5,7 @@
 //
 // usage: hillshadow_bench_smap (DEM_FILE | fbm:SIZE) [--alt A,...] [--az A,...] [--threads N]
 //        [--no-brute] [--engine smap-improved|smap-paper-sweep|smap-paper-double]
+//        hillshadow_bench_smap --write-fbm FILE SIZE   (a Float32 GeoTIFF, UTM 16N, 10 m pixels)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include "core/canonical.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "hillshadow/error.hpp"
+#include "hillshadow/io.hpp"
 #include "hillshadow/raster.hpp"
 #include "terrains.hpp"
 
@@ -87,9 +89,28 @@ std::size_t differences(const std::vector<std::uint8_t>& a, const std::vector<st
     return n;
 }
 
+/// The synthetic benchmark DEM as a GeoTIFF that gdaldem can read too.
+void write_fbm(const std::string& path, int n) {
+    const Input in = load("fbm:" + std::to_string(n));
+    OutputRaster r;
+    r.width = r.height = n;
+    r.type = SampleType::Float32;
+    r.bands_f32.push_back(in.h);
+    Georef g;
+    // GTModelType = projected, GTRasterType = PixelIsArea, ProjectedCSType = EPSG:32616.
+    g.tags.key_directory = {1, 1, 0, 3, 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, 32616};
+    g.tags.pixel_scale = {in.px, in.py, 0.0};
+    g.tags.tiepoints = {0, 0, 0, 500000.0, 4000000.0, 0};
+    write_raster(path, r, g, WriteOptions{});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
+    if (argc == 4 && !std::strcmp(argv[1], "--write-fbm")) {
+        write_fbm(argv[2], std::atoi(argv[3]));
+        return 0;
+    }
     if (argc < 2) {
         std::fprintf(stderr, "usage: %s (DEM | fbm:SIZE) [--alt A,..] [--az A,..] [--threads N] [--no-brute]\n", argv[0]);
         return 2;
