@@ -45,7 +45,7 @@ protected:
     void SetUp() override {
         if (test::shared_dem_dir().empty()) GTEST_SKIP() << "shared DEM folder absent";
         if (!test::have_program("gdal_translate")) GTEST_SKIP() << "gdal_translate not installed";
-        dir_ = test::scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = test::scratch_dir_for_this_test();
         original_ = read_dem(source_path());
     }
     std::string translate(const std::string& name, const std::string& args) {
@@ -77,6 +77,10 @@ TEST_F(GdalVariants, EverySampleTypeLayoutAndCompressionReadsTheSameHeights) {
         {"deflate_fp", "-ot Float32 -co COMPRESS=DEFLATE -co PREDICTOR=3", "float32"},
         {"bigtiff", "-co BIGTIFF=YES", "int16"},
         {"bigtiff_tiled_lzw_f64", "-ot Float64 -co BIGTIFF=YES -co TILED=YES -co COMPRESS=LZW", "float64"},
+        // OpenImageIO 2.4 reads tiled Float64 as zeros; these go through libtiff instead.
+        {"tiled_f64", "-ot Float64 -co TILED=YES", "float64"},
+        {"tiled_f64_16_pred3", "-ot Float64 -co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16 "
+                               "-co COMPRESS=DEFLATE -co PREDICTOR=3", "float64"},
     };
     for (const Variant& v : variants) {
         SCOPED_TRACE(v.name);
@@ -108,10 +112,23 @@ TEST_F(GdalVariants, SeveralBandsNeedABand) {
     EXPECT_EQ(error_of([&] { read_dem(path, "Y"); }), path + ": no band 'Y' (available: 1 to 3)");
 }
 
+TEST_F(GdalVariants, BandOfATiledFloat64FileInEitherInterleave) {
+    for (const char* interleave : {"PIXEL", "BAND"}) {
+        SCOPED_TRACE(interleave);
+        const std::string path = translate(std::string("f64_") + interleave,
+                                           std::string("-b 1 -b 1 -ot Float64 -co TILED=YES -co BLOCKXSIZE=32 "
+                                                       "-co BLOCKYSIZE=32 -co INTERLEAVE=") + interleave);
+        const Dem second = read_dem(path, "2");
+        EXPECT_EQ(second.nodata_count, kSourceNodata);
+        EXPECT_TRUE(same_heights(second.heights, original_.heights));
+    }
+}
+
 TEST_F(GdalVariants, TruncatedTiffIsOneErrorLineAndNothingOnStderr) {
     const std::string stripped = translate("deflate", "-co COMPRESS=DEFLATE");
     const std::string tiled = translate("tiled", "-co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16");
-    for (const std::string& full : {stripped, tiled}) {
+    const std::string tiled64 = translate("tiled64", "-ot Float64 -co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16");
+    for (const std::string& full : {stripped, tiled, tiled64}) {
         const std::string cut = full + ".cut.tif";
         fs::copy_file(full, cut);
         fs::resize_file(cut, fs::file_size(full) * 2 / 3);

@@ -127,7 +127,7 @@ std::size_t count_255(const std::string& path) {
     return std::size_t(std::count(pixels.begin(), pixels.end(), 255));
 }
 
-class SharedDems : public ::testing::Test {
+class SharedDemIo : public ::testing::Test {
 protected:
     void SetUp() override {
         if (test::shared_dem_dir().empty()) GTEST_SKIP() << "shared DEM folder absent";
@@ -135,7 +135,7 @@ protected:
     }
 };
 
-TEST_F(SharedDems, ReadDemAgreesWithGdalinfo) {
+TEST_F(SharedDemIo, ReadDemAgreesWithGdalinfo) {
     for (const auto& path : test::shared_tifs()) {
         const std::string name = fs::path(path).filename().string();
         SCOPED_TRACE(name);
@@ -159,7 +159,7 @@ TEST_F(SharedDems, ReadDemAgreesWithGdalinfo) {
     }
 }
 
-TEST_F(SharedDems, WrittenMaskKeepsGeoreferencing) {
+TEST_F(SharedDemIo, WrittenMaskKeepsGeoreferencing) {
     const std::string dir = test::scratch_dir("shared_masks");
     WriteOptions options;
     options.software = "hillshadow-test 0.0";
@@ -186,7 +186,7 @@ TEST_F(SharedDems, WrittenMaskKeepsGeoreferencing) {
     EXPECT_EQ(test::files_in(dir).size(), test::shared_tifs().size()) << "temporary files left behind";
 }
 
-TEST_F(SharedDems, ExrMatchesItsGeoTiff) {
+TEST_F(SharedDemIo, ExrMatchesItsGeoTiff) {
     const std::string dir = test::shared_dem_dir();
     const Dem tif = read_dem(dir + "/srtm3_N42E001_pyrenees_voids.tif");
     const Dem exr = read_dem(dir + "/srtm3_N42E001_pyrenees_voids_f32.exr");
@@ -209,7 +209,7 @@ TEST_F(SharedDems, ExrMatchesItsGeoTiff) {
     EXPECT_EQ(read_dem(dir + "/srtm3_N42E001_pyrenees_voids_f32.exr", "1").channel, "Y");
 }
 
-TEST_F(SharedDems, PixelIsPointShiftsTheOriginByHalfAPixel) {
+TEST_F(SharedDemIo, PixelIsPointShiftsTheOriginByHalfAPixel) {
     const Dem dem = read_dem(test::shared_dem_dir() + "/copernicus_grenoble_500.tif");
     ASSERT_TRUE(dem.georef.pixel_is_point);
     ASSERT_TRUE(dem.georef.geotransform.has_value());
@@ -221,7 +221,7 @@ TEST_F(SharedDems, PixelIsPointShiftsTheOriginByHalfAPixel) {
     EXPECT_EQ(dem.georef.epsg, 4326);
 }
 
-TEST_F(SharedDems, UserDefinedProjectionHasNoEpsgButKeepsItsEllipsoid) {
+TEST_F(SharedDemIo, UserDefinedProjectionHasNoEpsgButKeepsItsEllipsoid) {
     const Dem dem = read_dem(test::shared_dem_dir() + "/olinda_dem_utm25s.tif");
     EXPECT_TRUE(dem.georef.projected);
     EXPECT_FALSE(dem.georef.epsg.has_value());
@@ -231,7 +231,7 @@ TEST_F(SharedDems, UserDefinedProjectionHasNoEpsgButKeepsItsEllipsoid) {
     EXPECT_EQ(dem.georef.linear_unit_m, 1.0);
 }
 
-TEST_F(SharedDems, NoCrsFileHasAGeotransformOnly) {
+TEST_F(SharedDemIo, NoCrsFileHasAGeotransformOnly) {
     const Dem dem = read_dem(test::shared_dem_dir() + "/volcano_maungawhau_10m_nocrs.tif");
     EXPECT_FALSE(dem.georef.has_crs());
     ASSERT_TRUE(dem.georef.geotransform.has_value());

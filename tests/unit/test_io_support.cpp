@@ -10,6 +10,8 @@
 
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+
 namespace hillshadow::test {
 namespace {
 
@@ -164,6 +166,11 @@ std::string scratch_dir(const std::string& name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir.string();
+}
+
+std::string scratch_dir_for_this_test() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return scratch_dir(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 std::string quoted(const std::string& path) {

@@ -35,6 +35,8 @@ std::string shared_dem_dir();
 std::vector<std::string> shared_tifs();
 /// A fresh, empty scratch folder for one test, under the build tree.
 std::string scratch_dir(const std::string& name);
+/// scratch_dir named after the running test ("Suite.Name"), so parallel tests never share one.
+std::string scratch_dir_for_this_test();
 
 /// Runs a shell command; returns its stdout, or nullopt when it exits non-zero.
 std::optional<std::string> run(const std::string& command);

@@ -1,0 +1,177 @@
+#include "io/geotiff_georef.hpp"
+
+#include <cstdarg>
+#include <memory>
+
+#include <geotiff/geotiffio.h>
+#include <geotiff/xtiffio.h>
+
+#include "hillshadow/error.hpp"
+#include "io/epsg_tables.hpp"
+#include "io/tiff_messages.hpp"
+#include "io/tiff_tags.hpp"
+
+namespace hillshadow::io {
+namespace {
+
+constexpr int kUserDefined = 32767;  // GeoTIFF's KvUserDefined
+constexpr int kModelTypeProjected = 1;
+constexpr int kModelTypeGeographic = 2;
+constexpr int kRasterPixelIsPoint = 2;
+
+struct TiffCloser {
+    void operator()(TIFF* tif) const { XTIFFClose(tif); }
+};
+struct GtifFreer {
+    void operator()(GTIF* gtif) const { GTIFFree(gtif); }
+};
+
+// libgeotiff reports malformed key directories through this callback; they are not fatal
+// for us (the keys it could parse are still usable), so they are dropped.
+void ignore_geotiff_message(GTIF*, int, const char*, ...) {}
+
+GeoTiffTags read_raw_tags(TIFF* tif) {
+    GeoTiffTags tags;
+    tags.key_directory = get_uint16_array(tif, TIFFTAG_GEOKEYDIRECTORY);
+    tags.double_params = get_double_array(tif, TIFFTAG_GEODOUBLEPARAMS);
+    tags.ascii_params = get_ascii(tif, TIFFTAG_GEOASCIIPARAMS).value_or("");
+    tags.pixel_scale = get_double_array(tif, TIFFTAG_GEOPIXELSCALE);
+    tags.tiepoints = get_double_array(tif, TIFFTAG_GEOTIEPOINTS);
+    tags.transformation = get_double_array(tif, TIFFTAG_GEOTRANSMATRIX);
+    return tags;
+}
+
+std::optional<int> short_key(GTIF* gtif, geokey_t key) {
+    unsigned short value = 0;
+    if (GTIFKeyGetSHORT(gtif, key, &value, 0, 1) != 1) return std::nullopt;
+    return int(value);
+}
+
+std::optional<double> double_key(GTIF* gtif, geokey_t key) {
+    double value = 0;
+    if (GTIFKeyGetDOUBLE(gtif, key, &value, 0, 1) != 1) return std::nullopt;
+    return value;
+}
+
+std::optional<std::string> ascii_key(GTIF* gtif, geokey_t key) {
+    char text[1024] = {};
+    if (GTIFKeyGetASCII(gtif, key, text, int(sizeof text)) <= 0) return std::nullopt;
+    std::string value(text);
+    // GeoAsciiParams terminates each string with '|'; libgeotiff usually strips it.
+    while (!value.empty() && value.back() == '|') value.pop_back();
+    return value;
+}
+
+bool is_epsg_code(std::optional<int> code) {
+    return code && *code != 0 && *code != kUserDefined;
+}
+
+// Metres per GeogLinearUnits, the unit of the semi-axis keys.
+double geog_linear_unit_m(GTIF* gtif) {
+    if (auto code = short_key(gtif, GeogLinearUnitsGeoKey))
+        if (auto metres = metres_per_linear_unit(*code)) return *metres;
+    return double_key(gtif, GeogLinearUnitSizeGeoKey).value_or(1.0);
+}
+
+std::optional<Ellipsoid> ellipsoid_from_axes(GTIF* gtif) {
+    auto a = double_key(gtif, GeogSemiMajorAxisGeoKey);
+    if (!a || *a <= 0) return std::nullopt;
+    const double unit = geog_linear_unit_m(gtif);
+    if (auto inverse_f = double_key(gtif, GeogInvFlatteningGeoKey))
+        return Ellipsoid{*a * unit, *inverse_f == 0 ? 0.0 : 1.0 / *inverse_f};
+    if (auto b = double_key(gtif, GeogSemiMinorAxisGeoKey)) return Ellipsoid{*a * unit, (*a - *b) / *a};
+    return std::nullopt;
+}
+
+std::optional<Ellipsoid> ellipsoid_of(GTIF* gtif, std::optional<int> projected_code) {
+    if (auto gcs = short_key(gtif, GeographicTypeGeoKey); is_epsg_code(gcs))
+        if (auto e = ellipsoid_of_geographic_crs(*gcs)) return e;
+    if (auto code = short_key(gtif, GeogEllipsoidGeoKey); is_epsg_code(code))
+        if (auto e = ellipsoid_of_ellipsoid_code(*code)) return e;
+    if (auto e = ellipsoid_from_axes(gtif)) return e;
+    if (is_epsg_code(projected_code)) return ellipsoid_of_projected_crs(*projected_code);
+    return std::nullopt;
+}
+
+double projected_linear_unit_m(GTIF* gtif) {
+    if (auto code = short_key(gtif, ProjLinearUnitsGeoKey))
+        if (auto metres = metres_per_linear_unit(*code)) return *metres;
+    return double_key(gtif, ProjLinearUnitSizeGeoKey).value_or(1.0);
+}
+
+std::string citation_of(GTIF* gtif) {
+    for (geokey_t key : {GTCitationGeoKey, PCSCitationGeoKey, GeogCitationGeoKey})
+        if (auto text = ascii_key(gtif, key); text && !text->empty()) return *text;
+    return {};
+}
+
+void interpret_geokeys(GTIF* gtif, Georef& georef) {
+    const auto model = short_key(gtif, GTModelTypeGeoKey);
+    georef.projected = model == kModelTypeProjected;
+    georef.geographic = model == kModelTypeGeographic;
+    georef.pixel_is_point = short_key(gtif, GTRasterTypeGeoKey) == kRasterPixelIsPoint;
+
+    const auto pcs = short_key(gtif, ProjectedCSTypeGeoKey);
+    const auto gcs = short_key(gtif, GeographicTypeGeoKey);
+    // A projected CRS is named by its PCS code only: its base GCS code would read as lat/lon.
+    if (georef.projected || (!georef.geographic && is_epsg_code(pcs))) {
+        if (is_epsg_code(pcs)) georef.epsg = *pcs;
+    } else if (is_epsg_code(gcs)) {
+        georef.epsg = *gcs;
+    }
+    georef.ellipsoid = ellipsoid_of(gtif, pcs);
+    if (georef.projected) georef.linear_unit_m = projected_linear_unit_m(gtif);
+    georef.citation = citation_of(gtif);
+}
+
+std::unique_ptr<TIFF, TiffCloser> open_tiff(const std::string& path) {
+    quiet_libtiff();
+    std::unique_ptr<TIFF, TiffCloser> tif(XTIFFOpen(path.c_str(), "r"));
+    if (!tif) {
+        const std::string why = first_libtiff_error();
+        throw Error(path + ": cannot read TIFF tags" + (why.empty() ? "" : ": " + why));
+    }
+    return tif;
+}
+
+}  // namespace
+
+std::optional<std::array<double, 6>> geotransform_of(const GeoTiffTags& tags, bool pixel_is_point,
+                                                     const std::string& path) {
+    std::array<double, 6> gt{};
+    if (tags.pixel_scale.size() >= 2 && tags.tiepoints.size() >= 6) {
+        const double sx = tags.pixel_scale[0], sy = tags.pixel_scale[1];
+        const double i = tags.tiepoints[0], j = tags.tiepoints[1];
+        const double x = tags.tiepoints[3], y = tags.tiepoints[4];
+        gt = {x - i * sx, sx, 0.0, y + j * sy, 0.0, -sy};
+    } else if (tags.transformation.size() >= 16) {
+        const auto& m = tags.transformation;  // 4x4, row-major
+        gt = {m[3], m[0], m[1], m[7], m[4], m[5]};
+        if (gt[2] != 0.0 || gt[4] != 0.0)
+            throw Error(path + ": rotated or sheared geotransform is not supported");
+    } else {
+        return std::nullopt;
+    }
+    if (gt[1] == 0.0 || gt[5] == 0.0) throw Error(path + ": zero pixel size in the geotransform");
+    if (pixel_is_point) {
+        // GDAL reports the corner of the first pixel, not its centre.
+        gt[0] -= gt[1] * 0.5 + gt[2] * 0.5;
+        gt[3] -= gt[4] * 0.5 + gt[5] * 0.5;
+    }
+    return gt;
+}
+
+TiffMetadata read_tiff_metadata(const std::string& path) {
+    auto tif = open_tiff(path);
+    TiffMetadata meta;
+    meta.gdal_nodata = get_ascii(tif.get(), TIFFTAG_GDAL_NODATA);
+    meta.georef.tags = read_raw_tags(tif.get());
+    if (!meta.georef.tags.key_directory.empty()) {
+        std::unique_ptr<GTIF, GtifFreer> gtif(GTIFNewEx(tif.get(), ignore_geotiff_message, nullptr));
+        if (gtif) interpret_geokeys(gtif.get(), meta.georef);
+    }
+    meta.georef.geotransform = geotransform_of(meta.georef.tags, meta.georef.pixel_is_point, path);
+    return meta;
+}
+
+}  // namespace hillshadow::io

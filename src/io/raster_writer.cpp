@@ -1,0 +1,88 @@
+// The public writing entry points: format resolution, early checks, atomic write_raster.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/io.hpp"
+#include "io/atomic_file.hpp"
+#include "io/creation_options.hpp"
+#include "io/geotiff_writer.hpp"
+#include "io/oiio_writer.hpp"
+
+namespace hillshadow {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return text;
+}
+
+void check_bands(const OutputRaster& raster, const std::string& path) {
+    if (raster.width <= 0 || raster.height <= 0 || raster.band_count() == 0)
+        throw Error(path + ": cannot write an empty raster");
+    const std::size_t pixels = std::size_t(raster.width) * std::size_t(raster.height);
+    const bool sizes_ok = raster.type == SampleType::UInt8
+        ? std::all_of(raster.bands_u8.begin(), raster.bands_u8.end(), [&](auto& b) { return b.size() == pixels; })
+        : std::all_of(raster.bands_f32.begin(), raster.bands_f32.end(), [&](auto& b) { return b.size() == pixels; });
+    if (!sizes_ok) throw Error(path + ": band size does not match the raster size");
+    if (!raster.band_descriptions.empty() && int(raster.band_descriptions.size()) != raster.band_count())
+        throw Error(path + ": one band description per band is needed");
+}
+
+}  // namespace
+
+OutputFormat resolve_output_format(const std::string& format, const std::string& path) {
+    const std::string name = lower(format.empty() ? fs::path(path).extension().string() : format);
+    if (name == "gtiff" || name == ".tif" || name == ".tiff") return OutputFormat::GTiff;
+    if (name == "exr" || name == ".exr") return OutputFormat::EXR;
+    if (name == "png" || name == ".png") return OutputFormat::PNG;
+    if (!format.empty())
+        throw UsageError("-of " + format + ": unknown output format (expected GTiff, EXR or PNG)");
+    throw UsageError("cannot tell the output format of '" + path + "'; use -of GTiff|EXR|PNG");
+}
+
+void validate_creation_options(const std::vector<std::string>& options, OutputFormat format) {
+    if (options.empty()) return;
+    if (format != OutputFormat::GTiff)
+        throw UsageError("-co " + options.front() + ": creation options apply to GTiff output only");
+    io::parse_gtiff_options(options);
+}
+
+void check_output_writable(const std::string& path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw Error(path + ": cannot write: it is a directory");
+    const fs::path parent = fs::path(path).parent_path();
+    const std::string dir = parent.empty() ? "." : parent.string();
+    if (!fs::exists(dir, ec)) throw Error(path + ": cannot write: directory '" + dir + "' does not exist");
+    if (!fs::is_directory(dir, ec)) throw Error(path + ": cannot write: '" + dir + "' is not a directory");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw Error(path + ": cannot write: directory '" + dir + "' is not writable");
+}
+
+void write_raster(const std::string& path, const OutputRaster& raster, const Georef& georef,
+                  const WriteOptions& options) {
+    // Every check runs before the temporary file exists, so a rejected call touches nothing.
+    const OutputFormat format = resolve_output_format(options.format, path);
+    validate_creation_options(options.creation_options, format);
+    check_bands(raster, path);
+    const io::GTiffOptions gtiff = io::parse_gtiff_options(
+        format == OutputFormat::GTiff ? options.creation_options : std::vector<std::string>{});
+    if (format == OutputFormat::GTiff) io::check_gtiff_options_for(raster, gtiff);
+    else io::check_oiio_output(raster, format, path);
+    check_output_writable(path);
+
+    io::PendingOutput pending(path);
+    if (format == OutputFormat::GTiff)
+        io::write_geotiff(pending.temp_path(), path, raster, georef, options, gtiff);
+    else
+        io::write_with_oiio(pending.temp_path(), path, raster, format, options);
+    pending.commit();
+}
+
+}  // namespace hillshadow
