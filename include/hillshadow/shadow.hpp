@@ -44,4 +44,22 @@ struct ShadowOptions {
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,
                                       const CanonicalLight& light, const ShadowOptions& options);
 
+/// Shadow masks of one DEM for many lights (a day series, several shading directions): keeps
+/// the canonical copy of the grid for the current octant and the SMap buffers between calls.
+/// The heights must outlive the engine. Same results as shadow_mask.
+class ShadowEngine {
+public:
+    ShadowEngine(const std::vector<float>& heights, int width, int height, const ShadowOptions& options);
+    ~ShadowEngine();
+    ShadowEngine(const ShadowEngine&) = delete;
+    ShadowEngine& operator=(const ShadowEngine&) = delete;
+
+    /// The mask for one light, written into mask (resized to width*height).
+    void compute(const CanonicalLight& light, std::vector<std::uint8_t>& mask);
+
+private:
+    struct State;
+    State* state_;
+};
+
 }  // namespace hillshadow

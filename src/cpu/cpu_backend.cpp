@@ -35,7 +35,7 @@ template <typename PixelFn>
 std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, int threads,
                                      const Progress& progress, std::size_t* samples,
                                      PixelFn&& shadowed) {
-    std::vector<std::uint8_t> mask(g.h.size());
+    std::vector<std::uint8_t> mask(g.h.size());  // every element is written below
     std::atomic<std::size_t> total{0};
     for_each_row(g.N, resolve_threads(threads), progress, [&](int v) {
         std::size_t count = 0;
@@ -74,6 +74,12 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
                       core::LinkKind kind, Pass1 pass1, int threads) {
     core::SMap smap;
+    rebuild_smap(smap, g, light, kind, pass1, threads);
+    return smap;
+}
+
+void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
+                  core::LinkKind kind, Pass1 pass1, int threads) {
     smap.geo = core::make_geometry(g, light);
     smap.kind = kind;
     const core::SMapGeometry& geo = smap.geo;
@@ -88,7 +94,7 @@ core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
             const int begin = first + task * kBeamsPerTask;
             core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + kBeamsPerTask));
         }
-        return smap;
+        return;
     }
     // The paper's way: Pass0 into a colour texture, then log2(N) doubling steps.
     std::vector<std::uint8_t> colour(smap.next.size());
@@ -98,7 +104,6 @@ core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
 #pragma omp parallel for num_threads(nthreads) schedule(static)
         for (int v = 0; v < geo.N; ++v) core::doubling_step_line(geo, colour.data(), dist, v, smap.next.data());
     }
-    return smap;
 }
 
 std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::CanonicalGrid& g,

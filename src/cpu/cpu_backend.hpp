@@ -23,6 +23,9 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
 
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
                       core::LinkKind kind, Pass1 pass1, int threads);
+/// The same, reusing smap's buffers (for many lights over one DEM).
+void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
+                  core::LinkKind kind, Pass1 pass1, int threads);
 
 using Progress = std::function<void(double)>;
 
