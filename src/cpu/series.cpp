@@ -1,0 +1,78 @@
+// run_series: one ShadowEngine for the whole day, products accumulated in one pass per sample.
+#include "hillshadow/series.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "hillshadow/error.hpp"
+
+namespace hillshadow {
+
+std::vector<SampleTime> sample_times(double from, double to, double step) {
+    if (!(step > 0)) throw UsageError("the step must be > 0");
+    if (!(to >= from)) throw UsageError("the window ends before it starts");
+    std::vector<SampleTime> out;
+    // Integer multiples of the step, so that a long day accumulates no rounding drift.
+    const long count = long(std::floor((to - from) / step + 1e-9)) + 1;
+    for (long i = 0; i < count; ++i) {
+        const double t = from + double(i) * step;
+        const double lo = std::max(from, t - step / 2);
+        const double hi = i + 1 == count ? to : std::min(to, t + step / 2);
+        out.push_back({t, (hi - lo) / 3600.0});
+    }
+    return out;
+}
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+void accumulate(const std::vector<std::uint8_t>& mask, const SeriesSample& s, SeriesResult& r) {
+    const std::size_t n = mask.size();
+    const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
+    const bool hours = !r.sunhours.empty(), first = !r.firstlight.empty(), last = !r.lastlight.empty();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (mask[i] != kMaskLit) continue;
+        if (hours) r.sunhours[i] += w;
+        if (first && std::isnan(r.firstlight[i])) r.firstlight[i] = clock;
+        if (last) r.lastlight[i] = clock;
+    }
+}
+
+void mark_nodata(const std::vector<float>& heights, std::vector<float>& product) {
+    if (product.empty()) return;
+    for (std::size_t i = 0; i < heights.size(); ++i)
+        if (std::isnan(heights[i])) product[i] = kNaN;
+}
+
+}  // namespace
+
+SeriesResult run_series(const std::vector<float>& heights, int width, int height,
+                        const std::vector<SeriesSample>& samples, const SeriesProducts& products,
+                        const ShadowOptions& options,
+                        const std::function<void(int, const std::vector<std::uint8_t>&)>& on_mask,
+                        const std::function<void(int, int)>& progress) {
+    SeriesResult r;
+    const std::size_t n = heights.size();
+    if (products.sunhours) r.sunhours.assign(n, 0.0f);
+    if (products.firstlight) r.firstlight.assign(n, kNaN);
+    if (products.lastlight) r.lastlight.assign(n, kNaN);
+    ShadowOptions quiet = options;
+    quiet.progress = nullptr;  // progress is per sample here
+    ShadowEngine engine(heights, width, height, quiet);
+    std::vector<std::uint8_t> mask;
+    const int total = int(samples.size());
+    for (int k = 0; k < total; ++k) {
+        engine.compute(samples[k].light, mask);
+        if (on_mask) on_mask(k, mask);
+        accumulate(mask, samples[k], r);
+        if (progress) progress(k + 1, total);
+    }
+    mark_nodata(heights, r.sunhours);
+    mark_nodata(heights, r.firstlight);
+    mark_nodata(heights, r.lastlight);
+    return r;
+}
+
+}  // namespace hillshadow
