@@ -9,6 +9,8 @@ packages=(
   libtiff-dev libgeotiff-dev
   libgeographiclib-dev geographiclib-tools
   libcli11-dev libgtest-dev
+  libhowardhinnant-date-dev tzdata
+  libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
 )
 
