@@ -36,6 +36,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+# Howard Hinnant's date/tz: IANA time zones from the system tzdata (--time, --tz).
+find_package(date REQUIRED CONFIG)
 find_path(GEOTIFF_INCLUDE_DIR geotiff.h PATH_SUFFIXES geotiff REQUIRED)
 find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
 
@@ -53,6 +55,23 @@ include(src/cpu/sources.cmake)
 include(src/io/sources.cmake)
 include(src/sun/sources.cmake)
 
+# Optional Vulkan compute backend (src/vulkan): ON by default when the Vulkan headers, the
+# loader and glslc are found; -DHILLSHADOW_VULKAN=OFF builds the CPU backend alone (the Vulkan
+# API then reports no devices). src/vulkan/sources.cmake compiles and embeds the shaders.
+find_package(Vulkan QUIET COMPONENTS glslc)
+if(Vulkan_FOUND AND Vulkan_GLSLC_EXECUTABLE)
+  set(_hillshadow_vulkan_default ON)
+else()
+  set(_hillshadow_vulkan_default OFF)
+endif()
+option(HILLSHADOW_VULKAN "Build the Vulkan compute backend" ${_hillshadow_vulkan_default})
+include(src/vulkan/sources.cmake)
+if(HILLSHADOW_VULKAN)
+  add_compile_definitions(HILLSHADOW_HAVE_VULKAN)
+  # hillshadow_lib is created below: link it once this file has been read.
+  cmake_language(DEFER CALL target_link_libraries hillshadow_lib PRIVATE Vulkan::Vulkan)
+endif()
+
 add_library(hillshadow_lib STATIC ${HILLSHADOW_SOURCES})
 set_target_properties(hillshadow_lib PROPERTIES OUTPUT_NAME hillshadow)
 target_include_directories(hillshadow_lib
@@ -60,8 +79,11 @@ target_include_directories(hillshadow_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR})
 target_link_libraries(hillshadow_lib
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR TIFF::TIFF ${GEOTIFF_LIBRARY}
-          ${GeographicLib_LIBRARIES})
+  PRIVATE TIFF::TIFF ${GEOTIFF_LIBRARY} ${CMAKE_DL_LIBS}
+          ${GeographicLib_LIBRARIES} date::date-tz)
+
+# OpenImageIO lives in a module that hillshadow_lib loads at run time, not at link time.
+include(src/io/oiio_module.cmake)
 
 include(src/cli/sources.cmake)
 add_executable(hillshadow ${HILLSHADOW_CLI_SOURCES})

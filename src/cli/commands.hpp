@@ -17,6 +17,12 @@ struct Command {
 
 /// `hillshadow mask`: cast-shadow mask for one sun position.
 Command setup_mask(CLI::App& parent);
+/// `hillshadow relief`: gdaldem hillshade's shading with exact cast shadows.
+Command setup_relief(CLI::App& parent);
+/// `hillshadow sun`: solar position, sunrise, transit, sunset.
+Command setup_sun(CLI::App& parent);
+/// `hillshadow info`: what hillshadow reads from a DEM.
+Command setup_info(CLI::App& parent);
 
 /// The whole command line as given, for provenance in written files.
 const std::string& invocation();

@@ -79,11 +79,6 @@ void add_output_options(CLI::App* app, OutputOptions& out) {
 }
 
 void add_light_options(CLI::App* app, LightOptions& light) {
-    app->add_option("--azimuth,--az", light.azimuth, "Sun azimuth, degrees clockwise from grid north")
-        ->required();
-    app->add_option("--altitude,--alt", light.altitude, "Sun altitude above the horizon, degrees")
-        ->required()
-        ->check(CLI::Range(-90.0, 90.0));
     app->add_option("-z", light.z_factor, "Vertical exaggeration (as gdaldem -z)")
         ->capture_default_str()
         ->check(kPositive);
@@ -129,10 +124,10 @@ WriteOptions write_options(const OutputOptions& out) {
 }
 
 LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOptions& light,
-                          const EngineOptions& engine) {
+                          const EngineOptions& engine, double grid_azimuth_deg, double altitude_deg) {
     LightParams p;
-    p.azimuth_deg = light.azimuth;
-    p.altitude_deg = light.altitude;
+    p.azimuth_deg = grid_azimuth_deg;
+    p.altitude_deg = altitude_deg;
     p.z_factor = light.z_factor;
     p.scale = light.scale.value_or(1.0);
 
@@ -140,8 +135,9 @@ LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOpt
     if (dem.georef.geotransform) {
         const auto& gt = *dem.georef.geotransform;
         PixelSize own{std::abs(gt[1]), std::abs(gt[5])};
-        // gdaldem's meaning of an explicit -s on a geographic DEM: horizontal units are degrees.
-        if (dem.georef.geographic && !light.scale) {
+        // Without -s: ground lengths (geodesics wherever the CRS can be located). With -s:
+        // gdaldem's meaning, the geotransform's own units (degrees for geographic DEMs).
+        if (!light.scale) {
             const GroundPixelSize g = ground_pixel_size(dem);
             own = {g.x, g.y};
         }

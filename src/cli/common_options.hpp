@@ -23,9 +23,8 @@ struct InputOptions {
     bool force_pixel_size = false;
 };
 
+/// gdaldem's -z and -s.
 struct LightOptions {
-    double azimuth = 315.0;
-    double altitude = 45.0;
     double z_factor = 1.0;
     std::optional<double> scale;
 };
@@ -56,9 +55,10 @@ Backend backend_from_name(const std::string& name);
 void check_output(const OutputOptions& out);
 WriteOptions write_options(const OutputOptions& out);
 
-/// The light parameters for a DEM: ground pixel sizes from its georeferencing (GeographicLib
-/// for geographic CRSs), --pixel-size for rasters without, and gdaldem's -z and -s.
+/// The light parameters for a DEM and a sun direction in grid terms: ground pixel sizes from
+/// its georeferencing (geodesics through GeographicLib wherever the CRS can be located),
+/// --pixel-size for rasters without, and gdaldem's -z and -s.
 LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOptions& light,
-                          const EngineOptions& engine);
+                          const EngineOptions& engine, double grid_azimuth_deg, double altitude_deg);
 
 }  // namespace hillshadow::cli

@@ -6,7 +6,7 @@ namespace hillshadow::cli {
 
 std::vector<std::string> translate_gdal_spellings(int argc, char** argv) {
     static const std::map<std::string, std::string> kSpellings = {
-        {"-of", "--of"},   {"-co", "--co"},   {"-az", "--az"},  {"-alt", "--alt"},
+        {"-of", "--of"},   {"-co", "--co"},   {"-az", "--grid-azimuth"},  {"-alt", "--alt"},
         {"-alg", "--alg"}, {"-compute_edges", "--compute-edges"},
         {"-multidirectional", "--multidirectional"}, {"-combined", "--combined"},
         {"-igor", "--igor"}, {"-b", "--band"},

@@ -1,10 +1,12 @@
 // `hillshadow mask INPUT OUTPUT --azimuth DEG --altitude DEG ...`: the cast-shadow mask of one
 // sun position. Output Byte: 1 = in shadow, 0 = sunlit, 255 = nodata (declared as nodata).
+#include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/sun_options.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
@@ -16,6 +18,7 @@ namespace {
 struct MaskOptions {
     InputOptions input;
     OutputOptions output;
+    SunOptions sun;
     LightOptions light;
     EngineOptions engine;
 };
@@ -23,9 +26,13 @@ struct MaskOptions {
 int run_mask(const MaskOptions& o) {
     check_output(o.output);
     const Dem dem = read_dem(o.input.path, o.input.band);
-    const CanonicalLight light = canonical_light(resolve_light(dem, o.input, o.light, o.engine));
-    if (light.below_horizon)
-        warn(o.engine, "the sun is at or below the horizon (altitude <= 0): every pixel is in shadow");
+    const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/false);
+    const CanonicalLight light = canonical_light(
+        resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg));
+    if (o.sun.verbose)
+        std::fprintf(stderr, "hillshadow: light vector: Lu %.9f, s %.9f per step, octant%s%s%s\n", light.Lu, light.s,
+                     light.octant.transpose ? " transpose" : "", light.octant.flip_u ? " flip-u" : "",
+                     light.octant.flip_v ? " flip-v" : "");
 
     Progress progress(o.engine.quiet);
     ShadowOptions options;
@@ -51,6 +58,7 @@ Command setup_mask(CLI::App& parent) {
         "mask", "Exact cast-shadow mask for one sun position: 1 = shadow, 0 = sunlit, 255 = nodata");
     add_input_options(app, options->input);
     add_output_options(app, options->output);
+    add_sun_options(app, options->sun);
     add_light_options(app, options->light);
     add_engine_options(app, options->engine);
     return {app, [options] { return run_mask(*options); }};

@@ -5,5 +5,9 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/legacy_spellings.cpp
   src/cli/common_options.cpp
   src/cli/progress.cpp
+  src/cli/sun_options.cpp
   src/cli/mask.cpp
+  src/cli/relief.cpp
+  src/cli/sun.cpp
+  src/cli/info.cpp
 )

@@ -4,3 +4,4 @@ list(APPEND HILLSHADOW_SOURCES
   src/core/smap_classify.cpp
   src/core/smap_links.cpp
 )
+list(APPEND HILLSHADOW_SOURCES src/core/hillshade.cpp)

@@ -19,9 +19,6 @@ constexpr int kModelTypeProjected = 1;
 constexpr int kModelTypeGeographic = 2;
 constexpr int kRasterPixelIsPoint = 2;
 
-struct TiffCloser {
-    void operator()(TIFF* tif) const { XTIFFClose(tif); }
-};
 struct GtifFreer {
     void operator()(GTIF* gtif) const { GTIFFree(gtif); }
 };
@@ -124,17 +121,12 @@ void interpret_geokeys(GTIF* gtif, Georef& georef) {
     georef.citation = citation_of(gtif);
 }
 
-std::unique_ptr<TIFF, TiffCloser> open_tiff(const std::string& path) {
-    quiet_libtiff();
-    std::unique_ptr<TIFF, TiffCloser> tif(XTIFFOpen(path.c_str(), "r"));
-    if (!tif) {
-        const std::string why = first_libtiff_error();
-        throw Error(path + ": cannot read TIFF tags" + (why.empty() ? "" : ": " + why));
-    }
-    return tif;
-}
-
 }  // namespace
+
+TiffHandle open_geotiff(const std::string& path) {
+    quiet_libtiff();
+    return TiffHandle(XTIFFOpen(path.c_str(), "r"));  // XTIFFClose is plain TIFFClose
+}
 
 std::optional<std::array<double, 6>> geotransform_of(const GeoTiffTags& tags, bool pixel_is_point,
                                                      const std::string& path) {
@@ -162,12 +154,20 @@ std::optional<std::array<double, 6>> geotransform_of(const GeoTiffTags& tags, bo
 }
 
 TiffMetadata read_tiff_metadata(const std::string& path) {
-    auto tif = open_tiff(path);
+    auto tif = open_geotiff(path);
+    if (!tif) {
+        const std::string why = first_libtiff_error();
+        throw Error(path + ": cannot read TIFF tags" + (why.empty() ? "" : ": " + why));
+    }
+    return read_tiff_metadata(tif.get(), path);
+}
+
+TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path) {
     TiffMetadata meta;
-    meta.gdal_nodata = get_ascii(tif.get(), TIFFTAG_GDAL_NODATA);
-    meta.georef.tags = read_raw_tags(tif.get());
+    meta.gdal_nodata = get_ascii(tif, TIFFTAG_GDAL_NODATA);
+    meta.georef.tags = read_raw_tags(tif);
     if (!meta.georef.tags.key_directory.empty()) {
-        std::unique_ptr<GTIF, GtifFreer> gtif(GTIFNewEx(tif.get(), ignore_geotiff_message, nullptr));
+        std::unique_ptr<GTIF, GtifFreer> gtif(GTIFNewEx(tif, ignore_geotiff_message, nullptr));
         if (gtif) interpret_geokeys(gtif.get(), meta.georef);
     }
     meta.georef.geotransform = geotransform_of(meta.georef.tags, meta.georef.pixel_is_point, path);

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
+
+#include <tiffio.h>
 
 #include "hillshadow/raster.hpp"
 
@@ -14,8 +17,21 @@ struct TiffMetadata {
     std::optional<std::string> gdal_nodata;  ///< the GDAL_NODATA tag's text, if present
 };
 
+struct TiffCloser {
+    void operator()(TIFF* tif) const { TIFFClose(tif); }
+};
+using TiffHandle = std::unique_ptr<TIFF, TiffCloser>;
+
+/// Opens a TIFF for reading with libgeotiff's tags registered (XTIFFOpen), after
+/// quiet_libtiff(); null when libtiff refuses it (first_libtiff_error() says why).
+TiffHandle open_geotiff(const std::string& path);
+
 /// Reads the GeoTIFF tags, interprets the GeoKeys hillshadow uses, and the GDAL_NODATA tag.
-/// @exception Error  unreadable file, rotated/sheared transform, zero pixel size.
+/// @param tif  opened with open_geotiff; path is for messages.
+/// @exception Error  rotated/sheared transform, zero pixel size.
+TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path);
+
+/// As above, opening path itself. @exception Error  also when the file cannot be opened.
 TiffMetadata read_tiff_metadata(const std::string& path);
 
 /// GDAL's geotransform from the model tags (PixelScale + Tiepoint, or ModelTransformation),

@@ -58,14 +58,6 @@ std::vector<Out> interleave(const std::vector<std::vector<In>>& bands, std::size
 
 }  // namespace
 
-void check_oiio_output(const OutputRaster& raster, OutputFormat format, const std::string& target) {
-    if (format != OutputFormat::PNG) return;
-    if (raster.type != SampleType::UInt8)
-        throw UsageError(target + ": PNG holds UInt8 data only; use -of GTiff or EXR for Float32");
-    if (raster.band_count() > 4)
-        throw UsageError(target + ": PNG holds at most 4 bands, not " + std::to_string(raster.band_count()));
-}
-
 void write_with_oiio(const std::string& file_path, const std::string& target, const OutputRaster& raster,
                      OutputFormat format, const WriteOptions& options) {
     const char* format_name = format == OutputFormat::EXR ? "openexr" : "png";

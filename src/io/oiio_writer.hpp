@@ -1,4 +1,4 @@
-// EXR and PNG output through OpenImageIO (no georeferencing in either).
+// Part of the OpenImageIO module: EXR and PNG output (no georeferencing in either).
 #pragma once
 
 #include <string>
@@ -7,10 +7,8 @@
 
 namespace hillshadow::io {
 
-/// Rejects data the format cannot hold (PNG: UInt8 only, at most 4 bands). @exception UsageError
-void check_oiio_output(const OutputRaster& raster, OutputFormat format, const std::string& target);
-
-/// Writes raster to file_path (a temporary; messages name target). @exception Error
+/// Writes raster to file_path (a temporary; messages name target). write_raster has already
+/// rejected what the format cannot hold. @exception Error
 void write_with_oiio(const std::string& file_path, const std::string& target, const OutputRaster& raster,
                      OutputFormat format, const WriteOptions& options);
 

@@ -10,7 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/creation_options.hpp"
 #include "io/geotiff_writer.hpp"
-#include "io/oiio_writer.hpp"
+#include "io/oiio_loader.hpp"
 
 namespace hillshadow {
 namespace {
@@ -33,6 +33,16 @@ void check_bands(const OutputRaster& raster, const std::string& path) {
     if (!sizes_ok) throw Error(path + ": band size does not match the raster size");
     if (!raster.band_descriptions.empty() && int(raster.band_descriptions.size()) != raster.band_count())
         throw Error(path + ": one band description per band is needed");
+}
+
+// Checked here rather than in the OpenImageIO module, so that a bad request fails without
+// loading it. EXR takes any band count and either sample type.
+void check_image_output(const OutputRaster& raster, OutputFormat format, const std::string& path) {
+    if (format != OutputFormat::PNG) return;
+    if (raster.type != SampleType::UInt8)
+        throw UsageError(path + ": PNG holds UInt8 data only; use -of GTiff or EXR for Float32");
+    if (raster.band_count() > 4)
+        throw UsageError(path + ": PNG holds at most 4 bands, not " + std::to_string(raster.band_count()));
 }
 
 }  // namespace
@@ -74,14 +84,16 @@ void write_raster(const std::string& path, const OutputRaster& raster, const Geo
     const io::GTiffOptions gtiff = io::parse_gtiff_options(
         format == OutputFormat::GTiff ? options.creation_options : std::vector<std::string>{});
     if (format == OutputFormat::GTiff) io::check_gtiff_options_for(raster, gtiff);
-    else io::check_oiio_output(raster, format, path);
+    else check_image_output(raster, format, path);
     check_output_writable(path);
+    // Loaded before the temporary exists, for the same reason.
+    const io::OiioModule* oiio = format == OutputFormat::GTiff ? nullptr : &io::oiio_module("cannot write " + path);
 
     io::PendingOutput pending(path);
-    if (format == OutputFormat::GTiff)
-        io::write_geotiff(pending.temp_path(), path, raster, georef, options, gtiff);
+    if (oiio)
+        oiio->write_image(pending.temp_path(), path, raster, format, options);
     else
-        io::write_with_oiio(pending.temp_path(), path, raster, format, options);
+        io::write_geotiff(pending.temp_path(), path, raster, georef, options, gtiff);
     pending.commit();
 }
 

@@ -1,26 +1,105 @@
+// The public geodesy of a DEM: positions, convergence and ground pixel sizes, on top of the
+// CRS model (sun/crs.hpp).
 #include <GeographicLib/Geodesic.hpp>
 
 #include <cmath>
+#include <string>
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
+#include "sun/crs.hpp"
 
 namespace hillshadow {
+namespace {
+
+const std::array<double, 6>& geotransform(const Dem& dem) {
+    if (!dem.georef.geotransform) throw Error("the DEM has no geotransform");
+    return *dem.georef.geotransform;
+}
+
+std::string cannot_locate(const sun::LocatedCrs& located) {
+    return located.why_not + ": cannot locate CRS '" + located.name +
+           "' on the ellipsoid: give --lat/--lon (and --convergence)";
+}
+
+std::unique_ptr<const sun::Crs> required_crs(const Dem& dem) {
+    geotransform(dem);  // a missing geotransform is the more basic error: report it first
+    sun::LocatedCrs located = sun::locate_crs(dem.georef);
+    if (!located.crs) throw Error(cannot_locate(located));
+    return std::move(located.crs);
+}
+
+/// Inverse projection of pixel coordinates (col, row): corner-based, as GDAL's.
+sun::CrsPoint at_pixel(const sun::Crs& crs, const std::array<double, 6>& gt, double col, double row) {
+    return crs.to_geographic(gt[0] + col * gt[1] + row * gt[2], gt[3] + col * gt[4] + row * gt[5]);
+}
+
+sun::CrsPoint required_point(const sun::Crs& crs, const std::array<double, 6>& gt, double col, double row) {
+    const sun::CrsPoint p = at_pixel(crs, gt, col, row);
+    if (!p.valid)
+        throw Error("pixel (" + std::to_string(col) + ", " + std::to_string(row) +
+                    ") lies outside the domain of " + crs.description());
+    return p;
+}
+
+struct PixelCentre {
+    double col, row;
+};
+
+PixelCentre centre_pixel(const Dem& dem) {
+    return {std::floor(dem.width / 2.0) + 0.5, std::floor(dem.height / 2.0) + 0.5};
+}
+
+/// Geodesic from the centre to the neighbour one pixel away along (dc, dr); the opposite
+/// neighbour stands in when that one falls off the projection's domain (a pole, say).
+double neighbour_distance(const sun::Crs& crs, const GeographicLib::Geodesic& geodesic,
+                          const std::array<double, 6>& gt, PixelCentre c, double dc, double dr) {
+    const sun::CrsPoint p = required_point(crs, gt, c.col, c.row);
+    sun::CrsPoint q = at_pixel(crs, gt, c.col + dc, c.row + dr);
+    if (!q.valid) q = required_point(crs, gt, c.col - dc, c.row - dr);
+    double s12 = 0;
+    geodesic.Inverse(p.lat_deg, p.lon_deg, q.lat_deg, q.lon_deg, s12);
+    return std::abs(s12);
+}
+
+GroundPixelSize geodesic_pixel_size(const Dem& dem, const sun::Crs& crs) {
+    const auto& gt = geotransform(dem);
+    const GeographicLib::Geodesic geodesic(crs.ellipsoid().a, crs.ellipsoid().f);
+    const PixelCentre c = centre_pixel(dem);
+    return {neighbour_distance(crs, geodesic, gt, c, 1, 0), neighbour_distance(crs, geodesic, gt, c, 0, 1),
+            "geodesic on " + sun::ellipsoid_name(crs.ellipsoid()) + " between neighbouring pixel "
+            "centres (" + crs.description() + ")"};
+}
+
+}  // namespace
 
 GroundPixelSize ground_pixel_size(const Dem& dem) {
-    if (!dem.georef.geotransform) throw Error("the DEM has no geotransform");
-    const auto& gt = *dem.georef.geotransform;
-    if (!dem.georef.geographic) return {std::abs(gt[1]), std::abs(gt[5]), "geotransform"};
+    const auto& gt = geotransform(dem);
+    const sun::LocatedCrs located = sun::locate_crs(dem.georef);
+    if (located.crs) return geodesic_pixel_size(dem, *located.crs);
+    if (!located.has_crs) return {std::abs(gt[1]), std::abs(gt[5]), "geotransform (no CRS)"};
+    return {std::abs(gt[1]), std::abs(gt[5]),
+            "geotransform, in the units of CRS '" + located.name + "' (" + located.why_not + ")"};
+}
 
-    const Ellipsoid e = dem.georef.ellipsoid.value_or(Ellipsoid{});
-    const GeographicLib::Geodesic geodesic(e.a, e.f);
-    // Centre of the middle pixel, in degrees.
-    const double col = std::floor(dem.width / 2.0) + 0.5, row = std::floor(dem.height / 2.0) + 0.5;
-    const double lon = gt[0] + col * gt[1], lat = gt[3] + row * gt[5];
-    double sx = 0, sy = 0;
-    geodesic.Inverse(lat, lon, lat, lon + gt[1], sx);
-    geodesic.Inverse(lat - gt[5] / 2.0, lon, lat + gt[5] / 2.0, lon, sy);
-    return {std::abs(sx), std::abs(sy), dem.georef.ellipsoid ? "geodesic on the CRS's ellipsoid" : "geodesic (WGS84 assumed)"};
+DemGeodesy dem_geodesy(const Dem& dem) {
+    const auto crs = required_crs(dem);
+    const PixelCentre c = centre_pixel(dem);
+    const sun::CrsPoint centre = required_point(*crs, geotransform(dem), c.col, c.row);
+    return {{centre.lat_deg, centre.lon_deg}, centre.convergence_deg, geodesic_pixel_size(dem, *crs),
+            crs->description()};
+}
+
+GeoPoint pixel_to_geographic(const Dem& dem, double col, double row) {
+    const auto crs = required_crs(dem);
+    const sun::CrsPoint p = required_point(*crs, geotransform(dem), col, row);
+    return {p.lat_deg, p.lon_deg};
+}
+
+double grid_azimuth_from_true(double true_azimuth_deg, double convergence_deg) {
+    double grid = std::fmod(true_azimuth_deg - convergence_deg, 360.0);
+    if (grid < 0) grid += 360.0;
+    return grid >= 360.0 ? 0.0 : grid;  // -1e-17 + 360 rounds to 360
 }
 
 }  // namespace hillshadow

@@ -81,6 +81,18 @@ TEST_F(GdalVariants, EverySampleTypeLayoutAndCompressionReadsTheSameHeights) {
         {"tiled_f64", "-ot Float64 -co TILED=YES", "float64"},
         {"tiled_f64_16_pred3", "-ot Float64 -co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16 "
                                "-co COMPRESS=DEFLATE -co PREDICTOR=3", "float64"},
+        // The floating-point predictor is undone by our code, not libtiff's (see also
+        // FloatingPointPredictorInBigEndianFilesReadsAsGdalDoes).
+        {"f32_pred3_zstd_tiled", "-ot Float32 -co COMPRESS=ZSTD -co PREDICTOR=3 -co TILED=YES", "float32"},
+        {"half_pred3", "-ot Float32 -co NBITS=16 -co COMPRESS=DEFLATE -co PREDICTOR=3", "half"},
+        {"half_big_endian", "-ot Float32 -co NBITS=16 -co ENDIANNESS=BIG", "half"},
+        {"int16_big_endian_pred2", "-co ENDIANNESS=BIG -co COMPRESS=LZW -co PREDICTOR=2", "int16"},
+        {"int32_zstd_pred2_tiled", "-ot Int32 -co COMPRESS=ZSTD -co PREDICTOR=2 -co TILED=YES", "int32"},
+        {"float32_lzma", "-ot Float32 -co COMPRESS=LZMA", "float32"},
+        // Bit-packed unsigned samples keep their values (GDAL's NBITS); the voids clamp to 0.
+        {"uint12", "-ot UInt16 -a_nodata 0 -co NBITS=12", "uint16"},
+        {"uint12_tiled_deflate", "-ot UInt16 -a_nodata 0 -co NBITS=12 -co TILED=YES -co COMPRESS=DEFLATE", "uint16"},
+        {"uint20_pixel_interleaved", "-ot UInt32 -a_nodata 0 -co NBITS=20", "uint32"},
     };
     for (const Variant& v : variants) {
         SCOPED_TRACE(v.name);
@@ -124,18 +136,76 @@ TEST_F(GdalVariants, BandOfATiledFloat64FileInEitherInterleave) {
     }
 }
 
+TEST_F(GdalVariants, FloatingPointPredictorWithSeveralBandsInEitherInterleave) {
+    for (const char* interleave : {"PIXEL", "BAND"}) {
+        SCOPED_TRACE(interleave);
+        const std::string path = translate(std::string("pred3_") + interleave,
+                                           std::string("-b 1 -b 1 -b 1 -ot Float32 -co COMPRESS=DEFLATE "
+                                                       "-co PREDICTOR=3 -co INTERLEAVE=") + interleave);
+        for (const char* band : {"1", "3"}) {
+            const Dem dem = read_dem(path, band);
+            EXPECT_EQ(dem.nodata_count, kSourceNodata) << band;
+            EXPECT_TRUE(same_heights(dem.heights, original_.heights)) << band;
+        }
+    }
+}
+
+// GDAL 3.6 with libtiff 4.5 writes big-endian Predictor=3 files whose samples it then reads
+// byte-swapped (1.2e-38 for 483 m); whatever the file holds, read_dem must decode it exactly as
+// libtiff's own predictor does, i.e. as GDAL reads it.
+TEST_F(GdalVariants, FloatingPointPredictorInBigEndianFilesReadsAsGdalDoes) {
+    const Variant variants[] = {
+        {"f32_pred3_be", "-ot Float32 -co COMPRESS=DEFLATE -co PREDICTOR=3 -co ENDIANNESS=BIG", "float32"},
+        {"f64_pred3_be_tiled", "-ot Float64 -co COMPRESS=LZW -co PREDICTOR=3 -co ENDIANNESS=BIG "
+                               "-co TILED=YES -co BLOCKXSIZE=32 -co BLOCKYSIZE=32", "float64"},
+        {"half_pred3_be", "-ot Float32 -co NBITS=16 -co COMPRESS=DEFLATE -co PREDICTOR=3 -co ENDIANNESS=BIG", "half"},
+    };
+    for (const Variant& v : variants) {
+        SCOPED_TRACE(v.name);
+        const std::string path = translate(v.name, v.gdal_args);
+        const std::string decoded = dir_ + "/" + v.name + "_by_gdal.tif";
+        ASSERT_TRUE(test::gdal_translate("-ot Float64", path, decoded));
+        const Dem dem = read_dem(path);
+        EXPECT_EQ(dem.sample_type, v.sample_type);
+        EXPECT_TRUE(same_heights(dem.heights, read_dem(decoded).heights));
+    }
+}
+
+TEST_F(GdalVariants, PackedSamplesInSeveralBands) {
+    const std::string path = translate("uint12_two_bands", "-b 1 -b 1 -ot UInt16 -a_nodata 0 -co NBITS=12");
+    const Dem first = read_dem(path, "1");
+    const Dem second = read_dem(path, "2");
+    EXPECT_EQ(second.nodata_count, kSourceNodata);
+    EXPECT_TRUE(same_heights(first.heights, original_.heights));
+    EXPECT_TRUE(same_heights(second.heights, original_.heights));
+}
+
+TEST_F(GdalVariants, UnsupportedSampleTypesAreNamed) {
+    const std::string bytes = translate("uint8", "-ot Byte -scale");
+    EXPECT_EQ(error_of([&] { read_dem(bytes); }),
+              bytes + ": unsupported sample type uint8 (expected Int16, UInt16, Int32, UInt32, Float32, "
+                      "Float64 or half)");
+    const std::string complex = translate("cint16", "-ot CInt16");
+    EXPECT_EQ(error_of([&] { read_dem(complex); }).rfind(complex + ": unsupported sample type complex int16", 0), 0u);
+}
+
 TEST_F(GdalVariants, TruncatedTiffIsOneErrorLineAndNothingOnStderr) {
     const std::string stripped = translate("deflate", "-co COMPRESS=DEFLATE");
     const std::string tiled = translate("tiled", "-co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16");
     const std::string tiled64 = translate("tiled64", "-ot Float64 -co TILED=YES -co BLOCKXSIZE=16 -co BLOCKYSIZE=16");
-    for (const std::string& full : {stripped, tiled, tiled64}) {
+    const std::string pred3 = translate("pred3", "-ot Float32 -co COMPRESS=DEFLATE -co PREDICTOR=3");
+    const std::string raw = translate("raw", "-ot Float32");
+    for (const std::string& full : {stripped, tiled, tiled64, pred3, raw}) {
         const std::string cut = full + ".cut.tif";
         fs::copy_file(full, cut);
         fs::resize_file(cut, fs::file_size(full) * 2 / 3);
         ::testing::internal::CaptureStderr();
         const std::string message = error_of([&] { read_dem(cut); });
         const std::string stderr_text = ::testing::internal::GetCapturedStderr();
-        EXPECT_EQ(message.rfind(cut + ": cannot read the pixels", 0), 0u) << message;
+        // libtiff's own reason follows, e.g. "TIFFFillStrip: Read error on strip 40; got ...".
+        const std::string prefix = cut + ": cannot read the pixels (truncated or corrupt file?): ";
+        EXPECT_EQ(message.rfind(prefix, 0), 0u) << message;
+        EXPECT_GT(message.size(), prefix.size()) << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
         EXPECT_EQ(stderr_text, "");
     }

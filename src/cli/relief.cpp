@@ -1,0 +1,149 @@
+// `hillshadow relief INPUT OUTPUT ...`: gdaldem hillshade's shading with exact cast shadows
+// from the SMap. With --no-cast-shadows it reproduces `gdaldem hillshade` with the same
+// options; gdaldem's single-dash spellings are accepted (see legacy_spellings.cpp).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common_options.hpp"
+#include "cli/progress.hpp"
+#include "cli/sun_options.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/hillshade.hpp"
+#include "hillshadow/io.hpp"
+#include "hillshadow/raster.hpp"
+#include "hillshadow/shadow.hpp"
+
+namespace hillshadow::cli {
+
+namespace {
+
+struct ReliefOptions {
+    InputOptions input;
+    OutputOptions output;
+    SunOptions sun;
+    LightOptions light;
+    EngineOptions engine;
+    std::string alg = "Horn";
+    bool combined = false, multidirectional = false, igor = false, compute_edges = false;
+    bool no_cast_shadows = false;
+    double shadow_strength = 1.0;
+};
+
+ShadingMode mode_of(const ReliefOptions& o) {
+    if (int(o.combined) + int(o.multidirectional) + int(o.igor) > 1)
+        throw UsageError("--combined, --multidirectional and --igor exclude each other");
+    if (o.combined) return ShadingMode::Combined;
+    if (o.multidirectional) return ShadingMode::Multidirectional;
+    if (o.igor) return ShadingMode::Igor;
+    return ShadingMode::Plain;
+}
+
+/// gdaldem's shading parameters. The horizontal resolutions are the geotransform's, as gdaldem
+/// takes them, except: a geographic DEM without -s gets ground metres (GeographicLib), since
+/// gdaldem would mix degrees with metres; a raster without geotransform is taken as north-up
+/// with --pixel-size (gdaldem's default geotransform has a positive y pixel size, i.e. it would
+/// light such a raster from the south).
+HillshadeParams shading_params(const Dem& dem, const ReliefOptions& o, const ResolvedSun& sun, const LightParams& lp) {
+    HillshadeParams p;
+    p.alg = o.alg == "ZevenbergenThorne" ? ShadingAlgorithm::ZevenbergenThorne : ShadingAlgorithm::Horn;
+    p.mode = mode_of(o);
+    p.azimuth_deg = sun.grid_azimuth_deg;
+    p.altitude_deg = sun.altitude_deg;
+    p.z_factor = o.light.z_factor;
+    p.scale = o.light.scale.value_or(1.0);
+    p.compute_edges = o.compute_edges;
+    const bool geographic_metres = dem.georef.geographic && !o.light.scale;
+    if (dem.georef.geotransform && !geographic_metres && o.input.pixel_size.empty()) {
+        p.ewres = (*dem.georef.geotransform)[1];
+        p.nsres = (*dem.georef.geotransform)[5];
+    } else {
+        p.ewres = lp.pixel_size_x;
+        p.nsres = -lp.pixel_size_y;
+    }
+    return p;
+}
+
+/// One exact cast-shadow mask per light direction the shading mode uses.
+std::vector<std::vector<std::uint8_t>> cast_shadows(const Dem& dem, const ReliefOptions& o, const HillshadeParams& p,
+                                                    const LightParams& base, Progress& progress) {
+    std::vector<std::vector<std::uint8_t>> masks;
+    if (o.no_cast_shadows) return masks;
+    ShadowOptions so;
+    so.backend = backend_from_name(o.engine.backend);
+    so.threads = o.engine.threads;
+    ShadowEngine engine(dem.heights, dem.width, dem.height, so);
+    const std::vector<ShadingLight> lights = shading_lights(p);
+    for (std::size_t k = 0; k < lights.size(); ++k) {
+        LightParams lp = base;
+        lp.azimuth_deg = lights[k].azimuth_deg;
+        lp.altitude_deg = lights[k].altitude_deg;
+        masks.emplace_back();
+        engine.compute(canonical_light(lp), masks.back());
+        progress.callback()(double(k + 1) / double(lights.size() + 1));
+    }
+    return masks;
+}
+
+OutputRaster relief_raster(const Dem& dem, const ReliefOptions& o, const HillshadeParams& p,
+                           const std::vector<std::vector<std::uint8_t>>& masks) {
+    std::vector<const std::uint8_t*> shadows;
+    for (const auto& m : masks) shadows.push_back(m.data());
+    OutputRaster r;
+    r.width = dem.width;
+    r.height = dem.height;
+    if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR) {
+        r.type = SampleType::Float32;  // shading in 0..1, NaN = nodata
+        r.bands_f32.push_back(hillshade_float(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
+        r.nodata = std::nan("");
+    } else {
+        r.type = SampleType::UInt8;  // gdaldem's Byte: 1..255, 0 = nodata
+        r.bands_u8.push_back(hillshade_byte(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
+        r.nodata = 0;
+    }
+    return r;
+}
+
+int run_relief(const ReliefOptions& o) {
+    check_output(o.output);
+    const Dem dem = read_dem(o.input.path, o.input.band);
+    const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/true);
+    const LightParams lp = resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg);
+    const HillshadeParams params = shading_params(dem, o, sun, lp);
+    Progress progress(o.engine.quiet);
+    const auto masks = cast_shadows(dem, o, params, lp, progress);
+    const OutputRaster raster = relief_raster(dem, o, params, masks);
+    progress.finish();
+    write_raster(o.output.path, raster, dem.georef, write_options(o.output));
+    return 0;
+}
+
+}  // namespace
+
+Command setup_relief(CLI::App& parent) {
+    auto o = std::make_shared<ReliefOptions>();
+    CLI::App* app = parent.add_subcommand(
+        "relief", "Shaded relief as gdaldem hillshade, with exact cast shadows (Byte 1..255, 0 = nodata)");
+    add_input_options(app, o->input);
+    add_output_options(app, o->output);
+    add_sun_options(app, o->sun);
+    add_light_options(app, o->light);
+    add_engine_options(app, o->engine);
+    app->add_option("--alg", o->alg, "Slope algorithm (as gdaldem -alg)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"Horn", "ZevenbergenThorne"}));
+    app->add_flag("--combined", o->combined, "Combined shading, slope and oblique (as gdaldem -combined)");
+    app->add_flag("--multidirectional", o->multidirectional,
+                  "Shading from four directions, weighted as gdaldem -multidirectional");
+    app->add_flag("--igor", o->igor, "Igor's shading (as gdaldem -igor)");
+    app->add_flag("--compute-edges", o->compute_edges, "Shade the edge pixels too (as gdaldem -compute_edges)");
+    app->add_flag("--no-cast-shadows", o->no_cast_shadows, "Local shading only: the same as gdaldem hillshade");
+    app->add_option("--shadow-strength", o->shadow_strength,
+                    "How dark cast shadows are, 0 (none) .. 1 (no direct light)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    return {app, [o] { return run_relief(*o); }};
+}
+
+}  // namespace hillshadow::cli

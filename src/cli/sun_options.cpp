@@ -1,0 +1,182 @@
+#include "cli/sun_options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
+#include "hillshadow/time.hpp"
+
+namespace hillshadow::cli {
+
+namespace {
+
+constexpr double kCornerWarningDeg = 0.5;
+
+std::optional<DemGeodesy> try_geodesy(const Dem& dem) {
+    if (!dem.georef.has_crs() || !dem.georef.geotransform) return std::nullopt;
+    try {
+        return dem_geodesy(dem);
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+}
+
+std::string fixed(double v, int digits = 4) {
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(digits);
+    os << v;
+    return os.str();
+}
+
+double angle_difference(double a, double b) {
+    double d = std::fmod(a - b + 540.0, 360.0) - 180.0;
+    return std::abs(d);
+}
+
+/// How much the sun's direction differs between the DEM's corners and its centre (the model
+/// uses one sun vector for the whole DEM).
+void check_sun_variation(const Dem& dem, double unix_seconds, const SolarPosition& centre,
+                         const SunOptions& sun, const EngineOptions& engine) {
+    double daz = 0, del = 0;
+    for (double col : {0.0, double(dem.width)})
+        for (double row : {0.0, double(dem.height)}) {
+            const GeoPoint p = pixel_to_geographic(dem, col, row);
+            const SolarPosition c = solar_position_at(unix_seconds, p.lat_deg, p.lon_deg, center_height(dem), sun);
+            daz = std::max(daz, angle_difference(c.azimuth_deg, centre.azimuth_deg));
+            del = std::max(del, std::abs(c.elevation_deg - centre.elevation_deg));
+        }
+    if (sun.verbose)
+        std::fprintf(stderr, "hillshadow: sun over the DEM's corners: azimuth varies by %.3f deg, elevation by %.3f deg\n",
+                     daz, del);
+    if (std::max(daz, del) > kCornerWarningDeg)
+        warn(engine, "the sun's direction varies across this DEM by up to " + fixed(std::max(daz, del), 2) +
+                         " deg (azimuth " + fixed(daz, 2) + ", elevation " + fixed(del, 2) +
+                         "); one sun vector is used for the whole DEM");
+}
+
+ResolvedSun sun_from_time(const Dem& dem, const std::string& path, const SunOptions& sun,
+                          const EngineOptions& engine) {
+    const Instant when = parse_time(sun.time, sun.tz);
+    const std::optional<DemGeodesy> geo = try_geodesy(dem);
+    if (!sun.lat && !geo)
+        throw UsageError("cannot locate the centre of '" + path +
+                         "' on the Earth (no usable CRS): give --lat/--lon (and --convergence)");
+    const double lat = sun.lat ? *sun.lat : geo->center.lat_deg;
+    const double lon = sun.lon ? *sun.lon : geo->center.lon_deg;
+    const SolarPosition p = solar_position_at(when.unix_seconds, lat, lon, center_height(dem), sun);
+    ResolvedSun r;
+    r.unix_seconds = when.unix_seconds;
+    r.true_azimuth_deg = p.azimuth_deg;
+    r.altitude_deg = p.elevation_deg;
+    r.convergence_deg = sun.convergence ? sun.convergence : geo ? std::optional<double>(geo->convergence_deg) : std::nullopt;
+    if (!r.convergence_deg) warn(engine, "no CRS: assuming grid north is true north (give --convergence)");
+    r.grid_azimuth_deg = grid_azimuth_from_true(p.azimuth_deg, r.convergence_deg.value_or(0.0));
+    if (geo) check_sun_variation(dem, when.unix_seconds, p, sun, engine);
+    return r;
+}
+
+ResolvedSun sun_from_true_azimuth(const Dem& dem, const std::string& path, const SunOptions& sun,
+                                  const EngineOptions& engine) {
+    ResolvedSun r;
+    r.altitude_deg = *sun.altitude;
+    std::optional<double> convergence = sun.convergence;
+    if (!convergence)
+        if (const auto geo = try_geodesy(dem)) convergence = geo->convergence_deg;
+    if (!convergence) {
+        warn(engine, "'" + path + "' has no usable CRS: --azimuth is taken as a grid azimuth");
+        r.grid_azimuth_deg = *sun.azimuth;
+        return r;
+    }
+    r.true_azimuth_deg = *sun.azimuth;
+    r.convergence_deg = convergence;
+    r.grid_azimuth_deg = grid_azimuth_from_true(*sun.azimuth, *convergence);
+    return r;
+}
+
+}  // namespace
+
+void add_sun_options(CLI::App* app, SunOptions& sun) {
+    auto* az = app->add_option("--azimuth,--az", sun.azimuth,
+                               "Sun azimuth, degrees clockwise from true north (grid north for DEMs without CRS)");
+    auto* grid = app->add_option("--grid-azimuth", sun.grid_azimuth,
+                                 "Sun azimuth, degrees clockwise from grid north (gdaldem's -az)");
+    auto* alt = app->add_option("--altitude,--alt", sun.altitude, "Sun altitude above the horizon, degrees")
+                    ->check(CLI::Range(-90.0, 90.0));
+    auto* time = app->add_option("--time", sun.time,
+                                 "Instant, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with --tz");
+    auto* tz = app->add_option("--tz", sun.tz, "IANA time zone of a local --time, e.g. Europe/Vilnius");
+    auto* lat = app->add_option("--lat", sun.lat, "Latitude of the observer for --time (default: the DEM centre)")
+                    ->check(CLI::Range(-90.0, 90.0));
+    auto* lon = app->add_option("--lon", sun.lon, "Longitude of the observer for --time (default: the DEM centre)")
+                    ->check(CLI::Range(-180.0, 180.0));
+    app->add_option("--convergence", sun.convergence,
+                    "Meridian convergence at the DEM centre, degrees (default: from the CRS)");
+    app->add_option("--pressure", sun.pressure_mbar, "Air pressure for refraction, mbar")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 5000.0));
+    app->add_option("--temperature", sun.temperature_c, "Air temperature for refraction, Celsius")
+        ->capture_default_str()
+        ->check(CLI::Range(-273.0, 6000.0));
+    app->add_option("--delta-t", sun.delta_t_s, "TT - UT in seconds (default: the Espenak-Meeus model for the year)");
+    app->add_flag("-v,--verbose", sun.verbose, "Report the sun and light vector on stderr");
+    az->excludes(grid);
+    time->excludes(az)->excludes(grid)->excludes(alt);
+    tz->needs(time);
+    lat->needs(lon);
+    lon->needs(lat);
+}
+
+double center_height(const Dem& dem) {
+    const float h = dem.heights[std::size_t(dem.height / 2) * dem.width + dem.width / 2];
+    return std::isnan(h) ? 0.0 : double(h);
+}
+
+SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,
+                                const SunOptions& sun) {
+    SolarInput in;
+    in.unix_seconds = unix_seconds;
+    in.latitude_deg = lat;
+    in.longitude_deg = lon;
+    in.elevation_m = elevation_m;
+    in.pressure_mbar = sun.pressure_mbar;
+    in.temperature_c = sun.temperature_c;
+    in.delta_t_s = sun.delta_t_s;
+    return solar_position(in);
+}
+
+ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
+                        const EngineOptions& engine, bool with_default) {
+    ResolvedSun r;
+    if (!sun.time.empty()) {
+        r = sun_from_time(dem, path, sun, engine);
+    } else if (sun.azimuth || sun.grid_azimuth) {
+        if (!sun.altitude) throw UsageError("--altitude is required with --azimuth or --grid-azimuth");
+        if (sun.azimuth) {
+            r = sun_from_true_azimuth(dem, path, sun, engine);
+        } else {
+            r.grid_azimuth_deg = *sun.grid_azimuth;
+            r.altitude_deg = *sun.altitude;
+        }
+    } else if (sun.altitude && with_default) {
+        r.altitude_deg = *sun.altitude;
+    } else if (!with_default) {
+        throw UsageError("give the sun as --azimuth (or --grid-azimuth) and --altitude, or as --time");
+    }
+    if (r.altitude_deg <= 0.0)
+        warn(engine, "the sun is at or below the horizon (altitude " + fixed(r.altitude_deg, 2) +
+                         " deg): every pixel is in shadow");
+    if (sun.verbose) {
+        std::fprintf(stderr, "hillshadow: sun altitude %.6f deg, grid azimuth %.6f deg", r.altitude_deg, r.grid_azimuth_deg);
+        if (r.true_azimuth_deg)
+            std::fprintf(stderr, " (true azimuth %.6f deg, convergence %.6f deg)", *r.true_azimuth_deg,
+                         r.convergence_deg.value_or(0.0));
+        std::fprintf(stderr, "\n");
+    }
+    return r;
+}
+
+}  // namespace hillshadow::cli

@@ -1,0 +1,55 @@
+// The sun options shared by the shading subcommands: a direction (--azimuth true north,
+// --grid-azimuth gdaldem's grid north, --altitude) or an instant (--time [--tz]) at a place
+// (the DEM centre, or --lat/--lon), and their resolution into the grid azimuth and altitude
+// that the light vector needs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "cli/common_options.hpp"
+#include "hillshadow/raster.hpp"
+#include "hillshadow/sun.hpp"
+
+namespace hillshadow::cli {
+
+struct SunOptions {
+    std::optional<double> azimuth;       ///< true azimuth (grid azimuth for DEMs without CRS)
+    std::optional<double> grid_azimuth;  ///< gdaldem's meaning
+    std::optional<double> altitude;
+    std::string time, tz;
+    std::optional<double> lat, lon, convergence;
+    double pressure_mbar = 1013.25;
+    double temperature_c = 15.0;
+    std::optional<double> delta_t_s;
+    bool verbose = false;
+};
+
+/// Registers the options (--az and --alt are aliases of --azimuth and --altitude).
+void add_sun_options(CLI::App* app, SunOptions& sun);
+
+/// The sun direction for a DEM, in grid terms.
+struct ResolvedSun {
+    double grid_azimuth_deg = 315.0;
+    double altitude_deg = 45.0;
+    std::optional<double> true_azimuth_deg;
+    std::optional<double> convergence_deg;
+    std::optional<double> unix_seconds;  ///< when given by --time
+};
+
+/// Resolves the options for a DEM. with_default: no sun option gives the cartographic default
+/// (grid azimuth 315, altitude 45); otherwise a direction or a time is required (UsageError).
+/// Warnings (no CRS, sun below the horizon, sun varying over the DEM) go through `engine`.
+ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
+                        const EngineOptions& engine, bool with_default);
+
+/// The DEM centre's height (the observer height for the solar position), 0 when nodata.
+double center_height(const Dem& dem);
+
+/// Sun position at the instant and place of the options (no DEM: --lat/--lon required).
+SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,
+                                const SunOptions& sun);
+
+}  // namespace hillshadow::cli

@@ -1,0 +1,205 @@
+#include "io/tiff_pixels.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "hillshadow/error.hpp"
+#include "io/sample_convert.hpp"
+#include "io/tiff_messages.hpp"
+#include "io/tiff_predictor.hpp"
+
+namespace hillshadow::io {
+namespace {
+
+// Converts `count` samples of one decoded row, starting at sample `first` and `stride` samples
+// apart (the bands of a pixel-interleaved file), into out; returns the nodata count.
+using RowConverter = std::size_t (*)(const unsigned char* row, std::size_t first, std::size_t stride,
+                                     std::size_t count, int bits, std::optional<double> nodata, float* out);
+
+template <class T>
+std::size_t convert_row(const unsigned char* row, std::size_t first, std::size_t stride, std::size_t count,
+                        int, std::optional<double> nodata, float* out) {
+    // libtiff's decode buffers are malloc-aligned and every sample of a T row is T-aligned.
+    return convert_samples(reinterpret_cast<const T*>(row) + first, stride, count, nodata, out);
+}
+
+// An n-bit unsigned sample (GDAL's NBITS=9..31), packed most significant bit first.
+std::uint32_t packed_sample(const unsigned char* row, std::size_t bit, int bits) {
+    const std::size_t first_byte = bit >> 3;
+    const int skip = int(bit & 7);
+    const int bytes = (skip + bits + 7) >> 3;  // at most 5 for 31 bits
+    std::uint64_t window = 0;
+    for (int i = 0; i < bytes; ++i) window = (window << 8) | row[first_byte + std::size_t(i)];
+    const int shift = bytes * 8 - skip - bits;
+    return std::uint32_t((window >> shift) & ((std::uint64_t(1) << bits) - 1));
+}
+
+// The true integer values, unlike OpenImageIO, which rescaled them to the full 16/32-bit range.
+std::size_t convert_packed_row(const unsigned char* row, std::size_t first, std::size_t stride,
+                               std::size_t count, int bits, std::optional<double> nodata, float* out) {
+    std::vector<std::uint32_t> values(count);
+    for (std::size_t i = 0; i < count; ++i)
+        values[i] = packed_sample(row, (first + i * stride) * std::size_t(bits), bits);
+    return convert_samples(values.data(), 1, count, nodata, out);
+}
+
+bool is_unsigned(const PixelLayout& l) {
+    return l.format == SAMPLEFORMAT_UINT || l.format == SAMPLEFORMAT_VOID;
+}
+
+bool is_packed(const PixelLayout& l) {
+    return is_unsigned(l) && l.bits > 8 && l.bits < 32 && l.bits != 16;
+}
+
+RowConverter converter_for(const PixelLayout& l) {
+    if (is_packed(l)) return convert_packed_row;
+    if (is_unsigned(l) && l.bits == 16) return convert_row<std::uint16_t>;
+    if (is_unsigned(l) && l.bits == 32) return convert_row<std::uint32_t>;
+    if (l.format == SAMPLEFORMAT_INT && l.bits == 16) return convert_row<std::int16_t>;
+    if (l.format == SAMPLEFORMAT_INT && l.bits == 32) return convert_row<std::int32_t>;
+    if (l.format == SAMPLEFORMAT_IEEEFP && l.bits == 16) return convert_row<Half16>;
+    if (l.format == SAMPLEFORMAT_IEEEFP && l.bits == 32) return convert_row<float>;
+    if (l.format == SAMPLEFORMAT_IEEEFP && l.bits == 64) return convert_row<double>;
+    return nullptr;
+}
+
+[[noreturn]] void fail(const std::string& path) {
+    const std::string why = first_libtiff_error();
+    throw Error(path + ": cannot read the pixels (truncated or corrupt file?)" + (why.empty() ? "" : ": " + why));
+}
+
+// How one band is spread over the decoded blocks.
+struct BandAccess {
+    tsample_t plane = 0;    // the plane holding the band (PlanarConfig=Separate), else 0
+    std::size_t first = 0;  // index of the band's first sample in a row
+    std::size_t stride = 1; // samples from one pixel's band value to the next
+    tmsize_t block_bytes = 0, row_bytes = 0;
+    bool float_predictor = false;  // Predictor=3, undone here rather than by libtiff
+};
+
+BandAccess band_access(TIFF* tif, const PixelLayout& l, int channel) {
+    BandAccess a;
+    const bool separate = l.planar == PLANARCONFIG_SEPARATE && l.samples > 1;
+    a.plane = tsample_t(separate ? channel : 0);
+    a.first = separate ? 0 : std::size_t(channel);
+    a.stride = separate ? 1 : l.samples;
+    // Per plane for separate planes; a strip is rows-per-strip rows (fewer in the last one).
+    a.block_bytes = l.tiled ? TIFFTileSize(tif) : TIFFStripSize(tif);
+    a.row_bytes = l.tiled ? TIFFTileRowSize(tif) : TIFFScanlineSize(tif);
+    a.float_predictor = (l.bits == 16 || l.bits == 32 || l.bits == 64) && take_over_float_predictor(tif);
+    return a;
+}
+
+// Decodes blocks (strips or tiles) of one band and converts them into the heights.
+class BandReader {
+public:
+    BandReader(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata, const std::string& path)
+        : tif_(tif), l_(l), a_(band_access(tif, l, channel)), convert_(converter_for(l)), nodata_(nodata), path_(path) {
+        if (!convert_ || a_.block_bytes <= 0 || a_.row_bytes <= 0 || l.block_width == 0 || l.block_height == 0)
+            fail(path);
+        // uint64_t elements: the buffer is aligned for every sample type.
+        storage_.resize((std::size_t(a_.block_bytes) + 7) / 8);
+    }
+
+    // The block whose top-left pixel is (x0, y0), into the rows of out (width floats each).
+    std::size_t read_block(std::uint32_t x0, std::uint32_t y0, float* out) {
+        const std::uint32_t rows = std::min(l_.block_height, l_.height - y0);
+        const std::uint32_t cols = std::min(l_.block_width, l_.width - x0);
+        unsigned char* buffer = reinterpret_cast<unsigned char*>(storage_.data());
+        const std::uint32_t index = l_.tiled ? TIFFComputeTile(tif_, x0, y0, 0, a_.plane)
+                                             : TIFFComputeStrip(tif_, y0, a_.plane);
+        const tmsize_t got = l_.tiled ? TIFFReadEncodedTile(tif_, index, buffer, a_.block_bytes)
+                                      : TIFFReadEncodedStrip(tif_, index, buffer, a_.block_bytes);
+        if (got < tmsize_t(rows) * a_.row_bytes) fail_block(index);
+        if (a_.float_predictor &&
+            !undo_float_predictor(tif_, buffer, rows, std::size_t(a_.row_bytes), a_.stride, l_.bits / 8u, scratch_))
+            fail_block(index);
+        std::size_t invalid = 0;
+        for (std::uint32_t r = 0; r < rows; ++r)
+            invalid += convert_(buffer + std::size_t(r) * std::size_t(a_.row_bytes), a_.first, a_.stride, cols,
+                                l_.bits, nodata_, out + std::size_t(y0 + r) * l_.width + x0);
+        return invalid;
+    }
+
+private:
+    // libtiff is silent about some failures (a tile past the end of a memory-mapped file), so
+    // the reason is then worked out here.
+    [[noreturn]] void fail_block(std::uint32_t index) const {
+        std::string why = first_libtiff_error();
+        if (why.empty()) why = block_problem(index);
+        throw Error(path_ + ": cannot read the pixels (truncated or corrupt file?): " + why);
+    }
+
+    std::string block_problem(std::uint32_t index) const {
+        const std::string block = (l_.tiled ? "tile " : "strip ") + std::to_string(index);
+        const std::uint64_t end = TIFFGetStrileOffset(tif_, index) + TIFFGetStrileByteCount(tif_, index);
+        std::error_code ec;
+        const std::uintmax_t size = std::filesystem::file_size(path_, ec);
+        if (!ec && end > size)
+            return block + " ends at byte " + std::to_string(end) + ", past the end of the file (" +
+                   std::to_string(size) + " bytes)";
+        return block + " cannot be decoded";
+    }
+
+    TIFF* tif_;
+    const PixelLayout& l_;
+    BandAccess a_;
+    RowConverter convert_;
+    std::optional<double> nodata_;
+    const std::string& path_;
+    std::vector<std::uint64_t> storage_;
+    std::vector<unsigned char> scratch_;
+};
+
+}  // namespace
+
+PixelLayout pixel_layout(TIFF* tif) {
+    PixelLayout l;
+    TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &l.width);
+    TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &l.height);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &l.samples);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &l.bits);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &l.format);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_PLANARCONFIG, &l.planar);
+    l.tiled = TIFFIsTiled(tif) != 0;
+    if (l.tiled) {
+        TIFFGetField(tif, TIFFTAG_TILEWIDTH, &l.block_width);
+        TIFFGetField(tif, TIFFTAG_TILELENGTH, &l.block_height);
+    } else {
+        l.block_width = l.width;
+        TIFFGetFieldDefaulted(tif, TIFFTAG_ROWSPERSTRIP, &l.block_height);
+        l.block_height = std::min(l.block_height, l.height);  // the default is 2^32 - 1
+    }
+    return l;
+}
+
+std::string sample_type_of(const PixelLayout& l) {
+    if (!converter_for(l)) return "";
+    if (is_packed(l)) return l.bits < 16 ? "uint16" : "uint32";  // the type GDAL reports
+    if (l.format == SAMPLEFORMAT_IEEEFP) return l.bits == 16 ? "half" : "float" + std::to_string(l.bits);
+    return (is_unsigned(l) ? "uint" : "int") + std::to_string(l.bits);
+}
+
+std::string sample_type_name(const PixelLayout& l) {
+    const std::string bits = std::to_string(l.bits);
+    switch (l.format) {
+        case SAMPLEFORMAT_INT: return "int" + bits;
+        case SAMPLEFORMAT_IEEEFP: return l.bits == 16 ? "half" : "float" + bits;
+        case SAMPLEFORMAT_COMPLEXINT: return "complex int" + std::to_string(l.bits / 2);
+        case SAMPLEFORMAT_COMPLEXIEEEFP: return "complex float" + std::to_string(l.bits / 2);
+        default: return "uint" + bits;
+    }
+}
+
+std::size_t read_band(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata,
+                      std::vector<float>& out, const std::string& path) {
+    BandReader reader(tif, l, channel, nodata, path);
+    out.resize(std::size_t(l.width) * l.height);
+    quiet_libtiff();  // only errors from decoding belong in the message
+    std::size_t invalid = 0;
+    for (std::uint32_t y0 = 0; y0 < l.height; y0 += l.block_height)
+        for (std::uint32_t x0 = 0; x0 < l.width; x0 += l.block_width) invalid += reader.read_block(x0, y0, out.data());
+    return invalid;
+}
+
+}  // namespace hillshadow::io
