@@ -19,6 +19,8 @@ struct Command {
 Command setup_mask(CLI::App& parent);
 /// `hillshadow relief`: gdaldem hillshade's shading with exact cast shadows.
 Command setup_relief(CLI::App& parent);
+/// `hillshadow series`: shadows over a day, sun hours, first and last light.
+Command setup_series(CLI::App& parent);
 /// `hillshadow sun`: solar position, sunrise, transit, sunset.
 Command setup_sun(CLI::App& parent);
 /// `hillshadow info`: what hillshadow reads from a DEM.

@@ -8,6 +8,8 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/sun_options.cpp
   src/cli/mask.cpp
   src/cli/relief.cpp
+  src/cli/series_plan.cpp
+  src/cli/series.cpp
   src/cli/sun.cpp
   src/cli/info.cpp
 )

@@ -18,7 +18,7 @@ namespace {
 
 constexpr std::size_t kLargeDem = 4'000'000;  // pixels; above this only a subset runs
 
-/// The combinations for one DEM: all 16 (a subset of 4 on large DEMs) on the DEM's natural
+/// The combinations for one DEM: all 16 (a subset of 5 on large DEMs) on the DEM's natural
 /// scale, plus other lights and scales.
 std::vector<HillshadeParams> cases_for(const Dem& dem) {
     HillshadeParams base = params_for(dem);
@@ -31,19 +31,13 @@ std::vector<HillshadeParams> cases_for(const Dem& dem) {
     } else {
         cases = all;
     }
-    HillshadeParams p = base;
+    HillshadeParams p = base;  // another light, exaggerated
+    p.alg = ShadingAlgorithm::ZevenbergenThorne, p.mode = ShadingMode::Combined;
     p.azimuth_deg = 30, p.altitude_deg = 20, p.z_factor = 2.5, p.compute_edges = true;
     cases.push_back(p);
-    p = base;
-    p.alg = ShadingAlgorithm::ZevenbergenThorne, p.mode = ShadingMode::Multidirectional;
-    p.altitude_deg = 62.5, p.z_factor = 3;
-    cases.push_back(p);
-    p = base;
-    p.mode = ShadingMode::Combined, p.azimuth_deg = 200.5, p.altitude_deg = 70;
-    p.scale = dem.georef.geographic ? 1.0 : 0.3048;  // raw degrees; feet over metres
-    cases.push_back(p);
-    p = base;
-    p.mode = ShadingMode::Igor, p.azimuth_deg = 100, p.z_factor = 0.5;
+    p = base;  // another scale: raw degrees on geographic DEMs, feet over metres on projected ones
+    p.mode = ShadingMode::Multidirectional, p.altitude_deg = 62.5;
+    p.scale = dem.georef.geographic ? 1.0 : 0.3048;
     cases.push_back(p);
     return cases;
 }

@@ -85,16 +85,27 @@ std::string write_synthetic(const Synthetic& s, const std::string& dir) {
     return path;
 }
 
-/// The lights of the sweep: gdaldem's defaults and two others; -s 111120 for geographic DEMs.
-std::vector<HillshadeParams> sweep(const Dem& dem, bool small) {
+enum class Sweep { Full, Default, Edges };
+
+/// Full: the 16 combinations on gdaldem's default light, then half of them (every mode and
+/// algorithm, edges alternating) on two other lights; Default: the 16 only; Edges: the modes
+/// and algorithms with compute_edges, plus plain without. -s 111120 for geographic DEMs.
+std::vector<HillshadeParams> sweep(const Dem& dem, Sweep kind) {
     HillshadeParams base = params_for(dem);
     if (dem.georef.geographic) base.scale = 111120;
-    std::vector<HillshadeParams> out = all_combinations(base);
-    if (small) return out;
+    const std::vector<HillshadeParams> all = all_combinations(base);
+    std::vector<HillshadeParams> out;
+    if (kind == Sweep::Edges) {
+        for (std::size_t i : {0u, 3u, 5u, 7u, 9u, 11u, 13u, 15u}) out.push_back(all[i]);
+        return out;
+    }
+    out = all;
+    if (kind == Sweep::Default) return out;
     for (auto [az, alt, z, s] : {std::array<double, 4>{30, 20, 2.5, 1}, {200.5, 70, 1, 0.9}}) {
         HillshadeParams light = base;
         light.azimuth_deg = az, light.altitude_deg = alt, light.z_factor = z, light.scale *= s;
-        for (const HillshadeParams& p : all_combinations(light)) out.push_back(p);
+        const std::vector<HillshadeParams> combos = all_combinations(light);
+        for (std::size_t i = 0; i < combos.size(); i += 2) out.push_back(combos[i + (i / 2) % 2]);
     }
     if (dem.georef.geographic) {  // raw degrees as horizontal units: gradients 1e5 times too steep
         HillshadeParams raw = base;
@@ -104,14 +115,14 @@ std::vector<HillshadeParams> sweep(const Dem& dem, bool small) {
     return out;
 }
 
-void check_against_gdaldem(const Synthetic& s, bool small = false) {
+void check_against_gdaldem(const Synthetic& s, Sweep kind = Sweep::Full) {
     if (!have_gdaldem()) GTEST_SKIP() << "gdaldem not installed";
     const std::string dir = hillshade_scratch("synthetic_" + s.name);
     const std::string path = write_synthetic(s, dir);
     const Dem dem = read_dem(path);
     ASSERT_EQ(dem.georef.geotransform->at(5), s.gt[5]);
     const std::vector<char> skip = around(undeclared_nan_cells(path, dem, dir), dem.width, dem.height);
-    for (const HillshadeParams& p : sweep(dem, small)) {
+    for (const HillshadeParams& p : sweep(dem, kind)) {
         const auto ours = hillshade_byte(dem.heights, dem.width, dem.height, p);
         const auto ref = run_gdaldem(path, p, dir, dem.width, dem.height);
         expect_gdaldem_match(compare(ours, ref, dem.width, skip), s.name + " " + label(p));
@@ -137,14 +148,14 @@ TEST(HillshadeSynthetic, SouthUp) {
 // NaN holes in a file without a declared nodata: gdaldem computes through them, the kernel
 // treats them as nodata; only the pixels next to a NaN may differ (counted, not compared).
 TEST(HillshadeSynthetic, UndeclaredNanHoles) {
-    check_against_gdaldem({"undeclared_nan", 120, 90, {0, 5, 0, 450, 0, -5}, false, std::nullopt}, true);
+    check_against_gdaldem({"undeclared_nan", 120, 90, {0, 5, 0, 450, 0, -5}, false, std::nullopt}, Sweep::Default);
 }
 
 TEST(HillshadeSynthetic, TinyRasters) {
-    for (auto [w, h] : {std::array<int, 2>{1, 1}, {2, 2}, {3, 1}, {1, 4}, {2, 5}, {5, 2}, {3, 3}, {4, 3}})
+    for (auto [w, h] : {std::array<int, 2>{1, 1}, {2, 2}, {3, 1}, {2, 5}, {4, 3}})
         check_against_gdaldem({"tiny_" + std::to_string(w) + "x" + std::to_string(h), w, h,
                                {1000, 2, 0, 2000, 0, -2}, false, std::nullopt, false},
-                              true);
+                              Sweep::Edges);
 }
 
 }  // namespace

@@ -1,0 +1,239 @@
+// `hillshadow series INPUT --date YYYY-MM-DD --step DURATION ...`: the shadows of a day (or of
+// every day of --date-range) every step, and per-pixel sun hours, first and last light.
+// Every product equals what composing `mask --time` at each sample gives.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common_options.hpp"
+#include "cli/series_plan.hpp"
+#include "cli/sun_options.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
+#include "hillshadow/io.hpp"
+#include "hillshadow/raster.hpp"
+#include "hillshadow/series.hpp"
+
+namespace hillshadow::cli {
+
+namespace {
+
+struct SeriesOptions {
+    InputOptions input;
+    LightOptions light;
+    EngineOptions engine;
+    std::string date, date_range, tz, from, to, step, products = "sunhours,firstlight,lastlight";
+    std::string outdir, prefix, format;
+    std::vector<std::string> creation_options;
+    std::optional<double> lat, lon;
+    bool separate = false;
+};
+
+struct Wanted {
+    bool masks = false;
+    SeriesProducts products{false, false, false};
+};
+
+Wanted parse_products(const std::string& list) {
+    Wanted w;
+    std::stringstream ss(list);
+    for (std::string item; std::getline(ss, item, ',');) {
+        if (item == "masks") w.masks = true;
+        else if (item == "sunhours") w.products.sunhours = true;
+        else if (item == "firstlight") w.products.firstlight = true;
+        else if (item == "lastlight") w.products.lastlight = true;
+        else throw UsageError("--products: unknown product '" + item + "' (expected masks, sunhours, firstlight, lastlight)");
+    }
+    return w;
+}
+
+/// Progress over the samples of the whole run: a bar with the count and an ETA on a terminal,
+/// GDAL-style dots otherwise, nothing with -q.
+class SeriesProgress {
+public:
+    SeriesProgress(bool quiet, int total) : quiet_(quiet), total_(total), tty_(isatty(2)), start_(Clock::now()) {}
+    void step(int done) {
+        if (quiet_ || total_ == 0) return;
+        if (tty_) return bar(done);
+        const int tick = done * 40 / total_;
+        for (int t = printed_ + 1; t <= tick; ++t) std::fputs(t % 4 == 0 ? std::to_string(t * 100 / 40).c_str() : ".", stderr);
+        printed_ = std::max(printed_, tick);
+        if (done == total_) std::fputs(" - done.\n", stderr);
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    void bar(int done) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+        const double eta = done ? elapsed * (total_ - done) / done : 0;
+        const int width = 30, filled = done * width / total_;
+        std::fprintf(stderr, "\r[%s%s] %d/%d steps, ETA %.0f s ", std::string(filled, '#').c_str(),
+                     std::string(width - filled, ' ').c_str(), done, total_, eta);
+        if (done == total_) std::fputs("\n", stderr);
+    }
+    bool quiet_;
+    int total_, printed_ = 0;
+    bool tty_;
+    Clock::time_point start_;
+};
+
+std::string output_prefix(const SeriesOptions& o) {
+    if (!o.prefix.empty()) return o.prefix;
+    return (std::filesystem::path(o.outdir) / std::filesystem::path(o.input.path).stem()).string();
+}
+
+SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
+    SunContext c;
+    c.tz = o.tz;
+    c.elevation_m = center_height(dem);
+    std::optional<DemGeodesy> geo;
+    if (dem.georef.has_crs() && dem.georef.geotransform) {
+        try {
+            geo = dem_geodesy(dem);
+        } catch (const Error&) {
+        }
+    }
+    if (!o.lat && !geo)
+        throw UsageError("cannot locate the centre of '" + o.input.path + "' on the Earth: give --lat/--lon");
+    c.lat = o.lat ? *o.lat : geo->center.lat_deg;
+    c.lon = o.lon ? *o.lon : geo->center.lon_deg;
+    c.convergence_deg = geo ? geo->convergence_deg : 0.0;
+    if (!geo) warn(o.engine, "no CRS: assuming grid north is true north");
+    c.base = resolve_light(dem, o.input, o.light, o.engine, 0.0, 45.0);
+    return c;
+}
+
+OutputRaster float_raster(const Dem& dem, std::vector<float> values) {
+    OutputRaster r;
+    r.width = dem.width;
+    r.height = dem.height;
+    r.type = SampleType::Float32;
+    r.bands_f32.push_back(std::move(values));
+    r.nodata = std::nan("");
+    return r;
+}
+
+OutputRaster mask_raster(const Dem& dem) {
+    OutputRaster r;
+    r.width = dem.width;
+    r.height = dem.height;
+    r.type = SampleType::UInt8;
+    r.nodata = kMaskNodata;
+    return r;
+}
+
+WriteOptions writer(const SeriesOptions& o) {
+    OutputOptions out;
+    out.format = o.format;
+    out.creation_options = o.creation_options;
+    return write_options(out);
+}
+
+std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.substr(14, 2); }  // HHMM
+
+void run_day(const Dem& dem, const SeriesOptions& o, const Wanted& w, const DayPlan& day, const std::string& prefix,
+             SeriesProgress& progress, int& done) {
+    ShadowOptions so;
+    so.backend = backend_from_name(o.engine.backend);
+    so.threads = o.engine.threads;
+    OutputRaster masks = mask_raster(dem);
+    const auto on_mask = [&](int k, const std::vector<std::uint8_t>& mask) {
+        if (!w.masks) return;
+        if (o.separate) {
+            OutputRaster one = mask_raster(dem);
+            one.bands_u8.push_back(mask);
+            one.band_descriptions.push_back(day.sample_iso[k]);
+            write_raster(prefix + "_" + clock_name(day.sample_iso[k]) + ".tif", one, dem.georef, writer(o));
+            return;
+        }
+        masks.bands_u8.push_back(mask);
+        masks.band_descriptions.push_back(day.sample_iso[k]);
+    };
+    const SeriesResult r = run_series(dem.heights, dem.width, dem.height, day.samples, w.products, so, on_mask,
+                                      [&](int, int) { progress.step(++done); });
+    if (w.masks && !o.separate) {
+        if (masks.bands_u8.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + "): no masks written");
+        else write_raster(prefix + "_masks.tif", masks, dem.georef, writer(o));
+    }
+    if (w.products.sunhours) write_raster(prefix + "_sunhours.tif", float_raster(dem, r.sunhours), dem.georef, writer(o));
+    if (w.products.firstlight) write_raster(prefix + "_firstlight.tif", float_raster(dem, r.firstlight), dem.georef, writer(o));
+    if (w.products.lastlight) write_raster(prefix + "_lastlight.tif", float_raster(dem, r.lastlight), dem.georef, writer(o));
+}
+
+std::vector<CivilDate> dates_of(const SeriesOptions& o) {
+    if (!o.date_range.empty()) return parse_date_range(o.date_range);
+    const auto d = parse_date(o.date);
+    if (!d) throw UsageError("--date '" + o.date + "': expected YYYY-MM-DD");
+    return {*d};
+}
+
+int run_series_command(const SeriesOptions& o) {
+    const Wanted w = parse_products(o.products);
+    const auto step = parse_duration(o.step);
+    if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
+    const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
+    const auto to = o.to.empty() ? std::nullopt : parse_clock(o.to);
+    if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
+        throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
+    const std::vector<CivilDate> dates = dates_of(o);
+    const std::string prefix = output_prefix(o);
+    check_output_writable(prefix + "_check.tif");
+    const Dem dem = read_dem(o.input.path, o.input.band);
+    const SunContext sun = sun_context(dem, o);
+    std::vector<DayPlan> days;
+    int total = 0;
+    for (const CivilDate& d : dates) {
+        days.push_back(plan_day(d, from, to, *step, sun));
+        total += int(days.back().samples.size());
+    }
+    SeriesProgress progress(o.engine.quiet, total);
+    int done = 0;
+    for (const DayPlan& day : days) {
+        const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
+        run_day(dem, o, w, day, day_prefix, progress, done);
+    }
+    return 0;
+}
+
+}  // namespace
+
+Command setup_series(CLI::App& parent) {
+    auto o = std::make_shared<SeriesOptions>();
+    CLI::App* app = parent.add_subcommand(
+        "series", "Shadows over a day every step: masks, hours of direct sun, terrain sunrise and sunset");
+    app->add_option("INPUT", o->input.path, "Input DEM (GeoTIFF or OpenEXR)")->required();
+    app->add_option("-b,--band", o->input.band, "Band number (1-based) or EXR channel name");
+    auto* date = app->add_option("--date", o->date, "The day, YYYY-MM-DD (local to --tz)");
+    auto* range = app->add_option("--date-range", o->date_range, "Every day FROM..TO (YYYY-MM-DD..YYYY-MM-DD)");
+    date->excludes(range);
+    app->add_option("--tz", o->tz, "IANA time zone of the day and clock times (default: UTC)");
+    app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the DEM centre)");
+    app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the DEM centre)");
+    app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s")->required();
+    app->add_option("--products", o->products, "Comma-separated: masks, sunhours, firstlight, lastlight")
+        ->capture_default_str();
+    app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
+    auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif");
+    auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif");
+    outdir->excludes(prefix);
+    app->add_option("--lat", o->lat, "Latitude of the place (default: the DEM centre)")->check(CLI::Range(-90.0, 90.0));
+    app->add_option("--lon", o->lon, "Longitude of the place (default: the DEM centre)")->check(CLI::Range(-180.0, 180.0));
+    app->add_option("--pixel-size", o->input.pixel_size, "Ground pixel size X[,Y] for inputs without georeferencing");
+    app->add_option("--co", o->creation_options, "GTiff creation option KEY=VALUE; repeatable")->take_all()->allow_extra_args(false);
+    add_light_options(app, o->light);
+    add_engine_options(app, o->engine);
+    app->callback([app, date, range, outdir, prefix] {
+        if (date->count() + range->count() == 0) throw CLI::RequiredError("--date or --date-range");
+        if (outdir->count() + prefix->count() == 0) throw CLI::RequiredError("--outdir or -o");
+        (void)app;
+    });
+    return {app, [o] { return run_series_command(*o); }};
+}
+
+}  // namespace hillshadow::cli

@@ -1,0 +1,159 @@
+#include "cli/series_plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
+#include "hillshadow/sun.hpp"
+
+namespace hillshadow::cli {
+
+namespace {
+
+/// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
+long days_from_civil(int y, int m, int d) {
+    y -= m <= 2;
+    const long era = (y >= 0 ? y : y - 399) / 400;
+    const long yoe = y - era * 400;
+    const long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+    const long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    return era * 146097 + doe - 719468;
+}
+
+CivilDate next_day(const CivilDate& d) {
+    const long days = days_from_civil(d.year, d.month, d.day) + 1;
+    return local_date(double(days) * 86400.0, 0);
+}
+
+int offset_at(double unix_seconds, const std::string& tz) {
+    return tz.empty() ? 0 : utc_offset_minutes_at(unix_seconds, tz);
+}
+
+/// The instant of a local clock time on a date ("24:00" is the next midnight).
+double local_instant(const CivilDate& date, int minutes, const std::string& tz) {
+    CivilDate d = date;
+    if (minutes == 24 * 60) {
+        d = next_day(date);
+        minutes = 0;
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d%s", d.year, d.month, d.day, minutes / 60, minutes % 60,
+                  tz.empty() ? "Z" : "");
+    return parse_time(text, tz).unix_seconds;
+}
+
+SolarInput place_of(const SunContext& sun, double unix_seconds) {
+    SolarInput in;
+    in.unix_seconds = unix_seconds;
+    in.latitude_deg = sun.lat;
+    in.longitude_deg = sun.lon;
+    in.elevation_m = sun.elevation_m;
+    in.pressure_mbar = sun.pressure_mbar;
+    in.temperature_c = sun.temperature_c;
+    return in;
+}
+
+/// Hours after local midnight of the date, on the local clock at that instant.
+double clock_hours(double unix_seconds, const CivilDate& date, const std::string& tz) {
+    const double local = unix_seconds + 60.0 * offset_at(unix_seconds, tz);
+    return (local - double(days_from_civil(date.year, date.month, date.day)) * 86400.0) / 3600.0;
+}
+
+SeriesSample sample_at(const SampleTime& t, const CivilDate& date, const SunContext& sun) {
+    const SolarPosition p = solar_position(place_of(sun, t.unix_seconds));
+    LightParams lp = sun.base;
+    lp.azimuth_deg = grid_azimuth_from_true(p.azimuth_deg, sun.convergence_deg);
+    lp.altitude_deg = p.elevation_deg;
+    return {t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)};
+}
+
+}  // namespace
+
+std::optional<double> parse_duration(const std::string& text) {
+    static const std::regex re(R"(^\s*([0-9]*\.?[0-9]+)\s*(s|sec|secs|second|seconds|m|min|mins|minute|minutes|h|hr|hrs|hour|hours)\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) return std::nullopt;
+    const double value = std::stod(m[1]);
+    const char unit = m[2].str()[0];
+    const double seconds = value * (unit == 'h' ? 3600.0 : unit == 'm' ? 60.0 : 1.0);
+    if (!(seconds > 0)) return std::nullopt;
+    return seconds;
+}
+
+std::optional<CivilDate> parse_date(const std::string& text) {
+    static const std::regex re(R"(^(\d{4})-(\d{2})-(\d{2})$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) return std::nullopt;
+    CivilDate d{std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
+    // A date that does not exist comes back different from the round trip.
+    const CivilDate check = local_date(double(days_from_civil(d.year, d.month, d.day)) * 86400.0, 0);
+    if (d.month < 1 || d.month > 12 || check.day != d.day || check.month != d.month) return std::nullopt;
+    return d;
+}
+
+std::vector<CivilDate> parse_date_range(const std::string& text) {
+    const auto dots = text.find("..");
+    const auto from = dots == std::string::npos ? std::nullopt : parse_date(text.substr(0, dots));
+    const auto to = dots == std::string::npos ? std::nullopt : parse_date(text.substr(dots + 2));
+    if (!from || !to) throw UsageError("--date-range '" + text + "': expected YYYY-MM-DD..YYYY-MM-DD");
+    const long a = days_from_civil(from->year, from->month, from->day), b = days_from_civil(to->year, to->month, to->day);
+    if (b < a) throw UsageError("--date-range '" + text + "' ends before it starts");
+    if (b - a > 3660) throw UsageError("--date-range '" + text + "' spans more than ten years");
+    std::vector<CivilDate> out;
+    for (long d = a; d <= b; ++d) out.push_back(local_date(double(d) * 86400.0, 0));
+    return out;
+}
+
+std::optional<int> parse_clock(const std::string& text) {
+    static const std::regex re(R"(^(\d{1,2}):(\d{2})$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) return std::nullopt;
+    const int h = std::stoi(m[1]), min = std::stoi(m[2]);
+    if (min > 59 || h > 24 || (h == 24 && min != 0)) return std::nullopt;
+    return h * 60 + min;
+}
+
+std::string compact_date(const CivilDate& d) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%04d%02d%02d", d.year, d.month, d.day);
+    return buf;
+}
+
+std::string iso_date(const CivilDate& d) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02d", d.year, d.month, d.day);
+    return buf;
+}
+
+DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, const std::optional<int>& to_minutes,
+                 double step_seconds, const SunContext& sun) {
+    DayPlan day;
+    day.date = date;
+    const double midnight = local_instant(date, 0, sun.tz), next_midnight = local_instant(date, 24 * 60, sun.tz);
+    const SunEvents events = sun_events(date.year, date.month, date.day, offset_at(midnight + 43200, sun.tz) / 60.0,
+                                        place_of(sun, midnight));
+    day.from_unix = from_minutes ? local_instant(date, *from_minutes, sun.tz)
+                                 : events.sunrise_unix.value_or(midnight);
+    day.to_unix = to_minutes ? local_instant(date, *to_minutes, sun.tz) : events.sunset_unix.value_or(next_midnight);
+    day.window_note = from_minutes || to_minutes ? "given window" : "sunrise to sunset at the DEM centre";
+    if (!from_minutes && !to_minutes && events.kind == SunEvents::Kind::PolarNight) {
+        day.window_note = "polar night: the sun does not rise";
+        return day;
+    }
+    if (!from_minutes && !to_minutes && events.kind == SunEvents::Kind::PolarDay) day.window_note = "polar day: the whole day";
+    // Whole seconds, so that each sample's ISO description (whole seconds) names it exactly and
+    // `mask --time <description>` reproduces its band.
+    day.from_unix = std::round(day.from_unix);
+    day.to_unix = std::round(day.to_unix);
+    if (day.to_unix < day.from_unix)
+        throw UsageError("the window of " + iso_date(date) + " ends before it starts (--from/--to)");
+    for (const SampleTime& t : sample_times(day.from_unix, day.to_unix, step_seconds)) {
+        day.samples.push_back(sample_at(t, date, sun));
+        day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
+    }
+    return day;
+}
+
+}  // namespace hillshadow::cli
