@@ -19,7 +19,7 @@ using RowConverter = std::size_t (*)(const unsigned char* row, std::size_t first
 template <class T>
 std::size_t convert_row(const unsigned char* row, std::size_t first, std::size_t stride, std::size_t count,
                         int, std::optional<double> nodata, float* out) {
-    // libtiff's decode buffers are malloc-aligned and every sample of a T row is T-aligned.
+    // The block buffer is 8-byte aligned and rows hold whole samples: every T is T-aligned.
     return convert_samples(reinterpret_cast<const T*>(row) + first, stride, count, nodata, out);
 }
 
@@ -34,7 +34,8 @@ std::uint32_t packed_sample(const unsigned char* row, std::size_t bit, int bits)
     return std::uint32_t((window >> shift) & ((std::uint64_t(1) << bits) - 1));
 }
 
-// The true integer values, unlike OpenImageIO, which rescaled them to the full 16/32-bit range.
+// The stored integers themselves, as GDAL reads them (OpenImageIO 2.4 rescaled them to the
+// full 16-bit range, e.g. 12-bit 483 to 7729).
 std::size_t convert_packed_row(const unsigned char* row, std::size_t first, std::size_t stride,
                                std::size_t count, int bits, std::optional<double> nodata, float* out) {
     std::vector<std::uint32_t> values(count);

@@ -63,3 +63,38 @@ add_test(NAME cli.georef_roundtrip COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli
 set_tests_properties(cli.georef_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
 # SIGINT during a run leaves neither the output nor a temporary file.
 add_test(NAME cli.interrupt_leaves_nothing COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/interrupt.sh ${HS} ${SAMPLE} ${OUT})
+
+# Sun, time zones and geodesy.
+set(SPA_EXAMPLE --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30-07:00 --elevation-m 1830.14 --pressure 820 --temperature 11 --delta-t 67)
+add_test(NAME cli.sun_published_example COMMAND ${HS} sun ${SPA_EXAMPLE} --json)
+set_tests_properties(cli.sun_published_example PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"azimuth\": 194\\.34024[0-9]*, \"elevation\": [0-9.]+, \"zenith\": 50\\.11162[0-9]*, \"sunrise\": \"2003-10-17T06:12:43-07:00\"")
+add_test(NAME cli.sun_dem_json COMMAND ${HS} sun --dem ${SAMPLE} --time 2026-06-21T08:30 --tz America/New_York --json)
+set_tests_properties(cli.sun_dem_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^\\{\"time\": .*\"azimuth\": .*\"elevation\": .*\"zenith\": .*\"sunrise\": \"2026-06-21T0[0-9]:[0-9:]+-04:00\", \"transit\": .*\"sunset\": .*\"grid_azimuth\": .*\"convergence\": .*\"Lu\": .*\"s\": [0-9.]+\\}\n$")
+add_test(NAME cli.info_json COMMAND ${HS} info ${SAMPLE} --json)
+set_tests_properties(cli.info_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"width\": 403, \"height\": 344.*\"epsg\": 4326.*\"geotransform\": \\[.*\\].*\"pixel_size_m\": \\[7[0-9.]+, 9[0-9.]+\\].*\"center_lat\": 36\\.[0-9]+.*\"center_lon\": -8[0-9.]+.*\"convergence\": 0.*\"nodata\": null.*\"min\": 236.*\"max\": 1076")
+hillshadow_cli_test(time_garbage 2 "error: --time 'yesterday': expected ISO 8601" mask ${SAMPLE} ${OUT}/time_garbage.tif --time yesterday)
+hillshadow_cli_test(time_unknown_zone 2 "error: unknown time zone 'Mars/Olympus'" mask ${SAMPLE} ${OUT}/time_unknown_zone.tif --time 2026-06-21T08:30 --tz Mars/Olympus)
+hillshadow_cli_test(time_dst_gap 2 "does not exist in America/New_York .*or" mask ${SAMPLE} ${OUT}/time_dst_gap.tif --time 2026-03-08T02:30 --tz America/New_York)
+hillshadow_cli_test(time_dst_overlap 2 "is ambiguous in America/New_York" mask ${SAMPLE} ${OUT}/time_dst_overlap.tif --time 2026-11-01T01:30 --tz America/New_York)
+hillshadow_cli_test(time_without_offset 2 "has no UTC offset" mask ${SAMPLE} ${OUT}/time_without_offset.tif --time 2026-06-21T08:30)
+hillshadow_cli_test(sun_lat_91 2 "error: --lat: .*91" sun --lat 91 --lon 0 --time 2026-06-21T12:00Z)
+hillshadow_cli_test(time_and_azimuth 2 "error: --azimuth excludes --time" mask ${SAMPLE} ${OUT}/time_and_azimuth.tif --time 2026-06-21T12:00Z --azimuth 100)
+hillshadow_cli_test(time_no_crs 2 "cannot locate the centre .*--lat/--lon" mask ${FIX}/plain_grid.tif ${OUT}/time_no_crs.tif --time 2026-06-21T12:00Z)
+hillshadow_cli_test(time_night 0 "warning: the sun is at or below the horizon" mask ${SAMPLE} ${OUT}/night.tif --time 2026-06-21T03:00 --tz America/New_York)
+
+# Shaded relief.
+add_test(NAME cli.relief_matches_gdaldem COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/relief_matches_gdaldem.sh ${HS} ${SAMPLE} ${OUT})
+hillshadow_cli_test(relief_gdal_spellings 0 "" relief ${SAMPLE} ${OUT}/relief_gdal.tif -az 315 -alt 30 -alg ZevenbergenThorne -compute_edges -s 111120 -q)
+hillshadow_cli_test(relief_exr 0 "" relief ${SAMPLE} ${OUT}/relief.exr -q)
+hillshadow_cli_test(relief_two_modes 2 "exclude each other" relief ${SAMPLE} ${OUT}/relief_two_modes.tif --combined --igor)
+hillshadow_cli_test(relief_strength_range 2 "error: --shadow-strength" relief ${SAMPLE} ${OUT}/relief_strength_range.tif --shadow-strength 2)
+
+# Day series.
+add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT})
+hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --date 2026-06-21 --step 0m -o ${OUT}/series_bad_step)
+hillshadow_cli_test(series_bad_product 2 "unknown product 'shade'" series ${SAMPLE} --date 2026-06-21 --step 1h --products shade -o ${OUT}/series_bad_product)
+hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 2026-06-21 --step 1h)
+hillshadow_cli_test(series_bad_date 2 "--date '2026-02-30'" series ${SAMPLE} --date 2026-02-30 --step 1h -o ${OUT}/series_bad_date)
