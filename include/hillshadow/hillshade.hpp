@@ -31,12 +31,16 @@
 //   cos_i(az) = (sin(alt) - (y cos(az) - x sin(az)) zs cos(alt)) / sqrt(1 + zs^2 (x^2 + y^2))
 //   Plain:            g = 1 + 254 max(cos_i, 0)          (cos_i <= 0 gives exactly 1)
 //   Combined:         c = 1 - acos(cos_i) * atan(zs |grad|) / (pi/2)^2,  g = c <= 0 ? 1 : 1 + 254 c
-//   Multidirectional: the four azimuths 225, 270, 315, 360, each n_k = 127 max(numerator_k, 0),
+//   Multidirectional: the four azimuths 225, 270, 315, 360, each n_k = 127 max(num_k, 0) with
+//                     num_k the numerator of cos_i(az_k),
 //                     weights w225 = (x^2+y^2)/2 - x y, w270 = x^2, w315 = (x^2+y^2)/2 + x y,
 //                     w360 = y^2 (sin^2 of aspect minus azimuth, summing to 2 (x^2+y^2)),
 //                     g = 1 + (sum w_k n_k / (x^2 + y^2)) / sqrt(1 + zs^2 (x^2 + y^2));
 //                     flat ground: g = 1 + 254 sin(alt)
-//   Igor:             slope_s = atan(zs |grad|) / 90deg, aspect_s = 1 - |aspect - (270deg - az)| / 180deg,
+//   Igor:             slope_s = atan(zs |grad|) / 90deg,
+//                     aspect_s = 1 - |aspect - (270deg - az)| / 180deg (aspect: the math angle
+//                     of the downhill direction; the difference taken modulo 360deg into
+//                     [0, 180deg]; aspect_s = 1 facing away from the light),
 //                     g = 255 (1 - slope_s * aspect_s)
 //
 // Cast shadows (what hillshadow adds; strength t in [0, 1]; with t = 0 or no masks the output
@@ -52,6 +56,13 @@
 //                     facing away); L -> (1 - t) L, i.e. g = 255 (1 - slope_s (1 - (1 - t) L)).
 //                     t = 1 shades every slope as if it faced away from the light. Igor never
 //                     darkens flat ground, so cast shadows on flats stay invisible in this mode.
+//
+// Where the output can differ from gdaldem's (no shadows):
+//  * A NaN that is not the file's declared nodata: gdaldem computes with it (NaN results become
+//    0, and formulas that skip the centre give a NaN centre a value); here every NaN is nodata.
+//  * Int16/UInt16 DEMs with -compute_edges: when an extrapolated edge height 2a - b equals the
+//    declared nodata value exactly, gdaldem bumps it by 1; here the value is used as it is.
+//  * Later GDAL versions fold -s into the resolution rather than into z (other rounding).
 #pragma once
 
 #include <cstdint>
@@ -65,11 +76,12 @@ enum class ShadingMode { Plain, Combined, Multidirectional, Igor };
 struct HillshadeParams {
     ShadingAlgorithm alg = ShadingAlgorithm::Horn;
     ShadingMode mode = ShadingMode::Plain;
-    double azimuth_deg = 315.0;  ///< gdaldem -az; ignored by Multidirectional
-    double altitude_deg = 45.0;  ///< gdaldem -alt
+    double azimuth_deg = 315.0;  ///< gdaldem -az; Multidirectional ignores it (gdaldem refuses both)
+    double altitude_deg = 45.0;  ///< gdaldem -alt; Igor's shading ignores it (gdaldem refuses both)
     double z_factor = 1.0;       ///< gdaldem -z
     double ewres = 1.0;          ///< geotransform gt[1], signed
-    double nsres = -1.0;         ///< geotransform gt[5], signed (negative for north-up)
+    double nsres = -1.0;         ///< geotransform gt[5], signed (negative for north-up); gdaldem
+                                 ///< itself takes +1 for a raster without a geotransform
     double scale = 1.0;          ///< gdaldem -s
     bool compute_edges = false;  ///< gdaldem -compute_edges
 };
@@ -85,8 +97,8 @@ struct ShadingLight {
 };
 
 /// The lights the mode uses, in the order the shadow masks must be given: one for Plain,
-/// Combined and Igor (azimuth and altitude as given); azimuths 225, 270, 315, 360 (altitude as
-/// given) for Multidirectional.
+/// Combined and Igor (azimuth and altitude as given; for Igor the altitude matters only to
+/// the cast shadows); azimuths 225, 270, 315, 360 (altitude as given) for Multidirectional.
 std::vector<ShadingLight> shading_lights(const HillshadeParams& params);
 
 /// gdaldem's Byte output: 0 = nodata, 1..255.

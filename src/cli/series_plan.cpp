@@ -137,6 +137,14 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
     day.from_unix = from_minutes ? local_instant(date, *from_minutes, sun.tz)
                                  : events.sunrise_unix.value_or(midnight);
     day.to_unix = to_minutes ? local_instant(date, *to_minutes, sun.tz) : events.sunset_unix.value_or(next_midnight);
+    if (!to_minutes && events.sunset_unix && day.to_unix < day.from_unix) {
+        // Far from the zone's meridian (e.g. a UTC day in the Americas) the day's sunset can
+        // precede its sunrise: the window then ends at the next sunset.
+        const CivilDate next = next_day(date);
+        const SunEvents after = sun_events(next.year, next.month, next.day, offset_at(next_midnight + 43200, sun.tz) / 60.0,
+                                           place_of(sun, next_midnight));
+        day.to_unix = after.sunset_unix.value_or(next_midnight + 86400.0);
+    }
     day.window_note = from_minutes || to_minutes ? "given window" : "sunrise to sunset at the DEM centre";
     if (!from_minutes && !to_minutes && events.kind == SunEvents::Kind::PolarNight) {
         day.window_note = "polar night: the sun does not rise";

@@ -2,7 +2,9 @@
 // operations in the same order, so that the Byte output is bit-identical. Each formula takes a
 // completed 3x3 window (no NaN) and returns gdaldem's float value g (see hillshade.hpp), with
 // the cast-shadow factors f[k] = 1 - strength (shadowed) or 1 (lit) of each light; a factor of
-// exactly 1 leaves every operation as gdaldem does it. Pure, no I/O.
+// exactly 1 leaves every operation as gdaldem does it. Bit-exactness also needs the compiler
+// to keep every multiply and add separate (no FMA contraction), as the project's flags ensure.
+// Pure, no I/O.
 #pragma once
 
 #include <cmath>
@@ -99,7 +101,9 @@ inline float shade_plain_same_res(const float* w, const ShadeCoefficients& k, co
     return static_cast<float>(cang_254 <= 0.0 ? 1.0 : 1.0 + cang_254);
 }
 
-/// Combined shading: 1 - (incidence angle / 90deg) * (slope / 90deg), rescaled to 1..255.
+/// Combined shading. Unoptimised: c = 1 - (incidence / 90deg) * (slope / 90deg) with
+/// incidence = acos(cos_i) and slope = atan(zs |grad|), g = 1 + 254 c (1 where c <= 0).
+/// cos_i is the one-rsqrt form of shade_plain, unscaled.
 template <ShadingAlgorithm A>
 inline float shade_combined(const float* w, const ShadeCoefficients& k, const double* f) {
     static constexpr double kInvSquareOfHalfPi = 1.0 / ((M_PI * M_PI) / 4);
@@ -153,6 +157,8 @@ inline double angle_difference(double a, double b, double n) {
 }
 
 /// Igor's shading: darkens steep slopes facing away from the light, never flat ground.
+/// Unoptimised: g = 255 (1 - (slope / 90deg) * (1 - angle(downhill, away from light) / 180deg));
+/// gdaldem compares the math angle of the downhill direction with 270deg - az.
 template <ShadingAlgorithm A>
 inline float shade_igor(const float* w, const ShadeCoefficients& k, const double* f) {
     double x, y, aspect;

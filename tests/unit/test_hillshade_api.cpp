@@ -18,9 +18,10 @@ constexpr int kW = 50, kH = 40;
 std::vector<float> ridge_dem() {
     std::vector<float> h(std::size_t(kW) * kH);
     for (int r = 0; r < kH; ++r)
-        for (int c = 0; c < kW; ++c)
-            h[std::size_t(r) * kW + c] =
-                static_cast<float>(std::round(8 * (400 + 90 * std::sin(0.3 * c + 0.1 * r) + 60 * std::cos(0.25 * r))) / 8);
+        for (int c = 0; c < kW; ++c) {
+            const double v = 400 + 90 * std::sin(0.3 * c + 0.1 * r) + 60 * std::cos(0.25 * r);
+            h[std::size_t(r) * kW + c] = static_cast<float>(std::round(8 * v) / 8);  // exact float sums
+        }
     h[5 * kW + 7] = NAN;
     return h;
 }
