@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
-# Fresh Debian 12 machine to a shadow mask of the bundled sample DEM: dependencies, Release
-# build, then `hillshadow mask` at a low morning sun. Outputs go to ./out/.
+# Fresh Debian 12 machine to results on the bundled sample DEM: dependencies, Release build,
+# then a shadow mask, shaded relief with and without cast shadows (PNG previews to compare),
+# and the hours of direct sun on the summer solstice. Outputs go to ./out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 mkdir -p out
-dem=tests/data/jacksboro_fault_3as.tif
-build/hillshadow mask "$dem" out/jacksboro_mask.tif --azimuth 110 --altitude 8
-gdal_translate -q -of PNG -scale 0 1 230 40 out/jacksboro_mask.tif out/jacksboro_mask.png  # light = sunlit
-echo "demo: wrote $(pwd)/out/jacksboro_mask.tif (GeoTIFF: 1 = shadow, 0 = sunlit, 255 = nodata)"
-echo "demo: wrote $(pwd)/out/jacksboro_mask.png (quick look)"
+hs=build/hillshadow dem=tests/data/jacksboro_fault_3as.tif
+low_sun=(--grid-azimuth 110 --altitude 6 -s 111120 -q)
+$hs mask "$dem" out/jacksboro_mask.tif --time 2026-06-21T07:00 --tz America/New_York -q
+$hs relief "$dem" out/jacksboro_relief.tif "${low_sun[@]}"
+$hs relief "$dem" out/jacksboro_relief_cast_shadows.png "${low_sun[@]}"
+$hs relief "$dem" out/jacksboro_relief_local_only.png --no-cast-shadows "${low_sun[@]}"
+$hs series "$dem" --date 2026-06-21 --tz America/New_York --step 15m --outdir out -q
+echo "demo: outputs in $(pwd)/out/:"
+echo "  jacksboro_mask.tif                  cast shadows at 07:00 on 21 June (1 = shadow, 0 = sunlit, 255 = nodata)"
+echo "  jacksboro_relief.tif                shaded relief with exact cast shadows (GeoTIFF, Byte, as gdaldem)"
+echo "  jacksboro_relief_cast_shadows.png   the same as a picture, sun at 6 degrees from the east-south-east"
+echo "  jacksboro_relief_local_only.png     gdaldem-style shading of the same light, without cast shadows"
+echo "  jacksboro_fault_3as_sunhours.tif    hours of direct sun on 21 June, per pixel"
+echo "  jacksboro_fault_3as_firstlight.tif  terrain sunrise (local clock hours), _lastlight.tif terrain sunset"
