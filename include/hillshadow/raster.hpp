@@ -73,9 +73,10 @@ struct Dem {
     std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
 };
 
-/// Reads one band of a DEM through OpenImageIO (pixels) and libgeotiff (georeferencing).
-/// @param path  GeoTIFF (Int16, UInt16, Int32, UInt32, Float32, Float64; strips or tiles; any
-///              compression libtiff reads; BigTIFF) or OpenEXR (float or half).
+/// Reads one band of a DEM: TIFF pixels with libtiff and georeferencing with libgeotiff; any
+/// other raster (OpenEXR float or half, ...) through OpenImageIO, loaded on first use.
+/// @param path  GeoTIFF (Int16, UInt16, Int32, UInt32, Float32, Float64, half, packed NBITS;
+///              strips or tiles; any compression libtiff reads; BigTIFF) or OpenEXR.
 /// @param band  "" = the only band/channel (an error when there are several); otherwise a
 ///              1-based band number, or an EXR channel name.
 /// @exception Error  missing or unreadable file, not a raster, truncated data, ambiguous or

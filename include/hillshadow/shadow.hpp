@@ -31,11 +31,14 @@ enum class Backend {
     SMap,       ///< the SMap with the improved NextV links of the paper's section 9 (default)
     SMapPaper,  ///< the SMap with the paper's plain NextV links (nearest Black line)
     Brute,      ///< the reference ray cast, with an early exit above the highest cell
+    Vulkan,     ///< the SMap on a Vulkan device (include/hillshadow/vulkan.hpp); an error without one
+    Auto,       ///< Vulkan on a discrete or integrated GPU when there is one, else SMap on the CPU
 };
 
 struct ShadowOptions {
     Backend backend = Backend::SMap;
     int threads = 0;
+    int device = -1;  ///< Vulkan device index (hillshadow devices); -1 = the best one
     std::function<void(double)> progress;  ///< optional
 };
 

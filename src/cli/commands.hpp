@@ -25,6 +25,8 @@ Command setup_series(CLI::App& parent);
 Command setup_sun(CLI::App& parent);
 /// `hillshadow info`: what hillshadow reads from a DEM.
 Command setup_info(CLI::App& parent);
+/// `hillshadow devices`: the Vulkan devices.
+Command setup_devices(CLI::App& parent);
 
 /// The whole command line as given, for provenance in written files.
 const std::string& invocation();

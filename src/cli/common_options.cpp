@@ -89,9 +89,12 @@ void add_light_options(CLI::App* app, LightOptions& light) {
 
 void add_engine_options(CLI::App* app, EngineOptions& engine) {
     app->add_option("--backend", engine.backend,
-                    "smap (exact, fast), smap-paper (the paper's plain links) or brute (reference)")
+                    "smap (exact, fast), smap-paper (the paper's plain links), brute (reference), "
+                    "vulkan (GPU) or auto (a GPU when there is one)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"smap", "smap-paper", "brute"}));
+        ->check(CLI::IsMember({"smap", "smap-paper", "brute", "vulkan", "auto"}));
+    app->add_option("--device", engine.device, "Vulkan device index (see hillshadow devices; default: the best)")
+        ->check(CLI::NonNegativeNumber);
     app->add_option("--threads", engine.threads, "Worker threads (0 = all cores)")
         ->capture_default_str()
         ->check(CLI::Range(0, 4096));
@@ -105,7 +108,17 @@ void warn(const EngineOptions& engine, const std::string& message) {
 Backend backend_from_name(const std::string& name) {
     if (name == "brute") return Backend::Brute;
     if (name == "smap-paper") return Backend::SMapPaper;
+    if (name == "vulkan") return Backend::Vulkan;
+    if (name == "auto") return Backend::Auto;
     return Backend::SMap;
+}
+
+ShadowOptions shadow_options(const EngineOptions& engine) {
+    ShadowOptions o;
+    o.backend = backend_from_name(engine.backend);
+    o.threads = engine.threads;
+    o.device = engine.device;
+    return o;
 }
 
 void check_output(const OutputOptions& out) {

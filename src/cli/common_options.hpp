@@ -38,6 +38,7 @@ struct OutputOptions {
 struct EngineOptions {
     std::string backend = "smap";
     int threads = 0;
+    int device = -1;
     bool quiet = false;
 };
 
@@ -50,6 +51,9 @@ void add_engine_options(CLI::App* app, EngineOptions& engine);
 void warn(const EngineOptions& engine, const std::string& message);
 
 Backend backend_from_name(const std::string& name);
+
+/// The engine options as the library takes them (no progress callback).
+ShadowOptions shadow_options(const EngineOptions& engine);
 
 /// Checks format, creation options and the target directory before any work is done.
 void check_output(const OutputOptions& out);

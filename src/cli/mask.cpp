@@ -35,9 +35,7 @@ int run_mask(const MaskOptions& o) {
                      light.octant.flip_v ? " flip-v" : "");
 
     Progress progress(o.engine.quiet);
-    ShadowOptions options;
-    options.backend = backend_from_name(o.engine.backend);
-    options.threads = o.engine.threads;
+    ShadowOptions options = shadow_options(o.engine);
     options.progress = progress.callback();
     OutputRaster raster;
     raster.width = dem.width;

@@ -70,9 +70,7 @@ std::vector<std::vector<std::uint8_t>> cast_shadows(const Dem& dem, const Relief
                                                     const LightParams& base, Progress& progress) {
     std::vector<std::vector<std::uint8_t>> masks;
     if (o.no_cast_shadows) return masks;
-    ShadowOptions so;
-    so.backend = backend_from_name(o.engine.backend);
-    so.threads = o.engine.threads;
+    const ShadowOptions so = shadow_options(o.engine);
     ShadowEngine engine(dem.heights, dem.width, dem.height, so);
     const std::vector<ShadingLight> lights = shading_lights(p);
     for (std::size_t k = 0; k < lights.size(); ++k) {

@@ -139,9 +139,7 @@ std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.
 
 void run_day(const Dem& dem, const SeriesOptions& o, const Wanted& w, const DayPlan& day, const std::string& prefix,
              SeriesProgress& progress, int& done) {
-    ShadowOptions so;
-    so.backend = backend_from_name(o.engine.backend);
-    so.threads = o.engine.threads;
+    const ShadowOptions so = shadow_options(o.engine);
     OutputRaster masks = mask_raster(dem);
     const auto on_mask = [&](int k, const std::vector<std::uint8_t>& mask) {
         if (!w.masks) return;

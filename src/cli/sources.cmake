@@ -12,4 +12,5 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/series.cpp
   src/cli/sun.cpp
   src/cli/info.cpp
+  src/cli/devices.cpp
 )

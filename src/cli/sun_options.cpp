@@ -154,12 +154,15 @@ ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOption
     if (!sun.time.empty()) {
         r = sun_from_time(dem, path, sun, engine);
     } else if (sun.azimuth || sun.grid_azimuth) {
-        if (!sun.altitude) throw UsageError("--altitude is required with --azimuth or --grid-azimuth");
+        // gdaldem's default altitude (45) where a default light exists, else it is required.
+        if (!sun.altitude && !with_default) throw UsageError("--altitude is required with --azimuth or --grid-azimuth");
+        SunOptions given = sun;
+        given.altitude = sun.altitude.value_or(r.altitude_deg);
         if (sun.azimuth) {
-            r = sun_from_true_azimuth(dem, path, sun, engine);
+            r = sun_from_true_azimuth(dem, path, given, engine);
         } else {
             r.grid_azimuth_deg = *sun.grid_azimuth;
-            r.altitude_deg = *sun.altitude;
+            r.altitude_deg = *given.altitude;
         }
     } else if (sun.altitude && with_default) {
         r.altitude_deg = *sun.altitude;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/hillshade_formulas.hpp"
+#include "core/hillshade_simd.hpp"
 #include "core/hillshade_window.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
@@ -56,7 +57,6 @@ struct RowContext {
     bool compute_edges = false;
     const std::vector<const std::uint8_t*>* shadows = nullptr;  // empty: no cast shadows
     double shadowed_factor = 1.0;                                // 1 - strength
-    const std::vector<char>* row_has_nan = nullptr;
 };
 
 /// The per-light factors of pixel i: 1 - strength where its mask says kMaskShadow.
@@ -66,67 +66,118 @@ inline void shadow_factors(const RowContext& ctx, std::size_t i, double* f) {
         f[k] = masks[k][i] == kMaskShadow ? ctx.shadowed_factor : 1.0;
 }
 
-/// One output row of gdaldem's float values g (NaN = nodata).
-template <ShadeFn Shade, bool kShadows>
-void shade_row(const RowContext& ctx, int r, float* g) {
-    const HeightGrid& grid = ctx.grid;
-    const int W = grid.width, H = grid.height;
-    const std::size_t row0 = static_cast<std::size_t>(r) * W;
-    double f[4] = {1.0, 1.0, 1.0, 1.0};
+/// A per-pixel formula as a kernel without a four-pixel path.
+template <ShadeFn Shade>
+struct ScalarKernel {
+    static constexpr bool kFour = false;
+    static float one(const float* w, const ShadeCoefficients& k, const double* f) { return Shade(w, k, f); }
+};
+
+/// Plain shading, with the SSE2 four-pixel path where the target has it.
+template <ShadingAlgorithm A, bool kSameRes>
+struct PlainKernel {
+#if defined(HILLSHADOW_HILLSHADE_SIMD)
+    static constexpr bool kFour = true;
+#else
+    static constexpr bool kFour = false;
+#endif
+    static float one(const float* w, const ShadeCoefficients& k, const double* f) {
+        if constexpr (kSameRes) return shade_plain_same_res(w, k, f);
+        else return shade_plain<A>(w, k, f);
+    }
+#if defined(HILLSHADOW_HILLSHADE_SIMD)
+    static void four(const Rows4& rows, const ShadeCoefficients& k, const double* f, float* out) {
+        shade_plain4<A, kSameRes>(rows, k, f, out);
+    }
+#endif
+};
+
+/// g of interior pixel (r, c), NaN when gdaldem's nodata rule applies (checked unless clean).
+template <class Kernel, bool kShadows>
+inline float interior_pixel(const RowContext& ctx, int r, int c, bool clean) {
     float w[9];
-    const bool edges = ctx.compute_edges && W >= 2 && H >= 2;
-    const bool edge_row = r == 0 || r == H - 1;
-    if (edge_row || W < 3) {
-        for (int c = 0; c < W; ++c) {
-            g[c] = kNoValue;
-            if (!edges) continue;
-            edge_window(grid, r, c, w);
-            if (!resolve_nodata(w, true)) continue;
-            if constexpr (kShadows) shadow_factors(ctx, row0 + c, f);
-            g[c] = Shade(w, ctx.k, f);
+    double f[4] = {1.0, 1.0, 1.0, 1.0};
+    interior_window(ctx.grid, r, c, w);
+    if (!clean && !resolve_nodata(w, ctx.compute_edges)) return kNoValue;
+    if constexpr (kShadows) shadow_factors(ctx, static_cast<std::size_t>(r) * ctx.grid.width + c, f);
+    return Kernel::one(w, ctx.k, f);
+}
+
+/// g of edge pixel (r, c): nodata unless compute_edges, then gdaldem's completed window.
+template <class Kernel, bool kShadows>
+inline float edge_pixel(const RowContext& ctx, int r, int c) {
+    const HeightGrid& grid = ctx.grid;
+    if (!ctx.compute_edges || grid.width < 2 || grid.height < 2) return kNoValue;
+    float w[9];
+    double f[4] = {1.0, 1.0, 1.0, 1.0};
+    edge_window(grid, r, c, w);
+    if (!resolve_nodata(w, true)) return kNoValue;
+    if constexpr (kShadows) shadow_factors(ctx, static_cast<std::size_t>(r) * grid.width + c, f);
+    return Kernel::one(w, ctx.k, f);
+}
+
+/// Columns [1, W - 1) of interior row r, four at a time where the kernel can, and returns the
+/// first column left for the scalar loop. Groups whose windows hold a NaN go pixel by pixel.
+template <class Kernel, bool kShadows>
+int interior_four(const RowContext& ctx, int r, bool clean, float* g) {
+    int c = 1;
+#if defined(HILLSHADOW_HILLSHADE_SIMD)
+    if constexpr (Kernel::kFour) {
+        const HeightGrid& grid = ctx.grid;
+        const std::size_t row0 = static_cast<std::size_t>(r) * grid.width;
+        for (; c + 4 <= grid.width - 1; c += 4) {
+            const Rows4 rows{grid.row(r - 1) + c - 1, grid.row(r) + c - 1, grid.row(r + 1) + c - 1};
+            if (!clean && has_nan4(rows)) {
+                for (int j = 0; j < 4; ++j) g[c + j] = interior_pixel<Kernel, kShadows>(ctx, r, c + j, false);
+                continue;
+            }
+            double f[4] = {1.0, 1.0, 1.0, 1.0};
+            if constexpr (kShadows)
+                for (int j = 0; j < 4; ++j)
+                    f[j] = (*ctx.shadows)[0][row0 + c + j] == kMaskShadow ? ctx.shadowed_factor : 1.0;
+            Kernel::four(rows, ctx.k, f, g + c);
         }
+    }
+#endif
+    (void)ctx, (void)r, (void)clean, (void)g;
+    return c;
+}
+
+/// One output row of gdaldem's float values g (NaN = nodata).
+template <class Kernel, bool kShadows>
+void shade_row(const RowContext& ctx, int r, float* g) {
+    const int W = ctx.grid.width, H = ctx.grid.height;
+    if (r == 0 || r == H - 1 || W < 3) {
+        for (int c = 0; c < W; ++c) g[c] = edge_pixel<Kernel, kShadows>(ctx, r, c);
         return;
     }
-    // Left and right columns.
-    for (int c : {0, W - 1}) {
-        g[c] = kNoValue;
-        if (!edges) continue;
-        edge_window(grid, r, c, w);
-        if (!resolve_nodata(w, true)) continue;
-        if constexpr (kShadows) shadow_factors(ctx, row0 + c, f);
-        g[c] = Shade(w, ctx.k, f);
-    }
-    const auto& nan_rows = *ctx.row_has_nan;
-    const bool clean = !nan_rows[r - 1] && !nan_rows[r] && !nan_rows[r + 1];
-    for (int c = 1; c < W - 1; ++c) {
-        interior_window(grid, r, c, w);
-        if (!clean && !resolve_nodata(w, ctx.compute_edges)) {
-            g[c] = kNoValue;
-            continue;
-        }
-        if constexpr (kShadows) shadow_factors(ctx, row0 + c, f);
-        g[c] = Shade(w, ctx.k, f);
-    }
+    g[0] = edge_pixel<Kernel, kShadows>(ctx, r, 0);
+    g[W - 1] = edge_pixel<Kernel, kShadows>(ctx, r, W - 1);
+    // Rows without NaN (the common case) skip the per-window nodata checks.
+    const bool clean = !has_nan(ctx.grid.row(r - 1), W) && !has_nan(ctx.grid.row(r), W) &&
+                       !has_nan(ctx.grid.row(r + 1), W);
+    for (int c = interior_four<Kernel, kShadows>(ctx, r, clean, g); c < W - 1; ++c)
+        g[c] = interior_pixel<Kernel, kShadows>(ctx, r, c, clean);
 }
 
 using RowFn = void (*)(const RowContext&, int, float*);
 
-template <ShadeFn Shade>
+template <class Kernel>
 RowFn row_fn(bool shadows) {
-    return shadows ? &shade_row<Shade, true> : &shade_row<Shade, false>;
+    return shadows ? &shade_row<Kernel, true> : &shade_row<Kernel, false>;
 }
 
 template <ShadingAlgorithm A>
 RowFn row_fn_for_alg(const HillshadeParams& p, const ShadeCoefficients& k, bool shadows) {
     switch (p.mode) {
-        case ShadingMode::Combined: return row_fn<&shade_combined<A>>(shadows);
-        case ShadingMode::Multidirectional: return row_fn<&shade_multidirectional<A>>(shadows);
-        case ShadingMode::Igor: return row_fn<&shade_igor<A>>(shadows);
+        case ShadingMode::Combined: return row_fn<ScalarKernel<&shade_combined<A>>>(shadows);
+        case ShadingMode::Multidirectional: return row_fn<ScalarKernel<&shade_multidirectional<A>>>(shadows);
+        case ShadingMode::Igor: return row_fn<ScalarKernel<&shade_igor<A>>>(shadows);
         case ShadingMode::Plain: break;
     }
     // gdaldem picks its unscaled variant for Horn with square pixels only.
-    if (A == ShadingAlgorithm::Horn && k.same_res) return row_fn<&shade_plain_same_res>(shadows);
-    return row_fn<&shade_plain<A>>(shadows);
+    if (A == ShadingAlgorithm::Horn && k.same_res) return row_fn<PlainKernel<A, true>>(shadows);
+    return row_fn<PlainKernel<A, false>>(shadows);
 }
 
 void check_inputs(const std::vector<float>& heights, int width, int height, const HillshadeParams& p,
@@ -149,18 +200,6 @@ void check_inputs(const std::vector<float>& heights, int width, int height, cons
         if (m == nullptr) throw Error("hillshade: null shadow mask");
 }
 
-std::vector<char> rows_with_nan(const HeightGrid& g) {
-    std::vector<char> out(static_cast<std::size_t>(g.height), 0);
-#pragma omp parallel for schedule(static)
-    for (int r = 0; r < g.height; ++r) {
-        const float* row = g.row(r);
-        bool any = false;
-        for (int c = 0; c < g.width; ++c) any |= std::isnan(row[c]);
-        out[static_cast<std::size_t>(r)] = any;
-    }
-    return out;
-}
-
 /// Runs the row function over the grid and hands each finished row of g values to store(r, g).
 template <class Store>
 void shade_grid(const std::vector<float>& heights, int width, int height, const HillshadeParams& p,
@@ -172,8 +211,6 @@ void shade_grid(const std::vector<float>& heights, int width, int height, const 
     ctx.compute_edges = p.compute_edges;
     ctx.shadows = &shadows;
     ctx.shadowed_factor = 1.0 - strength;
-    const std::vector<char> nan_rows = rows_with_nan(ctx.grid);
-    ctx.row_has_nan = &nan_rows;
     const bool with_shadows = !shadows.empty() && strength > 0.0;
     const RowFn row = p.alg == ShadingAlgorithm::Horn
                           ? row_fn_for_alg<ShadingAlgorithm::Horn>(p, ctx.k, with_shadows)
@@ -192,10 +229,28 @@ void shade_grid(const std::vector<float>& heights, int width, int height, const 
 /// gdaldem's Float32 -> Byte conversion (GDALCopyWords): round half up in float, clamp to
 /// 0..255, NaN -> 0 (which is also the nodata value).
 inline std::uint8_t gdal_byte(float g) {
-    if (std::isnan(g)) return 0;
     float v = g + 0.5f;
-    v = v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
-    return static_cast<std::uint8_t>(v);
+    v = v > 0.0f ? v : 0.0f;  // also NaN -> 0
+    v = v < 255.0f ? v : 255.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(v));
+}
+
+/// gdal_byte over a row, sixteen values at a time where SSE2 is available.
+void quantise_row(const float* g, int n, std::uint8_t* out) {
+    int c = 0;
+#if defined(__SSE2__)
+    const __m128 half = _mm_set1_ps(0.5f), zero = _mm_setzero_ps(), top = _mm_set1_ps(255.0f);
+    const auto lanes = [&](const float* p) {  // max(NaN, 0) is 0: maxps returns its second operand
+        const __m128 v = _mm_min_ps(_mm_max_ps(_mm_add_ps(_mm_loadu_ps(p), half), zero), top);
+        return _mm_cvttps_epi32(v);
+    };
+    for (; c + 16 <= n; c += 16) {
+        const __m128i lo = _mm_packs_epi32(lanes(g + c), lanes(g + c + 4));
+        const __m128i hi = _mm_packs_epi32(lanes(g + c + 8), lanes(g + c + 12));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + c), _mm_packus_epi16(lo, hi));
+    }
+#endif
+    for (; c < n; ++c) out[c] = gdal_byte(g[c]);
 }
 
 }  // namespace
@@ -214,8 +269,7 @@ std::vector<std::uint8_t> hillshade_byte(const std::vector<float>& heights, int 
                                          double shadow_strength) {
     std::vector<std::uint8_t> out(heights.size());
     core::shade_grid(heights, width, height, params, shadows, shadow_strength, [&](int r, const float* g) {
-        std::uint8_t* dst = out.data() + static_cast<std::size_t>(r) * width;
-        for (int c = 0; c < width; ++c) dst[c] = core::gdal_byte(g[c]);
+        core::quantise_row(g, width, out.data() + static_cast<std::size_t>(r) * width);
     });
     return out;
 }

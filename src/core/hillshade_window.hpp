@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace hillshadow::core {
 
@@ -57,6 +62,22 @@ inline void edge_window(const HeightGrid& g, int r, int c, float* w) {
             out[0] = row[c - 1], out[1] = row[c], out[2] = extrapolate(row[c], row[c - 1]);
         }
     }
+}
+
+/// Whether any of n floats is NaN (one pass, four lanes at a time where SSE2 is available).
+inline bool has_nan(const float* v, int n) {
+    int i = 0;
+#if defined(__SSE2__)
+    __m128 bad = _mm_setzero_ps();
+    for (; i + 4 <= n; i += 4) {
+        const __m128 x = _mm_loadu_ps(v + i);
+        bad = _mm_or_ps(bad, _mm_cmpunord_ps(x, x));
+    }
+    if (_mm_movemask_ps(bad) != 0) return true;
+#endif
+    for (; i < n; ++i)
+        if (std::isnan(v[i])) return true;
+    return false;
 }
 
 /// gdaldem's nodata rule for a window: false (nodata) when the centre is NaN, or when a

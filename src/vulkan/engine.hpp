@@ -42,6 +42,12 @@ public:
     /// Beams of the last light that outgrew the first sweep's stack.
     std::uint32_t overflowed_beams() const { return overflowed_; }
     void set_stack_capacity(std::uint32_t entries) { capacity_ = entries > 0 ? entries : 1; }
+    /// Makes every dispatch beyond `groups` workgroups use the y dimension (a large grid's path).
+    void limit_groups_x(std::uint32_t groups) {
+        transform_.limit_groups_x(groups);
+        sweep_.limit_groups_x(groups);
+        query_.limit_groups_x(groups);
+    }
 
 private:
     void load_dem(const std::vector<float>& heights, int width, int height);

@@ -27,6 +27,9 @@ public:
         dispatch_raw(cmd, &push, sizeof(Push), invocations);
     }
 
+    /// For the tests: split dispatches over y beyond `groups` groups in x, as large grids do.
+    void limit_groups_x(std::uint32_t groups) { max_groups_x_ = groups > 0 ? groups : 1; }
+
 private:
     void dispatch_raw(VkCommandBuffer cmd, const void* push, std::uint32_t bytes, std::uint64_t invocations) const;
 

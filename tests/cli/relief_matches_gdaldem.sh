@@ -17,9 +17,11 @@ compare() {  # label, then the options in gdaldem's spelling (shared by both too
     END { frac = same / n; printf "%s: max |diff| %d, identical %.4f %%\n", label, max, 100 * frac
           if (max > 1 || frac < 0.999) exit 1 }'
 }
+# gdaldem 3.6 refuses -az with -multidirectional and -alt with -igor.
+light_for() { case $1 in -multidirectional) echo "-alt 25" ;; -igor) echo "-az 110" ;; *) echo "-az 110 -alt 25" ;; esac; }
 for alg in Horn ZevenbergenThorne; do
   for mode in "" -combined -multidirectional -igor; do
-    compare "$alg ${mode:-plain}" -alg $alg $mode -s 111120 -az 110 -alt 25
+    compare "$alg ${mode:-plain}" -alg $alg $mode -s 111120 $(light_for "$mode")
     compare "$alg ${mode:-plain} -compute_edges" -alg $alg $mode -s 111120 -compute_edges
   done
 done

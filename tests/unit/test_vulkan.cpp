@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
@@ -111,7 +112,9 @@ protected:
 
 TEST_P(VulkanRealDem, SameMaskAsCpu) {
     if (shared_dems().empty()) GTEST_SKIP() << "shared DEM folder absent: " << shared_dem_dir();
-    const Dem dem = read_dem((shared_dem_dir() / GetParam()).string());
+    const std::filesystem::path path = shared_dem_dir() / GetParam();
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared DEM absent: " << path;
+    const Dem dem = read_dem(path.string());
     GroundPixelSize px;
     if (dem.georef.geotransform) px = ground_pixel_size(dem);
     Terrain t{GetParam(), dem.width, dem.height, dem.heights};

@@ -67,6 +67,13 @@ TEST_F(VulkanLinks, BeamsThatOutgrowTheStackAreSweptAgainExactly) {
     expect_same_links(engine, t, {30.0, 5.0, 1.0, 1.0, 1.0, 1.0});
 }
 
+TEST_F(VulkanLinks, DispatchesSplitOverYAreExact) {
+    vulkan::Engine engine(-1, 0);
+    engine.limit_groups_x(3);  // as a grid beyond maxComputeWorkGroupCount[0] groups
+    const Terrain t = with_voids(fbm(130, 110, 29), 8);
+    for (double az : {20.0, 160.0, 290.0}) expect_same_links(engine, t, {az, 6.0, 1.0, 1.0, 1.0, 1.0});
+}
+
 TEST_F(VulkanLinks, TimingsAreReported) {
     vulkan::Engine engine(-1, 0);
     const Terrain t = fbm(64, 64, 2);
