@@ -2,7 +2,10 @@
 # Benchmark, not a test: builds Release and prints, measured in this one run on this machine,
 #  1. per engine (SMap improved, SMap paper by sweep and by doubling, brute force early exit):
 #     SMap build ms, query ns per pixel, samples per query, mismatches against brute force;
-#  2. wall time and peak RSS of `hillshadow mask` against `gdaldem hillshade` on the same file.
+#  2. wall time and peak RSS of `hillshadow mask` against `gdaldem hillshade` on the same file;
+#  3. `hillshadow relief` (with and without cast shadows, multidirectional) against gdaldem;
+#  4. a day series at 10-minute steps: per-step cost against a standalone `mask` run;
+#  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU.
 # DEMs: a 2048x2048 synthetic fBm and the largest shared DEM (when ../shared is there).
 # usage: scripts/bench.sh [--quick]   (--quick: fewer lights, no brute force on the large DEM)
 set -euo pipefail
@@ -39,3 +42,45 @@ for dem in "$fbm" $largest; do
     "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')")"
   echo "   peak RSS of mask: $(python3 -c "print(f'{$m_rss * 1048576 / ($w * $h):.1f}')") bytes per DEM pixel"
 done
+
+fbm_pixels=$((2048 * 2048))
+echo
+echo "== 3. relief on $(basename "$fbm") (best of 3): ratio to gdaldem hillshade with the same light"
+read -r g_s _ < <(scripts/measure.py 3 gdaldem hillshade "$fbm" "$work/hs.tif" -az 315 -alt 15 -q)
+read -r r_local _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 --no-cast-shadows -q)
+read -r r_cast _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 -q)
+read -r r_multi _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -alt 15 -multidirectional -q)
+python3 - "$g_s" "$r_local" "$r_cast" "$r_multi" <<'PY'
+import sys
+g, local, cast, multi = map(float, sys.argv[1:])
+print(f"   gdaldem hillshade                {g:.3f} s")
+print(f"   relief --no-cast-shadows         {local:.3f} s   {local / g:.2f}x gdaldem   (target <= 1.0x)")
+print(f"   relief (cast shadows)            {cast:.3f} s   {cast / g:.2f}x gdaldem   (target <= 1.3x)")
+print(f"   relief --multidirectional (cast) {multi:.3f} s   {multi / cast:.2f}x plain relief with shadows (target <= 4x)")
+PY
+
+echo
+echo "== 4. a day at 10-minute steps on $(basename "$fbm") (2026-06-21 in America/Chicago, UTM 16N, the place from the CRS)"
+read -r one_s _ < <(scripts/measure.py 3 $hs mask "$fbm" "$work/m.tif" --time 2026-06-21T12:00Z -q)
+t0=$(date +%s.%N)
+$hs series "$fbm" --date 2026-06-21 --tz America/Chicago --step 10m --products sunhours,firstlight,lastlight -o "$work/day" -q
+t1=$(date +%s.%N)
+python3 - "$one_s" "$t0" "$t1" "$work/day_sunhours.tif" "$hs" "$fbm" <<'PY'
+import json, subprocess, sys
+one, t0, t1 = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
+sun = json.loads(subprocess.run([sys.argv[5], "sun", "--dem", sys.argv[6], "--time", "2026-06-21T12:00", "--tz", "America/Chicago", "--json"],
+                                capture_output=True, text=True).stdout)
+from datetime import datetime
+rise, sset = (datetime.fromisoformat(sun[k]) for k in ("sunrise", "sunset"))
+steps = int((sset - rise).total_seconds() // 600) + 1
+total = t1 - t0
+print(f"   {steps} steps in {total:.2f} s: {total / steps:.3f} s per step; standalone mask {one:.3f} s;"
+      f" per-step / mask = {total / steps / one:.2f}x (target <= 0.7x)")
+print(f"   whole day {total:.1f} s vs 221 s for WhiteboxTools TimeInDaylight: {221 / total:.0f}x faster (target >= 10x)")
+PY
+
+if [ -x build/tests/hillshadow_bench_vulkan ]; then
+  echo
+  echo "== 5. Vulkan vs CPU (device: $($hs devices | head -1))"
+  build/tests/hillshadow_bench_vulkan fbm:2048 || echo "   (no usable Vulkan device)"
+fi
