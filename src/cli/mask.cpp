@@ -15,20 +15,10 @@ namespace hillshadow::cli {
 
 namespace {
 
-struct MaskOptions {
-    InputOptions input;
-    OutputOptions output;
-    SunOptions sun;
-    LightOptions light;
-    EngineOptions engine;
-};
-
-int run_mask(const MaskOptions& o) {
-    check_output(o.output);
-    const Dem dem = read_dem(o.input.path, o.input.band);
-    const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/false);
-    const CanonicalLight light = canonical_light(
-        resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg));
+int run_mask(const ShadingCommandOptions& o) {
+    const ShadingInput in = prepare_shading(o, /*default_light=*/false);
+    const Dem& dem = in.dem;
+    const CanonicalLight light = canonical_light(in.light);
     if (o.sun.verbose)
         std::fprintf(stderr, "hillshadow: light vector: Lu %.9f, s %.9f per step, octant%s%s%s\n", light.Lu, light.s,
                      light.octant.transpose ? " transpose" : "", light.octant.flip_u ? " flip-u" : "",
@@ -51,14 +41,10 @@ int run_mask(const MaskOptions& o) {
 }  // namespace
 
 Command setup_mask(CLI::App& parent) {
-    auto options = std::make_shared<MaskOptions>();
+    auto options = std::make_shared<ShadingCommandOptions>();
     CLI::App* app = parent.add_subcommand(
         "mask", "Exact cast-shadow mask for one sun position: 1 = shadow, 0 = sunlit, 255 = nodata");
-    add_input_options(app, options->input);
-    add_output_options(app, options->output);
-    add_sun_options(app, options->sun);
-    add_light_options(app, options->light);
-    add_engine_options(app, options->engine);
+    add_shading_command_options(app, *options);
     return {app, [options] { return run_mask(*options); }};
 }
 

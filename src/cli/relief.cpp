@@ -19,12 +19,7 @@ namespace hillshadow::cli {
 
 namespace {
 
-struct ReliefOptions {
-    InputOptions input;
-    OutputOptions output;
-    SunOptions sun;
-    LightOptions light;
-    EngineOptions engine;
+struct ReliefOptions : ShadingCommandOptions {
     std::string alg = "Horn";
     bool combined = false, multidirectional = false, igor = false, compute_edges = false;
     bool no_cast_shadows = false;
@@ -104,11 +99,10 @@ OutputRaster relief_raster(const Dem& dem, const ReliefOptions& o, const Hillsha
 }
 
 int run_relief(const ReliefOptions& o) {
-    check_output(o.output);
-    const Dem dem = read_dem(o.input.path, o.input.band);
-    const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/true);
-    const LightParams lp = resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg);
-    const HillshadeParams params = shading_params(dem, o, sun, lp);
+    const ShadingInput in = prepare_shading(o, /*default_light=*/true);
+    const Dem& dem = in.dem;
+    const LightParams& lp = in.light;
+    const HillshadeParams params = shading_params(dem, o, in.sun, lp);
     Progress progress(o.engine.quiet);
     const auto masks = cast_shadows(dem, o, params, lp, progress);
     const OutputRaster raster = relief_raster(dem, o, params, masks);
@@ -123,11 +117,7 @@ Command setup_relief(CLI::App& parent) {
     auto o = std::make_shared<ReliefOptions>();
     CLI::App* app = parent.add_subcommand(
         "relief", "Shaded relief as gdaldem hillshade, with exact cast shadows (Byte 1..255, 0 = nodata)");
-    add_input_options(app, o->input);
-    add_output_options(app, o->output);
-    add_sun_options(app, o->sun);
-    add_light_options(app, o->light);
-    add_engine_options(app, o->engine);
+    add_shading_command_options(app, *o);
     app->add_option("--alg", o->alg, "Slope algorithm (as gdaldem -alg)")
         ->capture_default_str()
         ->check(CLI::IsMember({"Horn", "ZevenbergenThorne"}));

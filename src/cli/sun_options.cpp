@@ -130,6 +130,22 @@ void add_sun_options(CLI::App* app, SunOptions& sun) {
     lon->needs(lat);
 }
 
+void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o) {
+    add_input_options(app, o.input);
+    add_output_options(app, o.output);
+    add_sun_options(app, o.sun);
+    add_light_options(app, o.light);
+    add_engine_options(app, o.engine);
+}
+
+ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light) {
+    check_output(o.output);
+    ShadingInput in{read_dem(o.input.path, o.input.band), {}, {}};
+    in.sun = resolve_sun(in.dem, o.input.path, o.sun, o.engine, default_light);
+    in.light = resolve_light(in.dem, o.input, o.light, o.engine, in.sun.grid_azimuth_deg, in.sun.altitude_deg);
+    return in;
+}
+
 double center_height(const Dem& dem) {
     const float h = dem.heights[std::size_t(dem.height / 2) * dem.width + dem.width / 2];
     return std::isnan(h) ? 0.0 : double(h);

@@ -48,6 +48,25 @@ ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOption
 /// The DEM centre's height (the observer height for the solar position), 0 when nodata.
 double center_height(const Dem& dem);
 
+/// The options every shading command (mask, relief) has, registered together.
+struct ShadingCommandOptions {
+    InputOptions input;
+    OutputOptions output;
+    SunOptions sun;
+    LightOptions light;
+    EngineOptions engine;
+};
+void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o);
+
+/// What a shading command works on once its options are resolved against the DEM: the output
+/// is checked first (nothing is computed for an output that cannot be written).
+struct ShadingInput {
+    Dem dem;
+    ResolvedSun sun;
+    LightParams light;  ///< grid azimuth, altitude, ground pixel sizes, -z, -s
+};
+ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light);
+
 /// Sun position at the instant and place of the options (no DEM: --lat/--lon required).
 SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,
                                 const SunOptions& sun);
