@@ -12,6 +12,9 @@
 
 // Defined by the build: the install directory of the module, and the build tree with the
 // module built in it.
+#ifndef HILLSHADOW_OIIO_LIBDIR_NAME
+#define HILLSHADOW_OIIO_LIBDIR_NAME "lib"
+#endif
 #ifndef HILLSHADOW_OIIO_INSTALL_DIR
 #define HILLSHADOW_OIIO_INSTALL_DIR "/usr/local/lib/hillshadow"
 #endif
@@ -42,6 +45,8 @@ std::vector<fs::path> candidate_locations() {
         // program never uses the build tree's module, which may be stale or gone.
         if (is_inside(exe, HILLSHADOW_BUILD_TREE)) candidates.push_back(HILLSHADOW_OIIO_BUILD_MODULE);
 #endif
+        // An installation moved as a whole (cmake --install --prefix P): P/bin/../lib/hillshadow.
+        candidates.push_back(exe.parent_path().parent_path() / HILLSHADOW_OIIO_LIBDIR_NAME / "hillshadow" / kOiioModuleFile);
     }
     candidates.push_back(fs::path(HILLSHADOW_OIIO_INSTALL_DIR) / kOiioModuleFile);
     return candidates;

@@ -23,6 +23,7 @@ install(TARGETS hillshadow_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hill
 # for the programs inside the build tree (the tests and benchmarks, in subdirectories).
 set_property(SOURCE src/io/oiio_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HILLSHADOW_OIIO_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/hillshadow"
+  HILLSHADOW_OIIO_LIBDIR_NAME="${CMAKE_INSTALL_LIBDIR}"
   HILLSHADOW_BUILD_TREE="${CMAKE_BINARY_DIR}"
   HILLSHADOW_OIIO_BUILD_MODULE="$<TARGET_FILE:hillshadow_oiio>")
 # Whatever links the library (the program, the tests, the benchmarks) finds the module built.

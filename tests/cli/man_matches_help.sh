@@ -15,10 +15,11 @@ for c in $commands; do
   grep -q "^\.SS $c\$" "$man" || { echo "FAIL: subcommand '$c' has no section in the man page"; fail=1; }
 done
 for o in $options; do
-  echo "$man_text" | grep -qE -- "(^|[^a-zA-Z0-9-])$o([^a-zA-Z0-9-]|$)" || { echo "FAIL: $o is in --help but not in the man page"; fail=1; }
+  # Here-strings, not pipes: under pipefail `echo | grep -q` fails when grep exits early.
+  grep -qE -- "(^|[^a-zA-Z0-9-])$o([^a-zA-Z0-9-]|$)" <<<"$man_text" || { echo "FAIL: $o is in --help but not in the man page"; fail=1; }
 done
-for o in $(echo "$man_text" | grep -oE -- '--[a-z][a-z0-9-]*' | sort -u); do
-  echo "$options" | grep -qx -- "$o" || { echo "FAIL: $o is in the man page but in no --help"; fail=1; }
+for o in $(grep -oE -- '--[a-z][a-z0-9-]*' <<<"$man_text" | sort -u); do
+  grep -qx -- "$o" <<<"$options" || { echo "FAIL: $o is in the man page but in no --help"; fail=1; }
 done
 [ $fail -eq 0 ] && echo "ok: $(echo "$options" | wc -l) options agree"
 exit $fail

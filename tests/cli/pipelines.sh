@@ -12,7 +12,7 @@ done
 make -s -f "$src/scripts/tiles.mk" -j2 HILLSHADOW="$hs" TILES="$out/tiles" OUT="$out/sun" DATE=2026-06-21 STEP=1h
 n=$(ls "$out"/sun/*_sunhours.tif | wc -l)
 [ "$n" -eq 4 ] || { echo "FAIL: $n tile products, expected 4"; exit 1; }
-gdalinfo "$out/sun/sunhours.vrt" | grep -q "Size is 403, 344" || { echo "FAIL: the mosaic is not the sample's extent"; exit 1; }
+grep -q "Size is 403, 344" <<<"$(gdalinfo "$out/sun/sunhours.vrt")" || { echo "FAIL: the mosaic is not the sample's extent"; exit 1; }
 # A second make does nothing: every product is up to date.
 [ -z "$(make -s -f "$src/scripts/tiles.mk" -n HILLSHADOW="$hs" TILES="$out/tiles" OUT="$out/sun" DATE=2026-06-21 STEP=1h)" ] ||
   { echo "FAIL: make wants to rebuild"; exit 1; }
