@@ -55,26 +55,6 @@ std::string crs_text(const Dem& dem, const Facts& f) {
     return "none";
 }
 
-/// Sun direction spread between the corners and the centre at --time.
-void sun_spread(const Dem& dem, const InfoOptions& o, Facts& f) {
-    const Instant when = parse_time(o.time, o.tz);
-    const SunOptions defaults;
-    const auto at = [&](double col, double row) {
-        const GeoPoint p = pixel_to_geographic(dem, col, row);
-        return solar_position_at(when.unix_seconds, p.lat_deg, p.lon_deg, center_height(dem), defaults);
-    };
-    const SolarPosition c = at(dem.width / 2.0, dem.height / 2.0);
-    double daz = 0, del = 0;
-    for (double col : {0.0, double(dem.width)})
-        for (double row : {0.0, double(dem.height)}) {
-            const SolarPosition p = at(col, row);
-            daz = std::max(daz, std::abs(std::fmod(p.azimuth_deg - c.azimuth_deg + 540.0, 360.0) - 180.0));
-            del = std::max(del, std::abs(p.elevation_deg - c.elevation_deg));
-        }
-    f.sun_azimuth_spread = daz;
-    f.sun_elevation_spread = del;
-}
-
 Facts gather(const Dem& dem, const InfoOptions& o) {
     Facts f;
     f.range = height_range(dem);
@@ -87,7 +67,9 @@ Facts gather(const Dem& dem, const InfoOptions& o) {
     }
     if (!o.time.empty()) {
         if (!f.geo) throw UsageError("--time needs a DEM whose CRS can be located: " + o.path);
-        sun_spread(dem, o, f);
+        const SunSpread d = sun_spread(dem, parse_time(o.time, o.tz).unix_seconds, SunOptions{});
+        f.sun_azimuth_spread = d.azimuth_deg;
+        f.sun_elevation_spread = d.elevation_deg;
     }
     return f;
 }

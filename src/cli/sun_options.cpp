@@ -37,24 +37,16 @@ double angle_difference(double a, double b) {
     return std::abs(d);
 }
 
-/// How much the sun's direction differs between the DEM's corners and its centre (the model
-/// uses one sun vector for the whole DEM).
-void check_sun_variation(const Dem& dem, double unix_seconds, const SolarPosition& centre,
-                         const SunOptions& sun, const EngineOptions& engine) {
-    double daz = 0, del = 0;
-    for (double col : {0.0, double(dem.width)})
-        for (double row : {0.0, double(dem.height)}) {
-            const GeoPoint p = pixel_to_geographic(dem, col, row);
-            const SolarPosition c = solar_position_at(unix_seconds, p.lat_deg, p.lon_deg, center_height(dem), sun);
-            daz = std::max(daz, angle_difference(c.azimuth_deg, centre.azimuth_deg));
-            del = std::max(del, std::abs(c.elevation_deg - centre.elevation_deg));
-        }
+/// Warns when the sun's direction varies over the DEM by more than kCornerWarningDeg.
+void check_sun_variation(const Dem& dem, double unix_seconds, const SunOptions& sun, const EngineOptions& engine) {
+    const SunSpread d = sun_spread(dem, unix_seconds, sun);
     if (sun.verbose)
         std::fprintf(stderr, "hillshadow: sun over the DEM's corners: azimuth varies by %.3f deg, elevation by %.3f deg\n",
-                     daz, del);
-    if (std::max(daz, del) > kCornerWarningDeg)
-        warn(engine, "the sun's direction varies across this DEM by up to " + fixed(std::max(daz, del), 2) +
-                         " deg (azimuth " + fixed(daz, 2) + ", elevation " + fixed(del, 2) +
+                     d.azimuth_deg, d.elevation_deg);
+    const double worst = std::max(d.azimuth_deg, d.elevation_deg);
+    if (worst > kCornerWarningDeg)
+        warn(engine, "the sun's direction varies across this DEM by up to " + fixed(worst, 2) + " deg (azimuth " +
+                         fixed(d.azimuth_deg, 2) + ", elevation " + fixed(d.elevation_deg, 2) +
                          "); one sun vector is used for the whole DEM");
 }
 
@@ -75,7 +67,7 @@ ResolvedSun sun_from_time(const Dem& dem, const std::string& path, const SunOpti
     r.convergence_deg = sun.convergence ? sun.convergence : geo ? std::optional<double>(geo->convergence_deg) : std::nullopt;
     if (!r.convergence_deg) warn(engine, "no CRS: assuming grid north is true north (give --convergence)");
     r.grid_azimuth_deg = grid_azimuth_from_true(p.azimuth_deg, r.convergence_deg.value_or(0.0));
-    if (geo) check_sun_variation(dem, when.unix_seconds, p, sun, engine);
+    if (geo) check_sun_variation(dem, when.unix_seconds, sun, engine);
     return r;
 }
 
@@ -128,6 +120,22 @@ void add_sun_options(CLI::App* app, SunOptions& sun) {
     tz->needs(time);
     lat->needs(lon);
     lon->needs(lat);
+}
+
+SunSpread sun_spread(const Dem& dem, double unix_seconds, const SunOptions& sun) {
+    const auto at = [&](double col, double row) {
+        const GeoPoint p = pixel_to_geographic(dem, col, row);
+        return solar_position_at(unix_seconds, p.lat_deg, p.lon_deg, center_height(dem), sun);
+    };
+    const SolarPosition centre = at(dem.width / 2.0, dem.height / 2.0);
+    SunSpread d;
+    for (double col : {0.0, double(dem.width)})
+        for (double row : {0.0, double(dem.height)}) {
+            const SolarPosition c = at(col, row);
+            d.azimuth_deg = std::max(d.azimuth_deg, angle_difference(c.azimuth_deg, centre.azimuth_deg));
+            d.elevation_deg = std::max(d.elevation_deg, std::abs(c.elevation_deg - centre.elevation_deg));
+        }
+    return d;
 }
 
 void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o) {

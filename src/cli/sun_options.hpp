@@ -67,6 +67,13 @@ struct ShadingInput {
 };
 ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light);
 
+/// How much the sun's azimuth and elevation differ between the DEM's corners and its centre at
+/// an instant (the model uses one sun vector for the whole DEM). Needs a locatable CRS.
+struct SunSpread {
+    double azimuth_deg = 0, elevation_deg = 0;
+};
+SunSpread sun_spread(const Dem& dem, double unix_seconds, const SunOptions& sun);
+
 /// Sun position at the instant and place of the options (no DEM: --lat/--lon required).
 SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,
                                 const SunOptions& sun);
