@@ -4,4 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+# The Vulkan tests must run (on lavapipe, a CPU Vulkan device, when there is no GPU): no skipping.
+export HILLSHADOW_REQUIRE_VULKAN=1
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 900

@@ -12,7 +12,11 @@
 //  * A hillshadow built without Vulkan lists no devices, and its engine constructor throws
 //    Error("this hillshadow was built without Vulkan").
 //  * Errors: hillshadow::Error with a one-line message (no device, initialisation or memory
-//    failure, a failed Vulkan call naming its VkResult).
+//    failure, a failed Vulkan call naming its VkResult). The engine checks on the device that
+//    every shader loop ran to its bound (llvmpipe silently ends an invocation's loops after
+//    65 535 iterations; the work is split so that it does not), so a driver limit gives an
+//    Error, never an inexact mask.
+//  * Heights are finite or NaN (nodata), as the readers produce them.
 #pragma once
 
 #include <cstdint>

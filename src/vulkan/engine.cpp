@@ -155,9 +155,10 @@ void Engine::build_links(const core::RayLight& ray) {
     reserve(ctx_, floor_luv_, luv_bytes, Memory::Device);
     reserve(ctx_, next_, elements * sizeof(std::int32_t), Memory::Device);
     reserve(ctx_, stack_, std::uint64_t(beams) * capacity * kStackEntryBytes, Memory::Device);
-    reserve(ctx_, overflow_, (1 + std::uint64_t(beams)) * sizeof(std::int32_t), Memory::Device);
+    reserve(ctx_, depth_, std::uint64_t(beams) * sizeof(std::int32_t), Memory::Device);
+    reserve(ctx_, status_, (sc::kStatusOverflowList + std::uint64_t(beams)) * sizeof(std::int32_t), Memory::Device);
     reserve(ctx_, upload_, record_bytes + luv_bytes, Memory::Upload);
-    reserve(ctx_, readback_, sizeof(std::uint32_t), Memory::Readback);
+    reserve(ctx_, readback_, sizeof(status_words_), Memory::Readback);
     std::memcpy(upload_.mapped(), records.data(), record_bytes);
     std::memcpy(static_cast<char*>(upload_.mapped()) + record_bytes, geo_.floor_luv.data(), luv_bytes);
 
@@ -168,7 +169,8 @@ void Engine::build_links(const core::RayLight& ray) {
     push.next = next_.address();
     push.stack_q = stack_.address();
     push.stack_v = stack_.address() + std::uint64_t(beams) * capacity * sizeof(double);
-    push.overflow = overflow_.address();
+    push.depth = depth_.address();
+    push.status = status_.address();
     push.s = geo_.light.s;
     push.delta = geo_.delta;
     push.W = W_;
@@ -181,19 +183,28 @@ void Engine::build_links(const core::RayLight& ray) {
         const VkBufferCopy records_region{0, 0, record_bytes}, luv_region{record_bytes, 0, luv_bytes};
         vkCmdCopyBuffer(cmd, upload_.handle(), lines_.handle(), 1, &records_region);
         vkCmdCopyBuffer(cmd, upload_.handle(), floor_luv_.handle(), 1, &luv_region);
-        vkCmdFillBuffer(cmd, overflow_.handle(), 0, sizeof(std::uint32_t), 0);
+        vkCmdFillBuffer(cmd, status_.handle(), 0, sizeof(status_words_), 0);
         memory_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-        sweep_.dispatch(cmd, push, beams);
-        memory_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-        const VkBufferCopy count_region{0, 0, sizeof(std::uint32_t)};
-        vkCmdCopyBuffer(cmd, overflow_.handle(), readback_.handle(), 1, &count_region);
-        memory_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
-                       VK_ACCESS_HOST_READ_BIT);
+        sweep_in_bands(cmd, push);
+        record_status_copy(cmd);
     });
-    std::memcpy(&overflowed_, readback_.mapped(), sizeof(overflowed_));
+    fetch_status();
+    overflowed_ = std::uint32_t(status_words_[sc::kStatusOverflowCount]);
     if (overflowed_ > 0) resweep_overflowed(push, overflowed_);
+}
+
+// One dispatch per band of lines, in increasing v: each band continues the stacks the last
+// one left.
+void Engine::sweep_in_bands(VkCommandBuffer cmd, SweepPush push) const {
+    for (int begin = 0; begin < N_; begin += band_lines_) {
+        if (begin > 0)
+            memory_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+        push.band_begin = begin;
+        push.band_end = std::min(N_, begin + band_lines_);
+        sweep_.dispatch(cmd, push, push.slots);
+    }
 }
 
 // The listed beams again, from their first line, each with a stack as deep as the grid (no
@@ -208,25 +219,49 @@ void Engine::resweep_overflowed(SweepPush push, std::uint32_t count) {
     push.from_list = 1;
     ctx_.run([&](VkCommandBuffer cmd) {
         for (std::uint32_t first = 0; first < count; first += batch) {
-            if (first > 0)  // the next batch reuses the stacks
+            if (first > 0)  // the next batch reuses the stacks and the depths
                 memory_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
             push.list_offset = std::int32_t(first);
             push.slots = std::min(batch, count - first);
-            sweep_.dispatch(cmd, push, push.slots);
+            sweep_in_bands(cmd, push);
         }
+        record_status_copy(cmd);
     });
+    fetch_status();
+}
+
+void Engine::record_status_copy(VkCommandBuffer cmd) const {
+    memory_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                   VK_ACCESS_TRANSFER_READ_BIT);
+    const VkBufferCopy region{0, 0, sizeof(status_words_)};
+    vkCmdCopyBuffer(cmd, status_.handle(), readback_.handle(), 1, &region);
+    memory_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                   VK_ACCESS_HOST_READ_BIT);
+}
+
+// A loop the device ended before its bound leaves links or mask bytes unwritten: an error,
+// never a mask that differs from the CPU's.
+void Engine::fetch_status() {
+    std::memcpy(status_words_, readback_.mapped(), sizeof(status_words_));
+    if (status_words_[sc::kStatusLoopCut] != 0)
+        throw Error("Vulkan: " + ctx_.physical().name +
+                    " ended a shader loop before its bound (a driver limit); no exact result");
 }
 
 void Engine::run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask) {
     const std::uint64_t pixels = std::uint64_t(width_) * std::uint64_t(height_);
     const std::uint64_t words = (pixels + sc::kPixelsPerQueryInvocation - 1) / sc::kPixelsPerQueryInvocation;
     reserve(ctx_, mask_, words * sizeof(std::uint32_t), Memory::Device);
-    const QueryPush push{grid_.address(), floor_luv_.address(), next_.address(), mask_.address(),
+    const QueryPush push{grid_.address(), floor_luv_.address(), next_.address(), mask_.address(), status_.address(),
                          light.Lu, light.s, width_, height_, W_, N_, geo_.stride,
                          light.octant.transpose, light.octant.flip_u, light.octant.flip_v, std::uint32_t(words)};
     const Clock::time_point t0 = Clock::now();
-    ctx_.run([&](VkCommandBuffer cmd) { query_.dispatch(cmd, push, words); });
+    ctx_.run([&](VkCommandBuffer cmd) {
+        query_.dispatch(cmd, push, words);
+        record_status_copy(cmd);
+    });
+    fetch_status();  // the build left kStatusLoopCut at 0
     timings_.query_ms = ms_since(t0);
 
     const Clock::time_point t1 = Clock::now();

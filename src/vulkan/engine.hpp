@@ -1,8 +1,11 @@
 // The Vulkan SMap engine behind hillshadow::VulkanShadowEngine. What runs where:
-//   host:   per-light geometry (core::make_geometry: cut plans, tolerance; O(N)), the DEM's
-//           height range (once per DEM), sizing and submission;
+//   host:   the DEM's fingerprint (every call) and height range (once per DEM), per-light
+//           geometry (core::make_geometry: cut plans, tolerance; O(N)), sizing, submission;
 //   device: the canonical transform (once per DEM and octant), Pass0 + NextV (one invocation
-//           per beam), the per-pixel query writing the mask in the original layout.
+//           per beam, one dispatch per band of kSweepBandLines lines), the per-pixel query
+//           writing the mask in the original layout.
+// After each pass the host reads two status words: beams whose stack overflowed (swept again
+// exactly) and whether the device cut a loop short (an Error: no inexact mask ever leaves).
 #pragma once
 
 #include <cstdint>
@@ -18,6 +21,11 @@
 #include "vulkan/shader_interface.hpp"
 
 namespace hillshadow::vulkan {
+
+/// Lines per sweep dispatch. Bounds the loop iterations of one invocation (about 100 per
+/// element on the slowest path, so some 26 000 here): llvmpipe ends every invocation's loops
+/// after 65 535 iterations in all, and a short dispatch also stays clear of GPU watchdogs.
+inline constexpr int kSweepBandLines = 256;
 
 /// Stack entries per beam in the first sweep; deeper beams are swept again (exactly) with a
 /// stack of N entries. Most beams of real terrain stay far below this.
@@ -42,6 +50,8 @@ public:
     /// Beams of the last light that outgrew the first sweep's stack.
     std::uint32_t overflowed_beams() const { return overflowed_; }
     void set_stack_capacity(std::uint32_t entries) { capacity_ = entries > 0 ? entries : 1; }
+    /// Lines per sweep dispatch (default kSweepBandLines).
+    void set_sweep_band_lines(int lines) { band_lines_ = lines > 0 ? lines : 1; }
     /// Makes every dispatch beyond `groups` workgroups use the y dimension (a large grid's path).
     void limit_groups_x(std::uint32_t groups) {
         transform_.limit_groups_x(groups);
@@ -53,13 +63,17 @@ private:
     void load_dem(const std::vector<float>& heights, int width, int height);
     void make_canonical(const Octant& octant);
     void build_links(const core::RayLight& ray);
+    void sweep_in_bands(VkCommandBuffer cmd, SweepPush push) const;
     void resweep_overflowed(SweepPush push, std::uint32_t count);
+    void record_status_copy(VkCommandBuffer cmd) const;
+    void fetch_status();
     void run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask);
 
     Context ctx_;
     ComputePipeline transform_, sweep_, query_;
     int threads_;
     std::uint32_t capacity_ = kDefaultStackCapacity;
+    int band_lines_ = kSweepBandLines;
 
     // The resident DEM (original layout), its valid height range, its canonical copy.
     const float* dem_key_ = nullptr;
@@ -75,9 +89,10 @@ private:
 
     // The SMap of the last light and the buffers reused from light to light.
     core::SMapGeometry geo_;
-    Buffer lines_, floor_luv_, next_, stack_, overflow_, mask_;
+    Buffer lines_, floor_luv_, next_, stack_, depth_, status_, mask_;
     Buffer upload_, readback_;  // staging
     std::uint32_t overflowed_ = 0;
+    std::int32_t status_words_[2] = {0, 0};  ///< kStatusOverflowCount, kStatusLoopCut
     VulkanTimings timings_;
 };
 

@@ -35,6 +35,14 @@ HS_CONST int kMaxSilhouetteCuts = 11;
 // relying on the device preserving infinities (Vulkan makes that optional).
 HS_CONST double kHuge = double(1e38) * double(1e38);
 
+// The status words the sweep and the query write (the host reads them after each pass):
+// how many beams outgrew their stack and which, and whether the device ended a loop before
+// its bound (llvmpipe stops every invocation after 65535 loop iterations in all; the host then
+// reports an error rather than return a wrong mask).
+HS_CONST int kStatusOverflowCount = 0;
+HS_CONST int kStatusLoopCut = 1;
+HS_CONST int kStatusOverflowList = 2;  // beams from here on
+
 // --- Workgroup sizes (passed to the pipelines as specialization constant 0) ---------------
 HS_CONST int kTransformGroupSize = 256;
 HS_CONST int kSweepGroupSize = 64;  // one invocation per beam

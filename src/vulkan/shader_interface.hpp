@@ -36,23 +36,24 @@ struct TransformPush {
 
 /// shaders/smap_links.comp
 struct SweepPush {
-    VkDeviceAddress grid, lines, floor_luv, next, stack_q, stack_v, overflow;
+    VkDeviceAddress grid, lines, floor_luv, next, stack_q, stack_v, depth, status;
     double s, delta;
     std::int32_t W, N, stride, min_beam;
     std::uint32_t slots, capacity;
     std::int32_t list_offset, from_list;
+    std::int32_t band_begin, band_end;
 };
 
 /// shaders/query.comp
 struct QueryPush {
-    VkDeviceAddress grid, floor_luv, next, mask;
+    VkDeviceAddress grid, floor_luv, next, mask, status;
     double Lu, s;
     std::int32_t width, height, W, N, stride;
     std::int32_t transpose, flip_u, flip_v;
     std::uint32_t words;
 };
 
-static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 72 && offsetof(QueryPush, width) == 48,
+static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 80 && offsetof(QueryPush, width) == 56,
               "push-constant blocks must match their GLSL declarations");
 
 }  // namespace hillshadow::vulkan

@@ -74,6 +74,27 @@ TEST_F(VulkanLinks, DispatchesSplitOverYAreExact) {
     for (double az : {20.0, 160.0, 290.0}) expect_same_links(engine, t, {az, 6.0, 1.0, 1.0, 1.0, 1.0});
 }
 
+TEST_F(VulkanLinks, LongSweepsAreExactOrRefused) {
+    // A tall, thin grid lit from the south: few beams, 6000 lines each, some 100 000 loop
+    // iterations for one invocation that sweeps a whole beam.
+    const Terrain t = fbm(40, 6000, 31, 100.0);
+    const LightParams lp{180.0, 10.0, 1.0, 1.0, 1.0, 1.0};
+    vulkan::Engine engine(-1, 0);
+    expect_same_links(engine, t, lp);  // in bands: exact everywhere
+    engine.set_sweep_band_lines(1 << 30);
+    if (engine.device_name().find("llvmpipe") == std::string::npos) {
+        expect_same_links(engine, t, lp);
+    } else {  // llvmpipe ends loops after 65 535 iterations: an error, not a wrong mask
+        std::vector<std::uint8_t> mask;
+        try {
+            engine.compute(t.h, t.width, t.height, canonical_light(lp), mask);
+            ADD_FAILURE() << "expected the loop limit to be reported";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("ended a shader loop"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST_F(VulkanLinks, TimingsAreReported) {
     vulkan::Engine engine(-1, 0);
     const Terrain t = fbm(64, 64, 2);

@@ -12,6 +12,7 @@ layout(push_constant, std430) uniform Push {
     Ints floor_luv; // floor(Lu * v) per canonical row
     Ints next;      // the links, stride x N
     Words mask;     // original layout, 4 pixels per word (byte k = pixel 4 * word + k)
+    Ints status;    // kStatusLoopCut
     double Lu, s;
     int width, height, W, N, stride;
     int transpose, flip_u, flip_v;
@@ -42,7 +43,9 @@ bool is_shadowed(int u, int v, double w) {
     precise double c = Pu - pc.Lu * Pv;
     const int beam = int(floor(c));
     int line = v;
-    for (;;) {
+    // Links go to strictly lower lines, so N steps always suffice: leaving the loop by its
+    // bound means the device cut it short (kStatusLoopCut), never a legitimate end.
+    for (int steps = 0; steps < pc.N; ++steps) {
         line = pc.next.i[uint(line) * uint(pc.stride) + uint(beam + pc.floor_luv.i[line] + kColumnOffset)];
         if (line == kNoLink) return false;
         precise double dv = Pv - double(line);
@@ -53,6 +56,8 @@ bool is_shadowed(int u, int v, double w) {
         precise double hs = sample_height(line, us, valid);
         if (valid && hs > ws) return true;
     }
+    atomicOr(pc.status.i[kStatusLoopCut], 1);
+    return false;
 }
 
 uint pixel_value(uint index) {
