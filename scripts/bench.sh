@@ -20,7 +20,10 @@ echo "== hillshadow $($hs --version | cut -d' ' -f2), $(gdalinfo --version)"
 
 fbm=$work/fbm2048.tif
 $bench --write-fbm "$fbm" 2048
-largest=$(ls -S ../shared/data/dem/*.tif 2>/dev/null | head -1 || true)
+# The largest shared DEM by pixel count (not file size: most are compressed).
+largest=$(for f in ../shared/data/dem/*.tif; do [ -e "$f" ] || continue
+  gdalinfo -json "$f" | python3 -c 'import json,sys; w,h=json.load(sys.stdin)["size"]; print(w*h, sys.argv[1])' "$f"
+done | sort -n | tail -1 | cut -d' ' -f2)
 
 echo
 echo "== 1. engines (threads: all cores; ms and ns are wall-clock)"
