@@ -19,56 +19,14 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/raster.hpp"
+#include "bench_input.hpp"
 #include "terrains.hpp"
 
 using namespace hillshadow;
-using Clock = std::chrono::steady_clock;
+using namespace hillshadow::bench;
 
 namespace {
 
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-std::vector<double> parse_list(const char* text) {
-    std::vector<double> out;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stod(item));
-    return out;
-}
-
-struct Input {
-    std::string name;
-    int width = 0, height = 0;
-    std::vector<float> h;
-    double px = 1, py = 1;
-};
-
-Input load(const std::string& spec) {
-    Input in;
-    if (spec.rfind("fbm:", 0) == 0) {
-        const int n = std::stoi(spec.substr(4));
-        test::Terrain t = test::fbm(n, n, 42, 300.0);
-        in = {spec, n, n, std::move(t.h), 10.0, 10.0};
-        return in;
-    }
-    Dem dem = read_dem(spec);
-    in.name = spec.substr(spec.find_last_of('/') + 1);
-    in.width = dem.width;
-    in.height = dem.height;
-    in.h = std::move(dem.heights);
-    if (dem.georef.geotransform) {
-        const auto& gt = *dem.georef.geotransform;
-        in.px = std::abs(gt[1]);
-        in.py = std::abs(gt[5]);
-        if (dem.georef.geographic) {  // rough metres per degree, enough for a benchmark
-            const double lat = (gt[3] + gt[5] * dem.height / 2) * 3.14159265358979 / 180;
-            in.px *= 111320.0 * std::cos(lat);
-            in.py *= 110574.0;
-        }
-    }
-    return in;
-}
 
 struct Row {
     const char* engine;

@@ -23,44 +23,14 @@
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/vulkan.hpp"
+#include "bench_input.hpp"
 #include "terrains.hpp"
 
 using namespace hillshadow;
-using Clock = std::chrono::steady_clock;
+using namespace hillshadow::bench;
 
 namespace {
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-std::vector<double> parse_list(const char* text) {
-    std::vector<double> out;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stod(item));
-    return out;
-}
-
-struct Input {
-    std::string name;
-    int width = 0, height = 0;
-    std::vector<float> h;
-    double px = 1, py = 1;
-};
-
-Input load(const std::string& spec) {
-    if (spec.rfind("fbm:", 0) == 0) {
-        const int n = std::stoi(spec.substr(4));
-        test::Terrain t = test::fbm(n, n, 42, 300.0);
-        return {spec, n, n, std::move(t.h), 10.0, 10.0};
-    }
-    Dem dem = read_dem(spec);
-    Input in{spec.substr(spec.find_last_of('/') + 1), dem.width, dem.height, std::move(dem.heights)};
-    if (dem.georef.geotransform) {
-        const GroundPixelSize g = ground_pixel_size(dem);
-        in.px = g.x;
-        in.py = g.y;
-    }
-    return in;
-}
 
 struct Options {
     std::vector<double> alts = {5, 15, 45}, azs = {315};
