@@ -93,7 +93,7 @@ hillshadow_cli_test(relief_two_modes 2 "exclude each other" relief ${SAMPLE} ${O
 hillshadow_cli_test(relief_strength_range 2 "error: --shadow-strength" relief ${SAMPLE} ${OUT}/relief_strength_range.tif --shadow-strength 2)
 
 # Day series.
-add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT})
+add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
 hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --date 2026-06-21 --step 0m -o ${OUT}/series_bad_step)
 hillshadow_cli_test(series_bad_product 2 "unknown product 'shade'" series ${SAMPLE} --date 2026-06-21 --step 1h --products shade -o ${OUT}/series_bad_product)
 hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 2026-06-21 --step 1h)

@@ -2,9 +2,10 @@
 # `hillshadow series` products equal composing `hillshadow mask --time <band description>`:
 # each multi-band mask band, and the sun hours (midpoint rule) rebuilt from the bands.
 # Also a polar night and a midnight-sun day (--lat 78.2 overrides the place).
-# usage: series_matches_mask.sh HILLSHADOW DEM OUT_DIR
+# With SHARED_DEM_DIR, the band check runs on several real DEMs and days too.
+# usage: series_matches_mask.sh HILLSHADOW DEM OUT_DIR [SHARED_DEM_DIR]
 set -euo pipefail
-hs=$1 dem=$2 out=$3/series
+hs=$1 dem=$2 out=$3/series shared=${4:-}
 rm -rf "$out"; mkdir -p "$out"
 "$hs" series "$dem" --date 2026-06-21 --tz America/New_York --from 06:00 --to 09:00 --step 30m \
   --products masks,sunhours,firstlight,lastlight -o "$out/day" -q
@@ -33,3 +34,21 @@ max=$(gdalinfo -stats "$out/polar_sunhours.tif" | sed -n 's/.*STATISTICS_MAXIMUM
 bands=$(gdalinfo "$out/msun_masks.tif" | grep -c '^Band ')
 [ "$bands" -eq 13 ] || { echo "FAIL: midnight sun gave $bands samples, expected 13 (00:00..24:00)"; exit 1; }
 echo "ok: polar night 0 sun hours; midnight sun sampled over the whole day"
+
+# Several DEMs (UTM south, geographic with nodata, PixelIsPoint) and days: first and last band.
+if [ -n "$shared" ] && [ -d "$shared" ]; then
+  for spec in "olinda_dem_utm25s.tif 2026-12-21 America/Recife" "luxembourg_elev_30as_nodata.tif 2026-03-20 Europe/Luxembourg" \
+              "copernicus_grenoble_500.tif 2026-09-01 Europe/Paris"; do
+    set -- $spec
+    "$hs" series "$shared/$1" --date "$2" --tz "$3" --from 07:30 --to 18:30 --step 55m --products masks -o "$out/real" -q
+    n=$(gdalinfo "$out/real_masks.tif" | grep -c '^Band ')
+    for b in 1 $n; do
+      t=$(gdalinfo "$out/real_masks.tif" | grep -A1 "^Band $b " | sed -n 's/.*Description = //p')
+      "$hs" mask "$shared/$1" "$out/real_m.tif" --time "$t" -q
+      gdal_translate -q -of XYZ -b $b "$out/real_masks.tif" "$out/real_s.xyz"
+      gdal_translate -q -of XYZ "$out/real_m.tif" "$out/real_m.xyz"
+      cmp -s "$out/real_s.xyz" "$out/real_m.xyz" || { echo "FAIL: $1 band $b ($t) differs from mask --time"; exit 1; }
+    done
+    echo "ok: $1 $2: bands 1 and $n = mask --time"
+  done
+fi
