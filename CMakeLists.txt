@@ -32,6 +32,7 @@ foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 endforeach()
 find_package(OpenEXR REQUIRED CONFIG)
 find_package(TIFF REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
@@ -79,7 +80,7 @@ target_include_directories(hillshadow_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR})
 target_link_libraries(hillshadow_lib
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE TIFF::TIFF ${GEOTIFF_LIBRARY} ${CMAKE_DL_LIBS}
+  PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} ${CMAKE_DL_LIBS}
           ${GeographicLib_LIBRARIES} date::date-tz)
 
 # OpenImageIO lives in a module that hillshadow_lib loads at run time, not at link time.

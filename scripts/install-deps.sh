@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev
-  libtiff-dev libgeotiff-dev
+  libtiff-dev libgeotiff-dev zlib1g-dev
   libgeographiclib-dev geographiclib-tools
   libcli11-dev libgtest-dev
   libhowardhinnant-date-dev tzdata

@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <zlib.h>
+
 #include <geotiff/xtiffio.h>
 
 #include "hillshadow/error.hpp"
@@ -143,6 +145,39 @@ void set_text_tags(TIFF* tif, const OutputRaster& raster, const WriteOptions& op
                     "ImageDescription");
 }
 
+/// DEFLATE without a predictor (the default output): the strips are compressed in parallel
+/// with zlib (a TIFF DEFLATE strip is one zlib stream) and written raw, in order. Compressing
+/// is the slowest step of writing a mask, and libtiff does it on one thread.
+void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int band, int zlevel,
+                                   const std::string& target) {
+    std::uint32_t rows_per_strip = 0;
+    TIFFGetField(tif, TIFFTAG_ROWSPERSTRIP, &rows_per_strip);
+    const std::size_t row_bytes = std::size_t(raster.width) * bytes_per_sample(raster);
+    const unsigned char* data = band_bytes(raster, band);
+    const long strips = long((std::uint32_t(raster.height) + rows_per_strip - 1) / rows_per_strip);
+    constexpr long kBatch = 256;  // bounds the memory held by compressed strips
+    std::vector<std::vector<unsigned char>> packed(std::size_t(std::min(strips, kBatch)));
+    for (long first = 0; first < strips; first += kBatch) {
+        const long count = std::min(kBatch, strips - first);
+        bool ok = true;
+#pragma omp parallel for schedule(dynamic, 4) reduction(&& : ok)
+        for (long k = 0; k < count; ++k) {
+            const std::size_t row = std::size_t(first + k) * rows_per_strip;
+            const std::size_t bytes = std::min<std::size_t>(rows_per_strip, raster.height - row) * row_bytes;
+            uLongf size = compressBound(uLong(bytes));
+            packed[k].resize(size);
+            ok = compress2(packed[k].data(), &size, data + row * row_bytes, uLong(bytes), zlevel) == Z_OK && ok;
+            packed[k].resize(size);
+        }
+        if (!ok) fail(target, "compressing a strip");
+        for (long k = 0; k < count; ++k) {
+            const tstrip_t strip = TIFFComputeStrip(tif, std::uint32_t((first + k) * rows_per_strip), tsample_t(band));
+            if (TIFFWriteRawStrip(tif, strip, packed[k].data(), tmsize_t(packed[k].size())) < 0)
+                fail(target, "writing strip " + std::to_string(strip));
+        }
+    }
+}
+
 // libtiff's predictors difference the buffer in place, so blocks are always built in scratch.
 void write_strips(TIFF* tif, const OutputRaster& raster, int band, const std::string& target) {
     std::uint32_t rows_per_strip = 0;
@@ -200,6 +235,8 @@ void write_geotiff(const std::string& file_path, const std::string& target, cons
     set_text_tags(tif.get(), raster, options, target);
     for (int band = 0; band < raster.band_count(); ++band) {
         if (gtiff.tiled) write_tiles(tif.get(), raster, band, gtiff, target);
+        else if (gtiff.compression == Compression::Deflate && gtiff.predictor <= 1)
+            write_strips_deflate_parallel(tif.get(), raster, band, gtiff.zlevel, target);
         else write_strips(tif.get(), raster, band, target);
     }
     if (!TIFFWriteDirectory(tif.get())) fail(target, "writing the TIFF directory");
