@@ -50,49 +50,33 @@ public:
     }
 };
 
-class TransverseMercator final : public Crs {
+/// A GeographicLib projection with Forward/Reverse(lon0, ...) — TransverseMercator or
+/// LambertConformalConic — placed as GeoTIFF places it: GeographicLib's northings are 0 on its
+/// own origin latitude (the equator for TM, between the standard parallels for LCC), GeoTIFF's
+/// false northing is given at p.lat0, so y is shifted by the northing of (lat0, lon0).
+template <typename Projection>
+class OriginShifted final : public Crs {
 public:
-    TransverseMercator(const Ellipsoid& e, const ProjectionParams& p, std::string d)
-        : Crs(e, std::move(d)), tm_(e.a, e.f, p.k0), p_(p) {
-        // GeographicLib's northings start at the equator; GeoTIFF's at the origin latitude.
+    OriginShifted(const Ellipsoid& e, Projection projection, const ProjectionParams& p, std::string d)
+        : Crs(e, std::move(d)), projection_(std::move(projection)), p_(p) {
         double x = 0;
-        tm_.Forward(p.lon0, p.lat0, p.lon0, x, y0_);
+        projection_.Forward(p.lon0, p.lat0, p.lon0, x, y0_);
     }
     CrsPoint to_geographic(double x, double y) const override {
         double lat = 0, lon = 0, gamma = 0, k = 0;
-        tm_.Reverse(p_.lon0, x * p_.unit_m - p_.false_easting,
-                    y * p_.unit_m - p_.false_northing + y0_, lat, lon, gamma, k);
+        projection_.Reverse(p_.lon0, x * p_.unit_m - p_.false_easting,
+                            y * p_.unit_m - p_.false_northing + y0_, lat, lon, gamma, k);
         return point(lat, lon, gamma);
     }
 
 private:
-    GeographicLib::TransverseMercator tm_;
+    Projection projection_;
     ProjectionParams p_;
     double y0_ = 0;
 };
 
-class LambertConic final : public Crs {
-public:
-    LambertConic(const Ellipsoid& e, GeographicLib::LambertConformalConic lcc,
-                 const ProjectionParams& p, std::string d)
-        : Crs(e, std::move(d)), lcc_(std::move(lcc)), p_(p) {
-        // GeographicLib's y is 0 on its own origin latitude (between the standard parallels);
-        // GeoTIFF's false northing is given at p.lat0.
-        double x = 0;
-        lcc_.Forward(p.lon0, p.lat0, p.lon0, x, y0_);
-    }
-    CrsPoint to_geographic(double x, double y) const override {
-        double lat = 0, lon = 0, gamma = 0, k = 0;
-        lcc_.Reverse(p_.lon0, x * p_.unit_m - p_.false_easting,
-                     y * p_.unit_m - p_.false_northing + y0_, lat, lon, gamma, k);
-        return point(lat, lon, gamma);
-    }
-
-private:
-    GeographicLib::LambertConformalConic lcc_;
-    ProjectionParams p_;
-    double y0_ = 0;
-};
+using TransverseMercator = OriginShifted<GeographicLib::TransverseMercator>;
+using LambertConic = OriginShifted<GeographicLib::LambertConformalConic>;
 
 class PolarStereo final : public Crs {
 public:
@@ -141,7 +125,8 @@ std::unique_ptr<const Crs> make_web_mercator(std::string description) {
 
 std::unique_ptr<const Crs> make_transverse_mercator(const Ellipsoid& e, const ProjectionParams& p,
                                                     std::string description) {
-    return std::make_unique<TransverseMercator>(e, p, std::move(description));
+    return std::make_unique<TransverseMercator>(e, GeographicLib::TransverseMercator(e.a, e.f, p.k0), p,
+                                                std::move(description));
 }
 
 std::unique_ptr<const Crs> make_utm(const Ellipsoid& e, int zone, bool north, double unit_m,
