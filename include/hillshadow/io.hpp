@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -34,6 +35,28 @@ struct OutputRaster {
 
     int band_count() const {
         return type == SampleType::UInt8 ? int(bands_u8.size()) : int(bands_f32.size());
+    }
+
+    /// A Byte raster of width x height with `bands` (possibly none yet) and declared nodata.
+    static OutputRaster bytes(int width, int height, std::vector<std::vector<std::uint8_t>> bands,
+                              double nodata) {
+        OutputRaster r;
+        r.width = width;
+        r.height = height;
+        r.type = SampleType::UInt8;
+        r.bands_u8 = std::move(bands);
+        r.nodata = nodata;
+        return r;
+    }
+    /// A single-band Float32 raster with NaN as nodata.
+    static OutputRaster floats(int width, int height, std::vector<float> band) {
+        OutputRaster r;
+        r.width = width;
+        r.height = height;
+        r.type = SampleType::Float32;
+        r.bands_f32.push_back(std::move(band));
+        r.nodata = std::numeric_limits<double>::quiet_NaN();
+        return r;
     }
 };
 

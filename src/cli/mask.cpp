@@ -27,12 +27,8 @@ int run_mask(const ShadingCommandOptions& o) {
     Progress progress(o.engine.quiet);
     ShadowOptions options = shadow_options(o.engine);
     options.progress = progress.callback();
-    OutputRaster raster;
-    raster.width = dem.width;
-    raster.height = dem.height;
-    raster.type = SampleType::UInt8;
-    raster.bands_u8.push_back(shadow_mask(dem.heights, dem.width, dem.height, light, options));
-    raster.nodata = kMaskNodata;
+    const OutputRaster raster = OutputRaster::bytes(
+        dem.width, dem.height, {shadow_mask(dem.heights, dem.width, dem.height, light, options)}, kMaskNodata);
     progress.finish();
     write_raster(o.output.path, raster, dem.georef, write_options(o.output));
     return 0;

@@ -83,19 +83,12 @@ OutputRaster relief_raster(const Dem& dem, const ReliefOptions& o, const Hillsha
                            const std::vector<std::vector<std::uint8_t>>& masks) {
     std::vector<const std::uint8_t*> shadows;
     for (const auto& m : masks) shadows.push_back(m.data());
-    OutputRaster r;
-    r.width = dem.width;
-    r.height = dem.height;
-    if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR) {
-        r.type = SampleType::Float32;  // shading in 0..1, NaN = nodata
-        r.bands_f32.push_back(hillshade_float(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
-        r.nodata = std::nan("");
-    } else {
-        r.type = SampleType::UInt8;  // gdaldem's Byte: 1..255, 0 = nodata
-        r.bands_u8.push_back(hillshade_byte(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
-        r.nodata = 0;
-    }
-    return r;
+    if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR)  // shading in 0..1
+        return OutputRaster::floats(dem.width, dem.height,
+                                    hillshade_float(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
+    // gdaldem's Byte: 1..255, 0 = nodata.
+    return OutputRaster::bytes(dem.width, dem.height,
+                               {hillshade_byte(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength)}, 0);
 }
 
 int run_relief(const ReliefOptions& o) {

@@ -109,25 +109,6 @@ SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
     return c;
 }
 
-OutputRaster float_raster(const Dem& dem, std::vector<float> values) {
-    OutputRaster r;
-    r.width = dem.width;
-    r.height = dem.height;
-    r.type = SampleType::Float32;
-    r.bands_f32.push_back(std::move(values));
-    r.nodata = std::nan("");
-    return r;
-}
-
-OutputRaster mask_raster(const Dem& dem) {
-    OutputRaster r;
-    r.width = dem.width;
-    r.height = dem.height;
-    r.type = SampleType::UInt8;
-    r.nodata = kMaskNodata;
-    return r;
-}
-
 WriteOptions writer(const SeriesOptions& o) {
     OutputOptions out;
     out.format = o.format;
@@ -140,12 +121,11 @@ std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.
 void run_day(const Dem& dem, const SeriesOptions& o, const Wanted& w, const DayPlan& day, const std::string& prefix,
              SeriesProgress& progress, int& done) {
     const ShadowOptions so = shadow_options(o.engine);
-    OutputRaster masks = mask_raster(dem);
+    OutputRaster masks = OutputRaster::bytes(dem.width, dem.height, {}, kMaskNodata);
     const auto on_mask = [&](int k, const std::vector<std::uint8_t>& mask) {
         if (!w.masks) return;
         if (o.separate) {
-            OutputRaster one = mask_raster(dem);
-            one.bands_u8.push_back(mask);
+            OutputRaster one = OutputRaster::bytes(dem.width, dem.height, {mask}, kMaskNodata);
             one.band_descriptions.push_back(day.sample_iso[k]);
             write_raster(prefix + "_" + clock_name(day.sample_iso[k]) + ".tif", one, dem.georef, writer(o));
             return;
@@ -159,9 +139,9 @@ void run_day(const Dem& dem, const SeriesOptions& o, const Wanted& w, const DayP
         if (masks.bands_u8.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + "): no masks written");
         else write_raster(prefix + "_masks.tif", masks, dem.georef, writer(o));
     }
-    if (w.products.sunhours) write_raster(prefix + "_sunhours.tif", float_raster(dem, r.sunhours), dem.georef, writer(o));
-    if (w.products.firstlight) write_raster(prefix + "_firstlight.tif", float_raster(dem, r.firstlight), dem.georef, writer(o));
-    if (w.products.lastlight) write_raster(prefix + "_lastlight.tif", float_raster(dem, r.lastlight), dem.georef, writer(o));
+    if (w.products.sunhours) write_raster(prefix + "_sunhours.tif", OutputRaster::floats(dem.width, dem.height, r.sunhours), dem.georef, writer(o));
+    if (w.products.firstlight) write_raster(prefix + "_firstlight.tif", OutputRaster::floats(dem.width, dem.height, r.firstlight), dem.georef, writer(o));
+    if (w.products.lastlight) write_raster(prefix + "_lastlight.tif", OutputRaster::floats(dem.width, dem.height, r.lastlight), dem.georef, writer(o));
 }
 
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
