@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ inline std::vector<std::string> shared_dems() {
         if (e.path().extension() == ".tif" || e.path().extension() == ".exr") out.push_back(e.path().filename().string());
     std::sort(out.begin(), out.end());
     return out;
+}
+
+/// A GoogleTest parameter name for a file name: every character but letters and digits as '_'.
+inline std::string test_name_of(std::string file) {
+    for (char& c : file)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return file;
 }
 
 }  // namespace hillshadow::test

@@ -74,12 +74,7 @@ std::vector<std::string> dems_or_placeholder() {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedDems, RealDem, ::testing::ValuesIn(dems_or_placeholder()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const auto& info) { return test_name_of(info.param); });
 
 }  // namespace
 }  // namespace hillshadow::test

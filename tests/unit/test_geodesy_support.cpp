@@ -51,16 +51,6 @@ Dem dem_around(const GeoTiffTags& tags, double x, double y, double px, double py
     return dem;
 }
 
-std::optional<std::string> run(const std::string& command) {
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return std::nullopt;
-    std::string out;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-    if (::pclose(pipe) != 0) return std::nullopt;
-    return out;
-}
-
 bool have_program(const std::string& name) {
     return std::system(("command -v '" + name + "' >/dev/null 2>&1").c_str()) == 0;
 }

@@ -2,6 +2,8 @@
 // chosen point, and the command-line oracles (GeographicLib's tools, PROJ, GDAL) run via popen.
 #pragma once
 
+#include "test_shell.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -37,7 +39,7 @@ GeoTiffTags epsg_geographic_keys(int code);
 Dem dem_around(const GeoTiffTags& tags, double x, double y, double px, double py, int w = 3, int h = 3);
 
 /// Runs a shell command; its stdout, or nullopt when it fails.
-std::optional<std::string> run(const std::string& command);
+inline std::optional<std::string> run(const std::string& command) { return run_shell(command); }
 bool have_program(const std::string& name);
 /// The whitespace-separated numbers of `text`, in order (other tokens are skipped).
 std::vector<double> numbers_in(const std::string& text);

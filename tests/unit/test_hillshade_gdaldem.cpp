@@ -67,12 +67,7 @@ std::vector<std::string> dems_or_placeholder() {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedDems, SharedDemHillshade, ::testing::ValuesIn(dems_or_placeholder()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const auto& info) { return test_name_of(info.param); });
 
 // gdaldem's default GeoTIFF output and the raw ENVI output the suite reads are the same bytes
 // (both go through the same Create path and the same Float32 -> Byte conversion).

@@ -18,23 +18,6 @@ namespace hillshadow::test {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> shell(const std::string& command) {
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return std::nullopt;
-    std::string out;
-    std::array<char, 65536> buffer;
-    while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-    return out;
-}
-
-std::string shell_quoted(const std::string& text) {
-    std::string out = "'";
-    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
 bool have_gdaldem() {
     static const bool have = shell("command -v gdaldem >/dev/null 2>&1 && command -v gdal_translate >/dev/null 2>&1")
                                  .has_value();

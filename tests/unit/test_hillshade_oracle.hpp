@@ -3,6 +3,8 @@
 // no second process is needed), and comparing pixel by pixel.
 #pragma once
 
+#include "test_shell.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -14,9 +16,8 @@
 
 namespace hillshadow::test {
 
-/// Runs a shell command; its stdout, or nullopt when it exits non-zero.
-std::optional<std::string> shell(const std::string& command);
-std::string shell_quoted(const std::string& text);
+inline std::optional<std::string> shell(const std::string& command) { return run_shell(command); }
+inline std::string shell_quoted(const std::string& text) { return shell_quote(text); }
 bool have_gdaldem();
 
 /// A fresh, empty scratch folder under the test build tree.

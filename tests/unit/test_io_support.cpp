@@ -173,23 +173,6 @@ std::string scratch_dir_for_this_test() {
     return scratch_dir(std::string(info->test_suite_name()) + "." + info->name());
 }
 
-std::string quoted(const std::string& path) {
-    std::string out = "'";
-    for (char c : path) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::optional<std::string> run(const std::string& command) {
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return std::nullopt;
-    std::string out;
-    std::array<char, 65536> buffer;
-    while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-    return out;
-}
-
 bool have_program(const std::string& name) {
     return run("command -v " + name + " >/dev/null 2>&1").has_value();
 }

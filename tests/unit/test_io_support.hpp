@@ -2,6 +2,8 @@
 // oracle (with a minimal JSON reader, enough for gdalinfo's output).
 #pragma once
 
+#include "test_shell.hpp"
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -39,14 +41,14 @@ std::string scratch_dir(const std::string& name);
 std::string scratch_dir_for_this_test();
 
 /// Runs a shell command; returns its stdout, or nullopt when it exits non-zero.
-std::optional<std::string> run(const std::string& command);
+inline std::optional<std::string> run(const std::string& command) { return run_shell(command); }
 bool have_program(const std::string& name);
 /// `gdalinfo -json path`, parsed. @exception std::runtime_error when gdalinfo fails.
 Json gdalinfo(const std::string& path);
 /// Runs gdal_translate quietly. @return false when it fails.
 bool gdal_translate(const std::string& args, const std::string& from, const std::string& to);
 
-std::string quoted(const std::string& path);
+inline std::string quoted(const std::string& path) { return shell_quote(path); }
 std::vector<std::string> files_in(const std::string& dir);
 
 }  // namespace hillshadow::test

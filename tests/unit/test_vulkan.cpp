@@ -128,12 +128,7 @@ INSTANTIATE_TEST_SUITE_P(SharedDems, VulkanRealDem,
                          ::testing::Values("luxembourg_elev_30as_nodata.tif", "volcano_maungawhau_10m_nocrs.tif",
                                            "philondenx_dtm_1m_utm30n_nan.tif", "bigtujunga_srtm30_utm11n.tif",
                                            "srtm3_N42E001_pyrenees_voids.tif"),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const auto& info) { return test_name_of(info.param); });
 
 }  // namespace
 }  // namespace hillshadow::test
