@@ -58,6 +58,22 @@ struct Georef {
     bool has_crs() const { return geographic || projected || epsg.has_value(); }
 };
 
+/// A rectangle of a raster's pixels: columns x0 .. x0 + width - 1, rows y0 .. y0 + height - 1
+/// (gdal_translate -srcwin's numbers). Offsets may be negative where a window reaches
+/// beyond the raster it is measured in (context around a tile).
+struct PixelWindow {
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+
+    bool empty() const { return width <= 0 || height <= 0; }
+    std::size_t pixel_count() const { return empty() ? 0 : std::size_t(width) * std::size_t(height); }
+    bool contains(const PixelWindow& o) const {
+        return o.x0 >= x0 && o.y0 >= y0 && o.x0 + o.width <= x0 + width && o.y0 + o.height <= y0 + height;
+    }
+    friend bool operator==(const PixelWindow& a, const PixelWindow& b) {
+        return a.x0 == b.x0 && a.y0 == b.y0 && a.width == b.width && a.height == b.height;
+    }
+};
+
 /// A single-band DEM in memory.
 struct Dem {
     int width = 0;

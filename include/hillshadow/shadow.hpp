@@ -10,6 +10,9 @@
 //   sample has h' > w' (strict). The first sample outside the map (u' < 0, u' > W - 1 or
 //   v' < 0) ends the ray: lit. A sample touching a nodata cell never occludes. The grid query
 //   tests every pixel centre at its own height; nodata pixels are output as nodata.
+//   Only relative offsets are rounded (see core/ray.hpp, SamplePos): the same terrain placed
+//   anywhere in a larger grid gives bit-identical samples, so a tile computed with its
+//   surroundings as context equals the same pixels of the whole mosaic's run.
 //
 // Conventions: masks are row-major in the original raster's layout; threads = 0 uses every
 // core; progress callbacks receive a fraction in [0, 1] from the calling thread.
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "hillshadow/light.hpp"
+#include "hillshadow/raster.hpp"
 
 namespace hillshadow {
 
@@ -59,6 +63,12 @@ public:
 
     /// The mask for one light, written into mask (resized to width*height).
     void compute(const CanonicalLight& light, std::vector<std::uint8_t>& mask);
+
+    /// The mask of the pixels of `target` only (a window inside the grid, row-major,
+    /// target.width * target.height): exactly those pixels of compute()'s mask. The rest of the
+    /// grid is context: it casts shadows into the target, and the work outside the target's
+    /// beams is skipped. @exception Error when target is empty or not inside the grid.
+    void compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask);
 
 private:
     struct State;

@@ -29,6 +29,16 @@ inline void canonical_to_original(int u, int v, int width, int height, const Oct
     y = o.transpose ? uu : vv;
 }
 
+/// Canonical (u, v) of original (x, y): the inverse of canonical_to_original.
+inline void original_to_canonical(int x, int y, int width, int height, const Octant& o, int& u,
+                                          int& v) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    const int uu = o.transpose ? y : x;
+    const int vv = o.transpose ? x : y;
+    u = o.flip_u ? c.W - 1 - uu : uu;
+    v = o.flip_v ? c.N - 1 - vv : vv;
+}
+
 /// Copies an original-layout grid into canonical layout (cache-blocked).
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace hillshadow::core {
@@ -34,30 +35,62 @@ struct QueryPoint {
     double u = 0, v = 0, w = 0;
 };
 
-/// u' of the sample on line vs for a ray from P.
-inline double sample_position(const QueryPoint& P, const RayLight& L, int vs) {
-    return P.u - L.Lu * (P.v - double(vs));
+/// Where a ray's sample on an integral line lies: u' = cell + frac, frac in [0, 1].
+///
+/// Translation invariance (why u' is not one double). Written as P.u - Lu * (P.v - v'), the
+/// sample's fraction would be rounded at the magnitude of P.u: the same terrain read as a
+/// tile or as part of a mosaic (P.u shifted by the tile's offset) would interpolate with
+/// fractions differing in the last bits, and h' > w' could flip. So only *relative* offsets
+/// are rounded: with P.u = iu + fu and P.v = iv + fv (iu, iv integers, fu, fv in [0, 1)),
+///   k = (iv - v') + fv,   e = Lu * k - fu,   cell = iu - ceil(e),   frac = ceil(e) - e,
+/// every rounded quantity depends on (iv - v', fu, fv, Lu) only, never on where P is in the
+/// grid. For grid points (fu = fv = 0) frac = ceil(Lu*k) - Lu*k is a function of k alone.
+/// frac is 1 only when e is a positive number below 2^-54 (1 - e rounds to 1); the
+/// interpolation then gives the right-hand cell, which is inside the row.
+struct SamplePos {
+    std::int64_t cell = -1;  ///< floor of u' (or the cell left of it when frac == 1)
+    double frac = 0;         ///< weight of cell + 1; 0 means u' is exactly the cell
+
+    double value() const { return double(cell) + frac; }  ///< for reports only
+};
+
+/// P.v - vs, rounded at the magnitude of the distance only (see SamplePos).
+inline double steps_to_line(const QueryPoint& P, int vs) {
+    const double iv = std::floor(P.v);
+    return (iv - double(vs)) + (P.v - iv);
+}
+
+/// The sample of a ray from P on line vs.
+inline SamplePos sample_position(const QueryPoint& P, const RayLight& L, int vs) {
+    const double iu = std::floor(P.u);
+    const double e = L.Lu * steps_to_line(P, vs) - (P.u - iu);
+    const double c = std::ceil(e);
+    SamplePos s;
+    if (!(std::abs(c) < 1e15) || !(std::abs(iu) < 1e15)) return s;  // NaN or absurd: outside
+    s.cell = std::int64_t(iu) - std::int64_t(c);
+    s.frac = c - e;
+    return s;
 }
 
 /// w' (ray height) at line vs.
 inline double ray_height(const QueryPoint& P, const RayLight& L, int vs) {
-    return P.w + L.s * (P.v - double(vs));
+    return P.w + L.s * steps_to_line(P, vs);
 }
 
-/// True when u' is inside the map (0 <= u' <= W - 1); NaN counts as outside.
-inline bool inside_row(double u, int W) { return u >= 0.0 && u <= double(W - 1); }
+/// True when u' is inside the map (0 <= u' <= W - 1).
+inline bool inside_row(const SamplePos& u, int W) {
+    return u.cell >= 0 && (u.cell < std::int64_t(W) - 1 || (u.cell == std::int64_t(W) - 1 && u.frac == 0.0));
+}
 
-/// Terrain height at u (inside the row) by linear interpolation between floor(u) and
-/// floor(u) + 1; exactly the cell value when u is integral, so the right-hand cell is never
-/// read at u = W - 1 and a nodata neighbour with zero weight does not matter. NaN when a
-/// touched cell is nodata — and NaN > w is false, so such a sample never occludes.
-inline double sample_height(const float* row, double u) {
-    const double i0 = std::floor(u);
-    const double f = u - i0;
-    const std::size_t i = std::size_t(i0);
+/// Terrain height at u (inside the row) by linear interpolation between cell and cell + 1;
+/// exactly the cell value when frac is 0, so the right-hand cell is never read at u = W - 1
+/// and a nodata neighbour with zero weight does not matter. NaN when a touched cell is
+/// nodata — and NaN > w is false, so such a sample never occludes.
+inline double sample_height(const float* row, const SamplePos& u) {
+    const std::size_t i = std::size_t(u.cell);
     const double h0 = row[i];
-    if (f == 0.0) return h0;
-    return h0 + f * (double(row[i + 1]) - h0);
+    if (u.frac == 0.0) return h0;
+    return h0 + u.frac * (double(row[i + 1]) - h0);
 }
 
 /// The brute-force ray cast of P (any point, grid or not). early_exit: stop once the ray is at
@@ -69,7 +102,7 @@ inline bool brute_is_shadowed(const CanonicalGrid& g, const RayLight& L, const Q
     const double v0 = std::floor(P.v);
     if (!(v0 <= double(g.N - 1))) return false;  // the first sample is already off the map
     for (int vs = int(v0); vs >= 0; --vs) {
-        const double u = sample_position(P, L, vs);
+        const SamplePos u = sample_position(P, L, vs);
         if (!inside_row(u, g.W)) return false;
         const double w = ray_height(P, L, vs);
         if (early_exit && w >= double(g.max_height)) return false;

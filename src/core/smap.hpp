@@ -117,8 +117,10 @@ struct SMap {
 /// Pass0 + Pass1 for the beams [beam_begin, beam_end) in one sweep of v upward (toward P),
 /// keeping per beam a stack of Black lines with decreasing q_hi (a line dominated by a nearer,
 /// higher one is never the answer: the section 9 "overwrite" rule). Writes only those beams'
-/// elements of smap.next, so disjoint beam ranges can run in parallel.
-void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end);
+/// elements of smap.next, so disjoint beam ranges can run in parallel. line_end (default: N)
+/// stops the sweep before that line: links point to lower lines only, so the links of lines
+/// below it are complete.
+void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end = -1);
 
 /// The paper's Pass0 alone, for line v: colour of every stored element (1 = Black).
 void classify_line(const CanonicalGrid& g, const SMapGeometry& geo, int v, std::uint8_t* colour);
@@ -140,7 +142,7 @@ inline bool smap_is_shadowed(const SMap& m, const CanonicalGrid& g, const QueryP
     const double v0 = std::floor(P.v);
     if (!(v0 >= 0.0 && v0 <= double(geo.N - 1))) return false;
     int line = int(v0);
-    const double u0 = sample_position(P, geo.light, line);
+    const SamplePos u0 = sample_position(P, geo.light, line);
     if (!inside_row(u0, geo.W)) return false;
     if (!grid_point) {
         if (samples) ++*samples;
@@ -150,7 +152,7 @@ inline bool smap_is_shadowed(const SMap& m, const CanonicalGrid& g, const QueryP
     for (;;) {
         line = m.next[geo.index(beam, line)];
         if (line == kNoLink) return false;
-        const double u = sample_position(P, geo.light, line);
+        const SamplePos u = sample_position(P, geo.light, line);
         if (!inside_row(u, geo.W)) return false;
         if (samples) ++*samples;
         if (sample_height(g.row(line), u) > ray_height(P, geo.light, line)) return true;

@@ -39,13 +39,14 @@ private:
 
 }  // namespace
 
-void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end) {
+void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end) {
     const SMapGeometry& geo = smap.geo;
     const double slack = 2.0 * geo.delta;
     std::vector<BlackLineStack> stacks(std::size_t(beam_end - beam_begin));
     ElementInfo infos[kMaxBlock];
     // Lines in increasing v: every line's links point to lines already swept.
-    for (int v = 0; v < geo.N; ++v) {
+    const int lines = line_end < 0 ? geo.N : std::min(line_end, geo.N);
+    for (int v = 0; v < lines; ++v) {
         // The beams of this block stored on line v form one run.
         const int first = std::max(beam_begin, -geo.floor_luv[v] - kColumnOffset);
         const int last = std::min(beam_end, geo.stride - geo.floor_luv[v] - kColumnOffset);

@@ -32,22 +32,24 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
 }
 
 template <typename PixelFn>
-std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, int threads,
+std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
                                      const Progress& progress, std::size_t* samples,
                                      PixelFn&& shadowed) {
-    std::vector<std::uint8_t> mask(g.h.size());  // every element is written below
+    std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
     std::atomic<std::size_t> total{0};
-    for_each_row(g.N, resolve_threads(threads), progress, [&](int v) {
+    for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
         std::size_t count = 0;
+        const int v = rect.v0 + r;
         const float* row = g.row(v);
-        std::uint8_t* out = mask.data() + std::size_t(v) * g.W;
-        for (int u = 0; u < g.W; ++u) {
+        std::uint8_t* out = mask.data() + std::size_t(r) * rect.W;
+        for (int i = 0; i < rect.W; ++i) {
+            const int u = rect.u0 + i;
             if (std::isnan(row[u])) {
-                out[u] = kMaskNodata;
+                out[i] = kMaskNodata;
                 continue;
             }
             const core::QueryPoint P{double(u), double(v), double(row[u])};
-            out[u] = shadowed(P, samples ? &count : nullptr) ? kMaskShadow : kMaskLit;
+            out[i] = shadowed(P, samples ? &count : nullptr) ? kMaskShadow : kMaskLit;
         }
         if (samples) total.fetch_add(count, std::memory_order_relaxed);
     });
@@ -58,6 +60,14 @@ std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, int threads,
 }  // namespace
 
 int resolve_threads(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
+
+CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& o) {
+    // The canonical images of two opposite corners span the rectangle.
+    int ua, va, ub, vb;
+    core::original_to_canonical(x0, y0, width, height, o, ua, va);
+    core::original_to_canonical(x0 + w - 1, y0 + h - 1, width, height, o, ub, vb);
+    return {std::min(ua, ub), std::min(va, vb), std::abs(ub - ua) + 1, std::abs(vb - va) + 1};
+}
 
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
                                         const Octant& octant) {
@@ -79,7 +89,7 @@ core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
 }
 
 void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
-                  core::LinkKind kind, Pass1 pass1, int threads) {
+                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus) {
     smap.geo = core::make_geometry(g, light);
     smap.kind = kind;
     const core::SMapGeometry& geo = smap.geo;
@@ -87,12 +97,21 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
     const int nthreads = resolve_threads(threads);
 
     if (pass1 == Pass1::Sweep) {
-        const int first = geo.min_beam(), last = geo.max_beam();
+        int first = geo.min_beam(), last = geo.max_beam(), line_end = geo.N;
+        if (focus) {
+            // A query from (u, v) follows beam floor(u - Lu v) (smap_is_shadowed) over lines
+            // <= v only. The beam is monotone in u and in -v, so the focus's corners bound
+            // it; one beam of margin each side absorbs the rounding of u - Lu v.
+            const auto beam_at = [&](int u, int v) { return int(std::floor(double(u) - light.Lu * double(v))); };
+            first = std::max(first, beam_at(focus->u0, focus->v0 + focus->N - 1) - 1);
+            last = std::min(last, beam_at(focus->u0 + focus->W - 1, focus->v0) + 1);
+            line_end = focus->v0 + focus->N;
+        }
         const int tasks = (last - first + kBeamsPerTask) / kBeamsPerTask;
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
         for (int task = 0; task < tasks; ++task) {
             const int begin = first + task * kBeamsPerTask;
-            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + kBeamsPerTask));
+            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + kBeamsPerTask), line_end);
         }
         return;
     }
@@ -109,15 +128,29 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
 std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::CanonicalGrid& g,
                                           int threads, const Progress& progress,
                                           std::size_t* samples) {
-    return query_grid(g, threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
+    return query_grid(g, whole(g), threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
         return core::smap_is_shadowed(smap, g, P, /*grid_point=*/true, n);
+    });
+}
+
+std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress) {
+    return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
+        return core::smap_is_shadowed(smap, g, P, /*grid_point=*/true, n);
+    });
+}
+
+std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
+                                           const CanonicalRect& rect, int threads, const Progress& progress) {
+    return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
+        return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, n);
     });
 }
 
 std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const core::RayLight& light,
                                            int threads, const Progress& progress,
                                            std::size_t* samples) {
-    return query_grid(g, threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
+    return query_grid(g, whole(g), threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
         return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, n);
     });
 }

@@ -18,14 +18,26 @@ enum class Pass1 { Sweep, Doubling };
 
 int resolve_threads(int threads);
 
+/// A rectangle of canonical grid points: u in [u0, u0 + W), v in [v0, v0 + N). The pixels
+/// whose mask is wanted; the rest of the grid is terrain that can shadow them.
+struct CanonicalRect {
+    int u0 = 0, v0 = 0, W = 0, N = 0;
+};
+inline CanonicalRect whole(const core::CanonicalGrid& g) { return {0, 0, g.W, g.N}; }
+
+/// The canonical rectangle of an original-layout window (x0, y0, w, h) of a width x height grid.
+CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& octant);
+
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
                                         const Octant& octant);
 
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
                       core::LinkKind kind, Pass1 pass1, int threads);
-/// The same, reusing smap's buffers (for many lights over one DEM).
+/// The same, reusing smap's buffers (for many lights over one DEM). With a focus, only the
+/// links that queries of the focus's points can follow are built (its beams, lines up to its
+/// last line; Pass1::Sweep only): every other link is kNoLink and must not be followed.
 void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
-                  core::LinkKind kind, Pass1 pass1, int threads);
+                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus = nullptr);
 
 using Progress = std::function<void(double)>;
 
@@ -36,5 +48,12 @@ std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::Ca
 std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const core::RayLight& light,
                                            int threads, const Progress& progress = {},
                                            std::size_t* samples = nullptr);
+
+/// The same for the points of rect only: a rect.W x rect.N mask in canonical layout (the
+/// canonical layout of the original window the rect came from).
+std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress = {});
+std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
+                                           const CanonicalRect& rect, int threads, const Progress& progress = {});
 
 }  // namespace hillshadow::cpu

@@ -1,5 +1,6 @@
 // hillshadow::shadow_mask and ShadowEngine on the CPU: canonical copy, SMap (or brute force),
 // query, copy back to the original layout.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -44,10 +45,11 @@ struct ShadowEngine::State {
     core::CanonicalGrid grid;  ///< canonical copy for `octant`
     core::SMap smap;           ///< buffers reused from light to light
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
+    std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
 };
 
 ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int height, const ShadowOptions& options)
-    : state_(new State{heights, width, height, options, false, {}, {}, {}, nullptr}) {
+    : state_(new State{heights, width, height, options, false, {}, {}, {}, nullptr, {}}) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height)) {
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
@@ -63,17 +65,43 @@ ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int hei
 ShadowEngine::~ShadowEngine() { delete state_; }
 
 void ShadowEngine::compute(const CanonicalLight& light, std::vector<std::uint8_t>& mask) {
+    compute(light, PixelWindow{0, 0, state_->width, state_->height}, mask);
+}
+
+namespace {
+
+/// The target's pixels of a whole-grid mask.
+void crop(const std::vector<std::uint8_t>& whole, int width, const PixelWindow& t, std::vector<std::uint8_t>& out) {
+    out.resize(t.pixel_count());
+    for (int r = 0; r < t.height; ++r) {
+        const std::uint8_t* from = whole.data() + std::size_t(t.y0 + r) * width + t.x0;
+        std::copy(from, from + t.width, out.data() + std::size_t(r) * t.width);
+    }
+}
+
+}  // namespace
+
+void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask) {
     State& st = *state_;
     const ShadowOptions& o = st.options;
+    if (target.empty() || !PixelWindow{0, 0, st.width, st.height}.contains(target))
+        throw Error("shadow_mask: the target window is not inside the height grid");
+    const bool whole = target.width == st.width && target.height == st.height;
     if (light.below_horizon) {
-        mask.resize(st.heights.size());
-        for (std::size_t i = 0; i < st.heights.size(); ++i)
-            mask[i] = std::isnan(st.heights[i]) ? kMaskNodata : kMaskShadow;
+        mask.resize(target.pixel_count());
+        for (int r = 0; r < target.height; ++r)
+            for (int c = 0; c < target.width; ++c) {
+                const float h = st.heights[std::size_t(target.y0 + r) * st.width + target.x0 + c];
+                mask[std::size_t(r) * target.width + c] = std::isnan(h) ? kMaskNodata : kMaskShadow;
+            }
         if (o.progress) o.progress(1.0);
         return;
     }
     if (st.gpu) {
-        st.gpu->compute(st.heights, st.width, st.height, light, mask);
+        // The device computes the whole grid; the target is cut out of it.
+        std::vector<std::uint8_t>& out = whole ? mask : st.scratch;
+        st.gpu->compute(st.heights, st.width, st.height, light, out);
+        if (!whole) crop(out, st.width, target, mask);
         if (o.progress) o.progress(1.0);
         return;
     }
@@ -83,15 +111,17 @@ void ShadowEngine::compute(const CanonicalLight& light, std::vector<std::uint8_t
         st.have_grid = true;
     }
     const core::RayLight ray{light.Lu, light.s};
+    const cpu::CanonicalRect rect =
+        cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
     std::vector<std::uint8_t> canonical_mask;
     if (o.backend == Backend::Brute) {
-        canonical_mask = cpu::query_grid_brute(st.grid, ray, o.threads, o.progress);
+        canonical_mask = cpu::query_rect_brute(st.grid, ray, rect, o.threads, o.progress);
     } else {
         const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-        cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, o.threads);
-        canonical_mask = cpu::query_grid_smap(st.smap, st.grid, o.threads, o.progress);
+        cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
+        canonical_mask = cpu::query_rect_smap(st.smap, st.grid, rect, o.threads, o.progress);
     }
-    mask = core::from_canonical(canonical_mask, st.width, st.height, light.octant);
+    mask = core::from_canonical(canonical_mask, target.width, target.height, light.octant);
 }
 
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,

@@ -123,12 +123,12 @@ public:
         // A first trace point off the map ends the ray (the reference's definition of lit).
         if (!(v0 >= 0.0 && v0 <= double(N_ - 1))) return false;
         int Tv = int(v0);
-        double Tu = core::sample_position(P, light_, Tv);
+        core::SamplePos Tu = core::sample_position(P, light_, Tv);
         if (!core::inside_row(Tu, W_)) return false;
         // The integer beam of P's ray (the fix of defect f).
         const int beam = int(std::floor(P.u - Lu_ * P.v));
-        auto lookup_u = [&](double tu, int tv) {
-            return d_.float_texel_mapping ? int(std::floor(GetU(tu, tv))) : beam + floor_luv(tv);
+        auto lookup_u = [&](const core::SamplePos& tu, int tv) {
+            return d_.float_texel_mapping ? int(std::floor(GetU(tu.value(), tv))) : beam + floor_luv(tv);
         };
         int lookupU = lookup_u(Tu, Tv);
         if (!black(lookupU, Tv) && d_.skip_white_t0) {
@@ -161,7 +161,7 @@ private:
     double GetA(int u, int v) const { return double(u) + fract(Lu_ * double(v)); }
     double GetU(double a, int v) const { return a - fract(Lu_ * double(v)); }
 
-    bool sample_above(const core::QueryPoint& P, int Tv, double Tu) const {
+    bool sample_above(const core::QueryPoint& P, int Tv, const core::SamplePos& Tu) const {
         const double h = core::sample_height(g_.row(Tv), Tu);  // NaN > w is false
         return h > core::ray_height(P, light_, Tv);
     }

@@ -161,7 +161,7 @@ Case random_case(const SearchSpace& space, std::uint64_t seed) {
 bool maximum_inside_ray(const Case& c, const QueryPoint& P) {
     std::vector<double> excess;  // h' - w' of the samples from T0 on (-inf: nodata)
     for (int vs = int(std::floor(P.v)); vs >= 0 && vs <= c.g.N - 1; --vs) {
-        const double u = core::sample_position(P, c.L, vs);
+        const core::SamplePos u = core::sample_position(P, c.L, vs);
         if (!core::inside_row(u, c.g.W)) break;
         const double e = core::sample_height(c.g.row(vs), u) - core::ray_height(P, c.L, vs);
         excess.push_back(std::isnan(e) ? -INFINITY : e);
@@ -230,11 +230,11 @@ std::string first_hit(const Case& c, const QueryPoint& P) {
     std::ostringstream os;
     os.precision(17);
     for (int vs = int(std::floor(P.v)); vs >= 0 && vs <= c.g.N - 1; --vs) {
-        const double u = core::sample_position(P, c.L, vs);
+        const core::SamplePos u = core::sample_position(P, c.L, vs);
         if (!core::inside_row(u, c.g.W)) break;
         const double h = core::sample_height(c.g.row(vs), u), w = core::ray_height(P, c.L, vs);
         if (h > w) {
-            os << "first hit v'=" << vs << " u'=" << u << " h'=" << h << " w'=" << w;
+            os << "first hit v'=" << vs << " u'=" << u.value() << " h'=" << h << " w'=" << w;
             return os.str();
         }
     }

@@ -19,24 +19,25 @@ layout(push_constant, std430) uniform Push {
     uint words;
 } pc;
 
-// sample_height of core/ray.hpp at u on canonical row `line` (u inside the row), or
-// `valid = false` when a touched cell is nodata (the CPU's NaN, which never occludes).
-double sample_height(int line, double u, out bool valid) {
+// sample_height of core/ray.hpp at the sample (cell, frac) on canonical row `line` (inside
+// the row), or `valid = false` when a touched cell is nodata (the CPU's NaN, which never
+// occludes).
+double sample_height(int line, int cell, double frac, out bool valid) {
     const uint row = uint(line) * uint(pc.W);
-    precise double i0 = floor(u);
-    precise double f = u - i0;
-    const uint i = uint(i0);
+    const uint i = uint(cell);
     const float c0 = pc.grid.h[row + i];
     valid = !is_nodata(c0);
     precise double h0 = double(c0);
-    if (f == 0.0) return h0;
+    if (frac == 0.0) return h0;
     const float c1 = pc.grid.h[row + i + 1];
     valid = valid && !is_nodata(c1);
-    precise double h = h0 + f * (double(c1) - h0);
+    precise double h = h0 + frac * (double(c1) - h0);
     return h;
 }
 
 // The grid point (u, v) at height w: its own sample (T0) cannot be above it and is skipped.
+// Sample positions as core::sample_position for a grid point: only the relative offset
+// Lu * (v - line) is rounded (translation invariance, see core/ray.hpp SamplePos).
 bool is_shadowed(int u, int v, double w) {
     precise double Pu = double(u);
     precise double Pv = double(v);
@@ -48,12 +49,15 @@ bool is_shadowed(int u, int v, double w) {
     for (int steps = 0; steps < pc.N; ++steps) {
         line = pc.next.i[uint(line) * uint(pc.stride) + uint(beam + pc.floor_luv.i[line] + kColumnOffset)];
         if (line == kNoLink) return false;
-        precise double dv = Pv - double(line);
-        precise double us = Pu - pc.Lu * dv;  // sample_position
-        if (!(us >= 0.0 && us <= double(pc.W - 1))) return false;  // inside_row
+        precise double dv = double(v - line);
+        precise double e = pc.Lu * dv;
+        precise double up = ceil(e);
+        const int cell = u - int(up);
+        precise double frac = up - e;
+        if (!(cell >= 0 && (cell < pc.W - 1 || (cell == pc.W - 1 && frac == 0.0)))) return false;  // inside_row
         precise double ws = w + pc.s * dv;  // ray_height
         bool valid;
-        precise double hs = sample_height(line, us, valid);
+        precise double hs = sample_height(line, cell, frac, valid);
         if (valid && hs > ws) return true;
     }
     atomicOr(pc.status.i[kStatusLoopCut], 1);
