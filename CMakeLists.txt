@@ -41,6 +41,8 @@ find_package(GeographicLib REQUIRED)
 find_package(date REQUIRED CONFIG)
 find_path(GEOTIFF_INCLUDE_DIR geotiff.h PATH_SUFFIXES geotiff REQUIRED)
 find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
+# tinyxml2: the VRT mosaics given as --context.
+find_package(tinyxml2 REQUIRED CONFIG)
 
 # The exactness argument (man/hillshadow.1, "EXACTNESS") relies on the reference ray cast and
 # the SMap query evaluating the same expressions with the same rounding: no FMA contraction.
@@ -81,7 +83,7 @@ target_include_directories(hillshadow_lib
 target_link_libraries(hillshadow_lib
   PUBLIC OpenMP::OpenMP_CXX
   PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} ${CMAKE_DL_LIBS}
-          ${GeographicLib_LIBRARIES} date::date-tz)
+          ${GeographicLib_LIBRARIES} date::date-tz tinyxml2::tinyxml2)
 
 # OpenImageIO lives in a module that hillshadow_lib loads at run time, not at link time.
 include(src/io/oiio_module.cmake)

@@ -8,7 +8,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev
   libtiff-dev libgeotiff-dev zlib1g-dev
   libgeographiclib-dev geographiclib-tools
-  libcli11-dev libgtest-dev
+  libcli11-dev libgtest-dev libtinyxml2-dev
   libhowardhinnant-date-dev tzdata
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3

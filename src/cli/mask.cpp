@@ -16,21 +16,22 @@ namespace hillshadow::cli {
 namespace {
 
 int run_mask(const ShadingCommandOptions& o) {
-    const ShadingInput in = prepare_shading(o, /*default_light=*/false);
-    const Dem& dem = in.dem;
+    ShadingInput in = prepare_shading(o, /*default_light=*/false);
     const CanonicalLight light = canonical_light(in.light);
     if (o.sun.verbose)
         std::fprintf(stderr, "hillshadow: light vector: Lu %.9f, s %.9f per step, octant%s%s%s\n", light.Lu, light.s,
                      light.octant.transpose ? " transpose" : "", light.octant.flip_u ? " flip-u" : "",
                      light.octant.flip_v ? " flip-v" : "");
+    const ContextGrid g = context_grid(in.target, {in.light}, o.tiles, 0, o.sun.verbose);
 
     Progress progress(o.engine.quiet);
     ShadowOptions options = shadow_options(o.engine);
     options.progress = progress.callback();
-    const OutputRaster raster = OutputRaster::bytes(
-        dem.width, dem.height, {shadow_mask(dem.heights, dem.width, dem.height, light, options)}, kMaskNodata);
+    std::vector<std::uint8_t> mask;
+    ShadowEngine(g.grid.heights, g.grid.width, g.grid.height, options).compute(light, g.target, mask);
     progress.finish();
-    write_raster(o.output.path, raster, dem.georef, write_options(o.output));
+    const OutputRaster raster = OutputRaster::bytes(g.target.width, g.target.height, {std::move(mask)}, kMaskNodata);
+    write_raster(o.output.path, raster, in.target.dem.georef, write_options(o.output));
     return 0;
 }
 

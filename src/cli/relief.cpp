@@ -14,6 +14,7 @@
 #include "hillshadow/io.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
+#include "hillshadow/tiles.hpp"
 
 namespace hillshadow::cli {
 
@@ -60,47 +61,81 @@ HillshadeParams shading_params(const Dem& dem, const ReliefOptions& o, const Res
     return p;
 }
 
-/// One exact cast-shadow mask per light direction the shading mode uses.
-std::vector<std::vector<std::uint8_t>> cast_shadows(const Dem& dem, const ReliefOptions& o, const HillshadeParams& p,
-                                                    const LightParams& base, Progress& progress) {
-    std::vector<std::vector<std::uint8_t>> masks;
-    if (o.no_cast_shadows) return masks;
-    const ShadowOptions so = shadow_options(o.engine);
-    ShadowEngine engine(dem.heights, dem.width, dem.height, so);
-    const std::vector<ShadingLight> lights = shading_lights(p);
-    for (std::size_t k = 0; k < lights.size(); ++k) {
+/// The light parameters of every direction the shading mode uses.
+std::vector<LightParams> lights_of(const ReliefOptions& o, const HillshadeParams& p, const LightParams& base) {
+    std::vector<LightParams> out;
+    if (o.no_cast_shadows) return out;
+    for (const ShadingLight& l : shading_lights(p)) {
         LightParams lp = base;
-        lp.azimuth_deg = lights[k].azimuth_deg;
-        lp.altitude_deg = lights[k].altitude_deg;
+        lp.azimuth_deg = l.azimuth_deg;
+        lp.altitude_deg = l.altitude_deg;
+        out.push_back(lp);
+    }
+    return out;
+}
+
+/// One exact cast-shadow mask of the target per light direction.
+std::vector<std::vector<std::uint8_t>> cast_shadows(const ContextGrid& g, const ReliefOptions& o,
+                                                    const std::vector<LightParams>& lights, Progress& progress) {
+    std::vector<std::vector<std::uint8_t>> masks;
+    if (lights.empty()) return masks;
+    ShadowEngine engine(g.grid.heights, g.grid.width, g.grid.height, shadow_options(o.engine));
+    for (std::size_t k = 0; k < lights.size(); ++k) {
         masks.emplace_back();
-        engine.compute(canonical_light(lp), masks.back());
+        engine.compute(canonical_light(lights[k]), g.target, masks.back());
         progress.callback()(double(k + 1) / double(lights.size() + 1));
     }
     return masks;
 }
 
-OutputRaster relief_raster(const Dem& dem, const ReliefOptions& o, const HillshadeParams& p,
-                           const std::vector<std::vector<std::uint8_t>>& masks) {
+/// The shading of the target: gdaldem's 3x3 window takes the target's edge pixels' neighbours
+/// from the context, so a tile's edges shade as the same pixels of the whole mosaic do.
+template <typename T, typename Shade>
+std::vector<T> shade_target(const ContextGrid& g, const std::vector<std::vector<std::uint8_t>>& masks, Shade&& shade) {
+    const PixelWindow all{0, 0, g.grid.width, g.grid.height};
+    const PixelWindow area = window_intersection(window_grown(g.target, 1), all);
+    const PixelWindow target_in_area{g.target.x0 - area.x0, g.target.y0 - area.y0, g.target.width, g.target.height};
+    // The masks cover the target; the neighbours around it are shaded and then cut away.
+    std::vector<std::vector<std::uint8_t>> area_masks;
     std::vector<const std::uint8_t*> shadows;
-    for (const auto& m : masks) shadows.push_back(m.data());
+    for (const auto& m : masks) {
+        if (area == g.target) {
+            shadows.push_back(m.data());
+            continue;
+        }
+        area_masks.emplace_back(area.pixel_count(), kMaskLit);
+        paste_grid(m, target_in_area, area_masks.back(), area.width);
+        shadows.push_back(area_masks.back().data());
+    }
+    const std::vector<float> heights = area == all ? std::vector<float>() : crop_grid(g.grid.heights, g.grid.width, area);
+    std::vector<T> shaded = shade(area == all ? g.grid.heights : heights, area.width, area.height, shadows);
+    return area == g.target ? shaded : crop_grid(shaded, area.width, target_in_area);
+}
+
+OutputRaster relief_raster(const ContextGrid& g, const ReliefOptions& o, const HillshadeParams& p,
+                           const std::vector<std::vector<std::uint8_t>>& masks) {
+    const int w = g.target.width, h = g.target.height;
     if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR)  // shading in 0..1
-        return OutputRaster::floats(dem.width, dem.height,
-                                    hillshade_float(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength));
+        return OutputRaster::floats(w, h, shade_target<float>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
+                                        return hillshade_float(heights, aw, ah, p, s, o.shadow_strength);
+                                    }));
     // gdaldem's Byte: 1..255, 0 = nodata.
-    return OutputRaster::bytes(dem.width, dem.height,
-                               {hillshade_byte(dem.heights, dem.width, dem.height, p, shadows, o.shadow_strength)}, 0);
+    return OutputRaster::bytes(w, h, {shade_target<std::uint8_t>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
+                                   return hillshade_byte(heights, aw, ah, p, s, o.shadow_strength);
+                               })},
+                               0);
 }
 
 int run_relief(const ReliefOptions& o) {
-    const ShadingInput in = prepare_shading(o, /*default_light=*/true);
-    const Dem& dem = in.dem;
-    const LightParams& lp = in.light;
-    const HillshadeParams params = shading_params(dem, o, in.sun, lp);
+    ShadingInput in = prepare_shading(o, /*default_light=*/true);
+    const HillshadeParams params = shading_params(in.target.dem, o, in.sun, in.light);
+    const std::vector<LightParams> lights = lights_of(o, params, in.light);
+    const ContextGrid g = context_grid(in.target, lights, o.tiles, /*margin=*/1, o.sun.verbose);
     Progress progress(o.engine.quiet);
-    const auto masks = cast_shadows(dem, o, params, lp, progress);
-    const OutputRaster raster = relief_raster(dem, o, params, masks);
+    const auto masks = cast_shadows(g, o, lights, progress);
+    const OutputRaster raster = relief_raster(g, o, params, masks);
     progress.finish();
-    write_raster(o.output.path, raster, dem.georef, write_options(o.output));
+    write_raster(o.output.path, raster, in.target.dem.georef, write_options(o.output));
     return 0;
 }
 

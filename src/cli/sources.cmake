@@ -4,6 +4,7 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/invocation.cpp
   src/cli/legacy_spellings.cpp
   src/cli/common_options.cpp
+  src/cli/tile_context.cpp
   src/cli/progress.cpp
   src/cli/sun_options.cpp
   src/cli/mask.cpp

@@ -144,13 +144,15 @@ void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o) {
     add_sun_options(app, o.sun);
     add_light_options(app, o.light);
     add_engine_options(app, o.engine);
+    add_tile_options(app, o.tiles);
 }
 
 ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light) {
     check_output(o.output);
-    ShadingInput in{read_dem(o.input.path, o.input.band), {}, {}};
-    in.sun = resolve_sun(in.dem, o.input.path, o.sun, o.engine, default_light);
-    in.light = resolve_light(in.dem, o.input, o.light, o.engine, in.sun.grid_azimuth_deg, in.sun.altitude_deg);
+    ShadingInput in{open_target(o.input, o.tiles), {}, {}};
+    const Dem& dem = in.target.dem;
+    in.sun = resolve_sun(dem, o.input.path, o.sun, o.engine, default_light);
+    in.light = resolve_light(dem, o.input, o.light, o.engine, in.sun.grid_azimuth_deg, in.sun.altitude_deg);
     return in;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/common_options.hpp"
+#include "cli/tile_context.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/sun.hpp"
 
@@ -55,13 +56,16 @@ struct ShadingCommandOptions {
     SunOptions sun;
     LightOptions light;
     EngineOptions engine;
+    TileOptions tiles;
 };
 void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o);
 
-/// What a shading command works on once its options are resolved against the DEM: the output
-/// is checked first (nothing is computed for an output that cannot be written).
+/// What a shading command works on once its options are resolved against the target (the
+/// input, or its --srcwin/--projwin window: the sun, the ground pixel size and the observer's
+/// height are the target centre's): the output is checked first (nothing is computed for an
+/// output that cannot be written).
 struct ShadingInput {
-    Dem dem;
+    Target target;
     ResolvedSun sun;
     LightParams light;  ///< grid azimuth, altitude, ground pixel sizes, -z, -s
 };

@@ -1,6 +1,7 @@
 # Core algorithm room: pure, no I/O.
 list(APPEND HILLSHADOW_SOURCES
   src/core/canonical.cpp
+  src/core/reach.cpp
   src/core/smap_classify.cpp
   src/core/smap_links.cpp
 )

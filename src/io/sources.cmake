@@ -10,6 +10,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/io/gdal_tiff_text.cpp
   src/io/geotiff_georef.cpp
   src/io/geotiff_writer.cpp
+  src/io/mosaic.cpp
   src/io/oiio_loader.cpp
   src/io/raster_writer.cpp
   src/io/tiff_messages.cpp
@@ -17,4 +18,5 @@ list(APPEND HILLSHADOW_SOURCES
   src/io/tiff_predictor.cpp
   src/io/tiff_reader.cpp
   src/io/tiff_tags.cpp
+  src/io/vrt.cpp
 )

@@ -91,6 +91,14 @@ BandAccess band_access(TIFF* tif, const PixelLayout& l, int channel) {
     return a;
 }
 
+// Where decoded pixels go: the file's columns [x0, x1) and rows [y0, y1), pixel (x0, y0)
+// at out[0], rows `stride` floats apart.
+struct Clip {
+    std::uint32_t x0, y0, x1, y1;
+    float* out;
+    std::size_t stride;
+};
+
 // Decodes blocks (strips or tiles) of one band and converts them into the heights.
 class BandReader {
 public:
@@ -102,10 +110,13 @@ public:
         storage_.resize((std::size_t(a_.block_bytes) + 7) / 8);
     }
 
-    // The block whose top-left pixel is (x0, y0), into the rows of out (width floats each).
-    std::size_t read_block(std::uint32_t x0, std::uint32_t y0, float* out) {
+    // The part of the block whose top-left pixel is (x0, y0) that lies in `clip`.
+    std::size_t read_block(std::uint32_t x0, std::uint32_t y0, const Clip& clip) {
         const std::uint32_t rows = std::min(l_.block_height, l_.height - y0);
         const std::uint32_t cols = std::min(l_.block_width, l_.width - x0);
+        const std::uint32_t c0 = std::max(x0, clip.x0), c1 = std::min(x0 + cols, clip.x1);
+        const std::uint32_t r0 = std::max(y0, clip.y0), r1 = std::min(y0 + rows, clip.y1);
+        if (c0 >= c1 || r0 >= r1) return 0;
         unsigned char* buffer = reinterpret_cast<unsigned char*>(storage_.data());
         const std::uint32_t index = l_.tiled ? TIFFComputeTile(tif_, x0, y0, 0, a_.plane)
                                              : TIFFComputeStrip(tif_, y0, a_.plane);
@@ -116,9 +127,10 @@ public:
             !undo_float_predictor(tif_, buffer, rows, std::size_t(a_.row_bytes), a_.stride, l_.bits / 8u, scratch_))
             fail_block(index);
         std::size_t invalid = 0;
-        for (std::uint32_t r = 0; r < rows; ++r)
-            invalid += convert_(buffer + std::size_t(r) * std::size_t(a_.row_bytes), a_.first, a_.stride, cols,
-                                l_.bits, nodata_, out + std::size_t(y0 + r) * l_.width + x0);
+        for (std::uint32_t r = r0; r < r1; ++r)
+            invalid += convert_(buffer + std::size_t(r - y0) * std::size_t(a_.row_bytes),
+                                a_.first + std::size_t(c0 - x0) * a_.stride, a_.stride, c1 - c0, l_.bits, nodata_,
+                                clip.out + std::size_t(r - clip.y0) * clip.stride + (c0 - clip.x0));
         return invalid;
     }
 
@@ -197,9 +209,24 @@ std::size_t read_band(TIFF* tif, const PixelLayout& l, int channel, std::optiona
     BandReader reader(tif, l, channel, nodata, path);
     out.resize(std::size_t(l.width) * l.height);
     quiet_libtiff();  // only errors from decoding belong in the message
+    const Clip all{0, 0, l.width, l.height, out.data(), l.width};
     std::size_t invalid = 0;
     for (std::uint32_t y0 = 0; y0 < l.height; y0 += l.block_height)
-        for (std::uint32_t x0 = 0; x0 < l.width; x0 += l.block_width) invalid += reader.read_block(x0, y0, out.data());
+        for (std::uint32_t x0 = 0; x0 < l.width; x0 += l.block_width) invalid += reader.read_block(x0, y0, all);
+    return invalid;
+}
+
+std::size_t read_band_window(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata,
+                             std::uint32_t x0, std::uint32_t y0, std::uint32_t width, std::uint32_t height,
+                             float* out, std::size_t out_stride, const std::string& path) {
+    BandReader reader(tif, l, channel, nodata, path);
+    quiet_libtiff();
+    const Clip clip{x0, y0, x0 + width, y0 + height, out, out_stride};
+    std::size_t invalid = 0;
+    // Only the blocks that meet the window are decoded.
+    const std::uint32_t first_row = y0 - y0 % l.block_height, first_col = x0 - x0 % l.block_width;
+    for (std::uint32_t by = first_row; by < y0 + height; by += l.block_height)
+        for (std::uint32_t bx = first_col; bx < x0 + width; bx += l.block_width) invalid += reader.read_block(bx, by, clip);
     return invalid;
 }
 

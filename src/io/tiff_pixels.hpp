@@ -39,4 +39,11 @@ std::string sample_type_name(const PixelLayout& layout);
 std::size_t read_band(TIFF* tif, const PixelLayout& layout, int channel, std::optional<double> nodata,
                       std::vector<float>& out, const std::string& path);
 
+/// The same for the file's columns [x0, x0 + width) and rows [y0, y0 + height) only (inside
+/// the raster): only the strips or tiles that meet them are decoded. Pixel (x0, y0) goes to
+/// out[0], rows out_stride floats apart.
+std::size_t read_band_window(TIFF* tif, const PixelLayout& layout, int channel, std::optional<double> nodata,
+                             std::uint32_t x0, std::uint32_t y0, std::uint32_t width, std::uint32_t height,
+                             float* out, std::size_t out_stride, const std::string& path);
+
 }  // namespace hillshadow::io

@@ -59,25 +59,32 @@ bool has_tiff_signature(const std::string& path) {
     return false;
 }
 
-Dem read_tiff_dem(const std::string& path, const std::string& band) {
+TiffRaster open_tiff_raster(const std::string& path, const std::string& band) {
     // The checks run in the order of the messages users know: file, band, sample type, tags.
-    TiffHandle tif = open_raster(path);
-    const PixelLayout layout = checked_layout(tif.get(), path);
-    Dem dem;
-    dem.width = int(layout.width);
-    dem.height = int(layout.height);
+    TiffRaster r{open_raster(path), {}, 0, {}};
+    r.layout = checked_layout(r.tif.get(), path);
+    Dem& dem = r.header;
+    dem.width = int(r.layout.width);
+    dem.height = int(r.layout.height);
     dem.format = "tiff";
-    const ChannelChoice choice = choose_channel(Channels{layout.samples, {}}, dem.format, band, path);
+    const ChannelChoice choice = choose_channel(Channels{r.layout.samples, {}}, dem.format, band, path);
     dem.channel = choice.label;
-    dem.sample_type = sample_type_of(layout);
+    r.channel = choice.index;
+    dem.sample_type = sample_type_of(r.layout);
     if (dem.sample_type.empty())
-        throw Error(path + ": unsupported sample type " + sample_type_name(layout) +
+        throw Error(path + ": unsupported sample type " + sample_type_name(r.layout) +
                     " (expected Int16, UInt16, Int32, UInt32, Float32, Float64 or half)");
 
-    TiffMetadata meta = read_tiff_metadata(tif.get(), path);
+    TiffMetadata meta = read_tiff_metadata(r.tif.get(), path);
     dem.georef = std::move(meta.georef);
     if (meta.gdal_nodata) dem.nodata = parse_nodata(*meta.gdal_nodata, path);
-    dem.nodata_count = read_band(tif.get(), layout, choice.index, dem.nodata, dem.heights, path);
+    return r;
+}
+
+Dem read_tiff_dem(const std::string& path, const std::string& band) {
+    TiffRaster r = open_tiff_raster(path, band);
+    Dem dem = std::move(r.header);
+    dem.nodata_count = read_band(r.tif.get(), r.layout, r.channel, dem.nodata, dem.heights, path);
     return dem;
 }
 

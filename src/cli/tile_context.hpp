@@ -1,0 +1,50 @@
+// The options every shading command shares for seamless tiles (--context, --srcwin,
+// --projwin, --max-distance) and what they resolve to: the target (the input, or a window of
+// it) and the grid around it that the lights can reach. See include/hillshadow/tiles.hpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/common_options.hpp"
+#include "hillshadow/light.hpp"
+#include "hillshadow/raster.hpp"
+#include "hillshadow/tiles.hpp"
+
+namespace hillshadow::cli {
+
+struct TileOptions {
+    std::vector<std::string> context;
+    std::vector<int> srcwin;      ///< XOFF YOFF XSIZE YSIZE, or empty
+    std::vector<double> projwin;  ///< ULX ULY LRX LRY, or empty
+    std::optional<double> max_distance;
+};
+void add_tile_options(CLI::App* app, TileOptions& tiles);
+
+/// The input's mosaic and the target cut from it.
+struct Target {
+    DemMosaic mosaic;
+    PixelWindow window;  ///< in the input's grid
+    Dem dem;             ///< the target's heights; its georef is the target's (written to outputs)
+};
+/// @exception Error  unreadable or mismatched rasters, a window not inside the input.
+Target open_target(const InputOptions& in, const TileOptions& tiles);
+
+/// What the engine works on: the heights of a window around the target, and where the target
+/// lies in it.
+struct ContextGrid {
+    Dem grid;
+    PixelWindow target;  ///< relative to grid
+};
+
+/// The grid for these lights (every above-horizon light of a series, the four of a
+/// multidirectional relief), `margin` pixels of neighbours around the target as well (the
+/// 3x3 shading window). Without context and window it is the input itself, moved out of
+/// target.dem (target.dem.heights is then empty). -v reports the windows.
+ContextGrid context_grid(Target& target, const std::vector<LightParams>& lights, const TileOptions& tiles, int margin,
+                         bool verbose);
+
+}  // namespace hillshadow::cli

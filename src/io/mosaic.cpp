@@ -1,0 +1,200 @@
+// DemMosaic: the input DEM and the rasters around it on one pixel grid, read by windows
+// (only the strips or tiles that meet a window are decoded). See include/hillshadow/tiles.hpp.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/tiles.hpp"
+#include "io/tiff_reader.hpp"
+#include "io/vrt.hpp"
+
+namespace hillshadow {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr double kLatticeTolerance = 1e-6;  ///< pixels: how far off the input's lattice an origin may be
+constexpr std::uint16_t kAsciiParamsTag = 34737;
+
+/// GeoKey entries (key, location, count, value) whose values are not citations: two CRSs are
+/// the same when these and the double parameters agree (the text of citations may differ).
+std::vector<std::uint16_t> crs_keys(const GeoTiffTags& t) {
+    std::vector<std::uint16_t> keys;
+    for (std::size_t i = 4; i + 3 < t.key_directory.size(); i += 4)
+        if (t.key_directory[i + 1] != kAsciiParamsTag) keys.insert(keys.end(), &t.key_directory[i], &t.key_directory[i + 4]);
+    return keys;
+}
+
+bool same_crs(const Georef& a, const Georef& b) {
+    if (a.geographic != b.geographic || a.projected != b.projected) return false;
+    if (a.epsg || b.epsg) return a.epsg == b.epsg;
+    return crs_keys(a.tags) == crs_keys(b.tags) && a.tags.double_params == b.tags.double_params;
+}
+
+std::string crs_name(const Georef& g) {
+    if (g.epsg) return "EPSG:" + std::to_string(*g.epsg);
+    if (!g.has_crs()) return "no CRS";
+    return g.citation.empty() ? "a user-defined CRS" : "'" + g.citation + "'";
+}
+
+/// Where a raster with geotransform gt lies in the input's pixel grid (its pixel (0, 0)).
+void place_on_lattice(const std::array<double, 6>& input, const std::array<double, 6>& gt, const std::string& path,
+                      int& x0, int& y0) {
+    const auto same_size = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(a); };
+    if (!same_size(input[1], gt[1]) || !same_size(input[5], gt[5]))
+        throw Error(path + ": pixel size " + std::to_string(gt[1]) + " x " + std::to_string(gt[5]) +
+                    " differs from the input's " + std::to_string(input[1]) + " x " + std::to_string(input[5]) +
+                    ": the context must share the input's pixel grid");
+    const double fx = (gt[0] - input[0]) / input[1], fy = (gt[3] - input[3]) / input[5];
+    if (std::abs(fx - std::round(fx)) > kLatticeTolerance || std::abs(fy - std::round(fy)) > kLatticeTolerance)
+        throw Error(path + ": origin is not a whole number of pixels from the input's (offset " + std::to_string(fx) +
+                    ", " + std::to_string(fy) + " pixels): the context must share the input's pixel grid");
+    if (std::abs(fx) > 1e9 || std::abs(fy) > 1e9) throw Error(path + ": too far from the input to be its context");
+    x0 = int(std::lround(fx));
+    y0 = int(std::lround(fy));
+}
+
+/// The header of a GeoTIFF context raster, checked against the input.
+Dem context_header(const std::string& path, const std::string& band, const Dem& input) {
+    if (!io::has_tiff_signature(path)) throw Error(path + ": context rasters must be GeoTIFF tiles or a VRT of them");
+    Dem h = io::open_tiff_raster(path, band).header;
+    if (!same_crs(input.georef, h.georef))
+        throw Error(path + ": CRS (" + crs_name(h.georef) + ") differs from the input's (" + crs_name(input.georef) + ")");
+    if (!h.georef.geotransform) throw Error(path + ": no geotransform: cannot place it around the input");
+    return h;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec);
+}
+
+void require_file(const std::string& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such file (context raster)");
+}
+
+void replace_value_by_nan(float* row, int count, double value) {
+    const float v = float(value);
+    for (int i = 0; i < count; ++i)
+        if (row[i] == v) row[i] = kNaN;
+}
+
+}  // namespace
+
+DemMosaic::DemMosaic(const std::string& input, const std::string& band, const std::vector<std::string>& context)
+    : input_path_(input) {
+    const bool tiff = io::has_tiff_signature(input);
+    input_ = tiff ? io::open_tiff_raster(input, band).header : read_dem(input, band);
+    if (!tiff) input_pixels_ = std::move(input_.heights);
+    input_.heights.clear();
+    const Georef& g = input_.georef;
+    const bool earth = !g.ellipsoid || std::abs(g.ellipsoid->a - 6378137.0) < 50000.0;
+    earth_bound_ = g.has_crs() && earth;
+    if (!context.empty() && (!tiff || !g.geotransform || !g.has_crs()))
+        throw Error(input + ": --context needs a georeferenced GeoTIFF input (a CRS and a geotransform) to place the context");
+    for (const std::string& path : context) {
+        require_file(path);
+        if (same_file(path, input)) continue;  // a glob of the tile folder holds the input too
+        if (io::is_vrt(path)) add_vrt(path, band);
+        else add_tiff(path, band);
+    }
+    sources_.push_back({input, band, {0, 0, input_.width, input_.height}, 0, 0, std::nullopt});
+    for (const MosaicSource& s : sources_) extent_ = window_union(extent_, {s.x0, s.y0, s.file_window.width, s.file_window.height});
+}
+
+void DemMosaic::add_tiff(const std::string& path, const std::string& band) {
+    const Dem h = context_header(path, band, input_);
+    MosaicSource s{path, band, {0, 0, h.width, h.height}, 0, 0, std::nullopt};
+    place_on_lattice(*input_.georef.geotransform, *h.georef.geotransform, path, s.x0, s.y0);
+    sources_.push_back(s);
+}
+
+void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
+    const io::VrtMosaic vrt = io::read_vrt(path, band);
+    int vx = 0, vy = 0;
+    place_on_lattice(*input_.georef.geotransform, vrt.geotransform, path, vx, vy);
+    for (MosaicSource s : vrt.sources) {
+        require_file(s.path);
+        const Dem h = context_header(s.path, s.band, input_);
+        if (!PixelWindow{0, 0, h.width, h.height}.contains(s.file_window))
+            throw Error(path + ": source '" + s.path + "' SrcRect reaches beyond the file");
+        s.x0 += vx;
+        s.y0 += vy;
+        if (same_file(s.path, input_path_)) continue;  // the input supplies its own pixels
+        sources_.push_back(s);
+    }
+}
+
+Dem DemMosaic::read(const PixelWindow& window) const {
+    Dem d = input_;
+    d.width = window.width;
+    d.height = window.height;
+    d.heights.assign(window.pixel_count(), kNaN);
+    d.georef = georef_of_window(input_.georef, window);
+    for (const MosaicSource& s : sources_) {
+        const PixelWindow placed{s.x0, s.y0, s.file_window.width, s.file_window.height};
+        const PixelWindow part = window_intersection(window, placed);
+        if (part.empty()) continue;
+        float* out = d.heights.data() + std::size_t(part.y0 - window.y0) * window.width + (part.x0 - window.x0);
+        const int fx = s.file_window.x0 + part.x0 - s.x0, fy = s.file_window.y0 + part.y0 - s.y0;
+        if (&s == &sources_.back() && !input_pixels_.empty()) {
+            for (int r = 0; r < part.height; ++r)
+                std::copy_n(input_pixels_.data() + std::size_t(fy + r) * input_.width + fx, part.width,
+                            out + std::size_t(r) * window.width);
+        } else {
+            io::TiffRaster t = io::open_tiff_raster(s.path, s.band);
+            io::read_band_window(t.tif.get(), t.layout, t.channel, t.header.nodata, std::uint32_t(fx), std::uint32_t(fy),
+                                 std::uint32_t(part.width), std::uint32_t(part.height), out, std::size_t(window.width), s.path);
+        }
+        if (s.extra_nodata)
+            for (int r = 0; r < part.height; ++r) replace_value_by_nan(out + std::size_t(r) * window.width, part.width, *s.extra_nodata);
+    }
+    d.nodata_count = std::size_t(std::count_if(d.heights.begin(), d.heights.end(), [](float h) { return std::isnan(h); }));
+    return d;
+}
+
+double DemMosaic::highest_height() const {
+    double highest = -std::numeric_limits<double>::infinity();
+    for (const MosaicSource& s : sources_) {
+        const PixelWindow placed{s.x0, s.y0, s.file_window.width, s.file_window.height};
+        const Dem part = read(placed);
+        for (float h : part.heights)
+            if (h > highest) highest = h;  // NaN compares false
+    }
+    return highest;
+}
+
+Georef georef_of_window(const Georef& georef, const PixelWindow& w) {
+    Georef g = georef;
+    if (!g.geotransform) return g;
+    std::array<double, 6>& gt = *g.geotransform;
+    gt[0] += w.x0 * gt[1] + w.y0 * gt[2];
+    gt[3] += w.x0 * gt[4] + w.y0 * gt[5];
+    // The model tags, as gdal_translate writes them: one tiepoint at raster (0, 0) (a pixel
+    // centre for PixelIsPoint files), or the transformation's translation.
+    const double half = g.pixel_is_point ? 0.5 : 0.0;
+    if (!g.tags.transformation.empty() && g.tags.transformation.size() >= 16) {
+        g.tags.transformation[3] = gt[0] + half * gt[1];
+        g.tags.transformation[7] = gt[3] + half * gt[5];
+    } else if (!g.tags.tiepoints.empty()) {
+        g.tags.tiepoints = {0.0, 0.0, 0.0, gt[0] + half * gt[1], gt[3] + half * gt[5], 0.0};
+    }
+    return g;
+}
+
+PixelWindow window_from_projwin(const Georef& georef, double ulx, double uly, double lrx, double lry) {
+    if (!georef.geotransform) throw UsageError("--projwin needs a georeferenced input (a geotransform)");
+    const std::array<double, 6>& gt = *georef.geotransform;
+    // gdal_translate: offsets rounded down (with a 0.001 pixel tolerance), sizes to nearest.
+    const double c0 = (ulx - gt[0]) / gt[1], r0 = (uly - gt[3]) / gt[5];
+    const double c1 = (lrx - gt[0]) / gt[1], r1 = (lry - gt[3]) / gt[5];
+    const double x0 = std::floor(c0 + 0.001), y0 = std::floor(r0 + 0.001);
+    const double w = std::floor(c1 - c0 + 0.5), h = std::floor(r1 - r0 + 0.5);
+    if (!(std::abs(x0) < 2e9 && std::abs(y0) < 2e9 && w < 2e9 && h < 2e9)) throw UsageError("--projwin: window out of range");
+    return {int(x0), int(y0), int(w), int(h)};
+}
+
+}  // namespace hillshadow
