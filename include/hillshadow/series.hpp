@@ -47,10 +47,11 @@ struct SeriesResult {
     std::vector<float> sunhours, firstlight, lastlight;  ///< empty when not requested
 };
 
-/// Computes the masks of every sample (ShadowEngine: one DEM, many lights), hands each to
-/// on_mask (may be empty) as soon as it is computed, and accumulates the products.
-/// progress(done, total) is called after each sample.
-SeriesResult run_series(const std::vector<float>& heights, int width, int height,
+/// Computes the masks of every sample (ShadowEngine: one DEM, many lights) for the pixels of
+/// target (the whole grid, or a window of it with the rest as context: ShadowEngine's target
+/// window), hands each to on_mask (may be empty) as soon as it is computed, and accumulates
+/// the products, target-sized. progress(done, total) is called after each sample.
+SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,
                         const ShadowOptions& options,
                         const std::function<void(int, const std::vector<std::uint8_t>&)>& on_mask,

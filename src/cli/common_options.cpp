@@ -69,6 +69,10 @@ void add_input_options(CLI::App* app, InputOptions& in) {
 
 void add_output_options(CLI::App* app, OutputOptions& out) {
     app->add_option("OUTPUT", out.path, "Output raster (written atomically)")->required();
+    add_format_options(app, out);
+}
+
+void add_format_options(CLI::App* app, OutputOptions& out) {
     app->add_option("--of", out.format, "Output format: GTiff, EXR or PNG (default: from the extension)")
         ->check(CLI::IsMember({"GTiff", "EXR", "PNG"}, CLI::ignore_case));
     app->add_option("--co", out.creation_options,

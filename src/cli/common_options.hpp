@@ -44,6 +44,8 @@ struct EngineOptions {
 
 void add_input_options(CLI::App* app, InputOptions& in);
 void add_output_options(CLI::App* app, OutputOptions& out);
+/// --of and --co alone (commands that name their outputs themselves).
+void add_format_options(CLI::App* app, OutputOptions& out);
 void add_light_options(CLI::App* app, LightOptions& light);
 void add_engine_options(CLI::App* app, EngineOptions& engine);
 

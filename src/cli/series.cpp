@@ -14,6 +14,7 @@
 #include "cli/common_options.hpp"
 #include "cli/series_plan.hpp"
 #include "cli/sun_options.hpp"
+#include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/io.hpp"
@@ -26,12 +27,13 @@ namespace {
 
 struct SeriesOptions {
     InputOptions input;
+    SunOptions sun;  ///< the place, refraction, delta T, -v (the instants come from the day)
     LightOptions light;
     EngineOptions engine;
+    TileOptions tiles;
+    OutputOptions output;  ///< --of and --co; the names come from --outdir or -o
     std::string date, date_range, tz, from, to, step, products = "sunhours,firstlight,lastlight";
-    std::string outdir, prefix, format;
-    std::vector<std::string> creation_options;
-    std::optional<double> lat, lon;
+    std::string outdir, prefix;
     bool separate = false;
 };
 
@@ -61,7 +63,7 @@ public:
     void step(int done) {
         if (quiet_ || total_ == 0) return;
         if (tty_) return bar(done);
-        const int tick = done * 40 / total_;
+        const int tick = done * 40 / total_;  // GDAL's 40 ticks: "0...10...20..."
         for (int t = printed_ + 1; t <= tick; ++t) std::fputs(t % 4 == 0 ? std::to_string(t * 100 / 40).c_str() : ".", stderr);
         printed_ = std::max(printed_, tick);
         if (done == total_) std::fputs(" - done.\n", stderr);
@@ -78,7 +80,7 @@ private:
         if (done == total_) std::fputs("\n", stderr);
     }
     bool quiet_;
-    int total_, printed_ = 0;
+    int total_, printed_ = -1;
     bool tty_;
     Clock::time_point start_;
 };
@@ -88,10 +90,31 @@ std::string output_prefix(const SeriesOptions& o) {
     return (std::filesystem::path(o.outdir) / std::filesystem::path(o.input.path).stem()).string();
 }
 
+/// The file name ending of the output format (--of, default GTiff).
+std::string extension(const SeriesOptions& o) {
+    switch (resolve_output_format(o.output.format, o.output.format.empty() ? "x.tif" : "")) {
+        case OutputFormat::EXR: return ".exr";
+        case OutputFormat::PNG: return ".png";
+        default: return ".tif";
+    }
+}
+
+/// Creates the folder the outputs go to (as mkdir -p) and checks it can be written.
+void prepare_output_folder(const std::string& prefix, const std::string& first_output) {
+    const std::filesystem::path folder = std::filesystem::path(prefix).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::exists(folder, ec) && !std::filesystem::create_directories(folder, ec))
+        throw Error(folder.string() + ": cannot create the output folder: " + ec.message());
+    check_output_writable(first_output);
+}
+
 SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
     SunContext c;
     c.tz = o.tz;
     c.elevation_m = center_height(dem);
+    c.pressure_mbar = o.sun.pressure_mbar;
+    c.temperature_c = o.sun.temperature_c;
+    c.delta_t_s = o.sun.delta_t_s;
     std::optional<DemGeodesy> geo;
     if (dem.georef.has_crs() && dem.georef.geotransform) {
         try {
@@ -99,49 +122,60 @@ SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
         } catch (const Error&) {
         }
     }
-    if (!o.lat && !geo)
+    if (!o.sun.lat && !geo)
         throw UsageError("cannot locate the centre of '" + o.input.path + "' on the Earth: give --lat/--lon");
-    c.lat = o.lat ? *o.lat : geo->center.lat_deg;
-    c.lon = o.lon ? *o.lon : geo->center.lon_deg;
-    c.convergence_deg = geo ? geo->convergence_deg : 0.0;
-    if (!geo) warn(o.engine, "no CRS: assuming grid north is true north");
+    c.lat = o.sun.lat ? *o.sun.lat : geo->center.lat_deg;
+    c.lon = o.sun.lon ? *o.sun.lon : geo->center.lon_deg;
+    if (o.sun.convergence) c.convergence_deg = *o.sun.convergence;
+    else if (geo) c.convergence_deg = geo->convergence_deg;
+    else warn(o.engine, "no CRS: assuming grid north is true north (give --convergence)");
     c.base = resolve_light(dem, o.input, o.light, o.engine, 0.0, 45.0);
+    if (o.sun.verbose)
+        std::fprintf(stderr, "hillshadow: series at lat %.6f lon %.6f, convergence %.6f deg, pixel size %.6f x %.6f\n",
+                     c.lat, c.lon, c.convergence_deg, c.base.pixel_size_x, c.base.pixel_size_y);
     return c;
 }
 
-WriteOptions writer(const SeriesOptions& o) {
-    OutputOptions out;
-    out.format = o.format;
-    out.creation_options = o.creation_options;
-    return write_options(out);
-}
+WriteOptions writer(const SeriesOptions& o) { return write_options(o.output); }
 
 std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.substr(14, 2); }  // HHMM
 
-void run_day(const Dem& dem, const SeriesOptions& o, const Wanted& w, const DayPlan& day, const std::string& prefix,
-             SeriesProgress& progress, int& done) {
+void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o, const Wanted& w, const DayPlan& day,
+             const std::string& prefix, SeriesProgress& progress, int& done) {
     const ShadowOptions so = shadow_options(o.engine);
-    OutputRaster masks = OutputRaster::bytes(dem.width, dem.height, {}, kMaskNodata);
+    const int width = g.target.width, height = g.target.height;
+    const std::string ext = extension(o);
+    OutputRaster masks = OutputRaster::bytes(width, height, {}, kMaskNodata);
     const auto on_mask = [&](int k, const std::vector<std::uint8_t>& mask) {
         if (!w.masks) return;
         if (o.separate) {
-            OutputRaster one = OutputRaster::bytes(dem.width, dem.height, {mask}, kMaskNodata);
+            OutputRaster one = OutputRaster::bytes(width, height, {mask}, kMaskNodata);
             one.band_descriptions.push_back(day.sample_iso[k]);
-            write_raster(prefix + "_" + clock_name(day.sample_iso[k]) + ".tif", one, dem.georef, writer(o));
+            write_raster(prefix + "_" + clock_name(day.sample_iso[k]) + ext, one, georef, writer(o));
             return;
         }
         masks.bands_u8.push_back(mask);
         masks.band_descriptions.push_back(day.sample_iso[k]);
     };
-    const SeriesResult r = run_series(dem.heights, dem.width, dem.height, day.samples, w.products, so, on_mask,
-                                      [&](int, int) { progress.step(++done); });
+    const SeriesResult r = run_series(g.grid.heights, g.grid.width, g.grid.height, g.target, day.samples, w.products,
+                                      so, on_mask, [&](int, int) { progress.step(++done); });
     if (w.masks && !o.separate) {
         if (masks.bands_u8.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + "): no masks written");
-        else write_raster(prefix + "_masks.tif", masks, dem.georef, writer(o));
+        else write_raster(prefix + "_masks" + ext, masks, georef, writer(o));
     }
-    if (w.products.sunhours) write_raster(prefix + "_sunhours.tif", OutputRaster::floats(dem.width, dem.height, r.sunhours), dem.georef, writer(o));
-    if (w.products.firstlight) write_raster(prefix + "_firstlight.tif", OutputRaster::floats(dem.width, dem.height, r.firstlight), dem.georef, writer(o));
-    if (w.products.lastlight) write_raster(prefix + "_lastlight.tif", OutputRaster::floats(dem.width, dem.height, r.lastlight), dem.georef, writer(o));
+    if (w.products.sunhours) write_raster(prefix + "_sunhours" + ext, OutputRaster::floats(width, height, r.sunhours), georef, writer(o));
+    if (w.products.firstlight) write_raster(prefix + "_firstlight" + ext, OutputRaster::floats(width, height, r.firstlight), georef, writer(o));
+    if (w.products.lastlight) write_raster(prefix + "_lastlight" + ext, OutputRaster::floats(width, height, r.lastlight), georef, writer(o));
+}
+
+/// Every light of the run with the sun above the horizon: the context must hold what any of
+/// them can reach.
+std::vector<LightParams> lights_above_horizon(const std::vector<DayPlan>& days) {
+    std::vector<LightParams> out;
+    for (const DayPlan& d : days)
+        for (const LightParams& lp : d.sample_params)
+            if (lp.altitude_deg > 0) out.push_back(lp);
+    return out;
 }
 
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
@@ -149,6 +183,13 @@ std::vector<CivilDate> dates_of(const SeriesOptions& o) {
     const auto d = parse_date(o.date);
     if (!d) throw UsageError("--date '" + o.date + "': expected YYYY-MM-DD");
     return {*d};
+}
+
+/// The first file the run writes, for the up-front writability check.
+std::string first_output(const std::string& prefix, const Wanted& w, const std::string& ext) {
+    if (w.masks) return prefix + "_masks" + ext;
+    if (w.products.sunhours) return prefix + "_sunhours" + ext;
+    return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
 int run_series_command(const SeriesOptions& o) {
@@ -160,21 +201,23 @@ int run_series_command(const SeriesOptions& o) {
     if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
         throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
     const std::vector<CivilDate> dates = dates_of(o);
+    validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
     const std::string prefix = output_prefix(o);
-    check_output_writable(prefix + "_check.tif");
-    const Dem dem = read_dem(o.input.path, o.input.band);
-    const SunContext sun = sun_context(dem, o);
+    prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
+    Target target = open_target(o.input, o.tiles);
+    const SunContext sun = sun_context(target.dem, o);
     std::vector<DayPlan> days;
     int total = 0;
     for (const CivilDate& d : dates) {
         days.push_back(plan_day(d, from, to, *step, sun));
         total += int(days.back().samples.size());
     }
+    const ContextGrid grid = context_grid(target, lights_above_horizon(days), o.tiles, 0, o.sun.verbose);
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;
     for (const DayPlan& day : days) {
         const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
-        run_day(dem, o, w, day, day_prefix, progress, done);
+        run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done);
     }
     return 0;
 }
@@ -185,27 +228,25 @@ Command setup_series(CLI::App& parent) {
     auto o = std::make_shared<SeriesOptions>();
     CLI::App* app = parent.add_subcommand(
         "series", "Shadows over a day every step: masks, hours of direct sun, terrain sunrise and sunset");
-    app->add_option("INPUT", o->input.path, "Input DEM (GeoTIFF or OpenEXR)")->required();
-    app->add_option("-b,--band", o->input.band, "Band number (1-based) or EXR channel name");
+    add_input_options(app, o->input);
     auto* date = app->add_option("--date", o->date, "The day, YYYY-MM-DD (local to --tz)");
     auto* range = app->add_option("--date-range", o->date_range, "Every day FROM..TO (YYYY-MM-DD..YYYY-MM-DD)");
     date->excludes(range);
     app->add_option("--tz", o->tz, "IANA time zone of the day and clock times (default: UTC)");
-    app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the DEM centre)");
-    app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the DEM centre)");
+    app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM or window)");
+    app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
     app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s")->required();
     app->add_option("--products", o->products, "Comma-separated: masks, sunhours, firstlight, lastlight")
         ->capture_default_str();
     app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
-    auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif");
-    auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif");
+    auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif (DIR is created when missing)");
+    auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif (its folder is created when missing)");
     outdir->excludes(prefix);
-    app->add_option("--lat", o->lat, "Latitude of the place (default: the DEM centre)")->check(CLI::Range(-90.0, 90.0));
-    app->add_option("--lon", o->lon, "Longitude of the place (default: the DEM centre)")->check(CLI::Range(-180.0, 180.0));
-    app->add_option("--pixel-size", o->input.pixel_size, "Ground pixel size X[,Y] for inputs without georeferencing");
-    app->add_option("--co", o->creation_options, "GTiff creation option KEY=VALUE; repeatable")->take_all()->allow_extra_args(false);
+    add_place_options(app, o->sun);
+    add_format_options(app, o->output);
     add_light_options(app, o->light);
     add_engine_options(app, o->engine);
+    add_tile_options(app, o->tiles);
     app->callback([app, date, range, outdir, prefix] {
         if (date->count() + range->count() == 0) throw CLI::RequiredError("--date or --date-range");
         if (outdir->count() + prefix->count() == 0) throw CLI::RequiredError("--outdir or -o");

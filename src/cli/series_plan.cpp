@@ -52,6 +52,7 @@ SolarInput place_of(const SunContext& sun, double unix_seconds) {
     in.elevation_m = sun.elevation_m;
     in.pressure_mbar = sun.pressure_mbar;
     in.temperature_c = sun.temperature_c;
+    in.delta_t_s = sun.delta_t_s;
     return in;
 }
 
@@ -61,12 +62,12 @@ double clock_hours(double unix_seconds, const CivilDate& date, const std::string
     return (local - double(days_from_civil(date.year, date.month, date.day)) * 86400.0) / 3600.0;
 }
 
-SeriesSample sample_at(const SampleTime& t, const CivilDate& date, const SunContext& sun) {
-    const SolarPosition p = solar_position(place_of(sun, t.unix_seconds));
+LightParams light_at(double unix_seconds, const SunContext& sun) {
+    const SolarPosition p = solar_position(place_of(sun, unix_seconds));
     LightParams lp = sun.base;
     lp.azimuth_deg = grid_azimuth_from_true(p.azimuth_deg, sun.convergence_deg);
     lp.altitude_deg = p.elevation_deg;
-    return {t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)};
+    return lp;
 }
 
 }  // namespace
@@ -158,7 +159,9 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
     if (day.to_unix < day.from_unix)
         throw UsageError("the window of " + iso_date(date) + " ends before it starts (--from/--to)");
     for (const SampleTime& t : sample_times(day.from_unix, day.to_unix, step_seconds)) {
-        day.samples.push_back(sample_at(t, date, sun));
+        const LightParams lp = light_at(t.unix_seconds, sun);
+        day.samples.push_back({t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)});
+        day.sample_params.push_back(lp);
         day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
     }
     return day;

@@ -33,6 +33,7 @@ struct SunContext {
     double convergence_deg = 0;
     LightParams base;  ///< pixel sizes, -z, -s (azimuth and altitude are set per sample)
     double pressure_mbar = 1013.25, temperature_c = 15;
+    std::optional<double> delta_t_s;  ///< TT - UT; nullopt = the model's
     std::string tz;    ///< "" = UTC
 };
 
@@ -41,6 +42,7 @@ struct DayPlan {
     double from_unix = 0, to_unix = 0;
     std::string window_note;  ///< e.g. "sunrise to sunset", "polar night: no sample"
     std::vector<SeriesSample> samples;
+    std::vector<LightParams> sample_params;  ///< each sample's light before canonical_light
     std::vector<std::string> sample_iso;  ///< each sample's instant, ISO 8601 with its offset
 };
 

@@ -91,19 +91,10 @@ ResolvedSun sun_from_true_azimuth(const Dem& dem, const std::string& path, const
 
 }  // namespace
 
-void add_sun_options(CLI::App* app, SunOptions& sun) {
-    auto* az = app->add_option("--azimuth,--az", sun.azimuth,
-                               "Sun azimuth, degrees clockwise from true north (grid north for DEMs without CRS)");
-    auto* grid = app->add_option("--grid-azimuth", sun.grid_azimuth,
-                                 "Sun azimuth, degrees clockwise from grid north (gdaldem's -az)");
-    auto* alt = app->add_option("--altitude,--alt", sun.altitude, "Sun altitude above the horizon, degrees")
+void add_place_options(CLI::App* app, SunOptions& sun) {
+    auto* lat = app->add_option("--lat", sun.lat, "Latitude of the observer (default: the centre of the DEM or window)")
                     ->check(CLI::Range(-90.0, 90.0));
-    auto* time = app->add_option("--time", sun.time,
-                                 "Instant, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with --tz");
-    auto* tz = app->add_option("--tz", sun.tz, "IANA time zone of a local --time, e.g. Europe/Vilnius");
-    auto* lat = app->add_option("--lat", sun.lat, "Latitude of the observer for --time (default: the DEM centre)")
-                    ->check(CLI::Range(-90.0, 90.0));
-    auto* lon = app->add_option("--lon", sun.lon, "Longitude of the observer for --time (default: the DEM centre)")
+    auto* lon = app->add_option("--lon", sun.lon, "Longitude of the observer (default: the centre of the DEM or window)")
                     ->check(CLI::Range(-180.0, 180.0));
     app->add_option("--convergence", sun.convergence,
                     "Meridian convergence at the DEM centre, degrees (default: from the CRS)");
@@ -114,12 +105,25 @@ void add_sun_options(CLI::App* app, SunOptions& sun) {
         ->capture_default_str()
         ->check(CLI::Range(-273.0, 6000.0));
     app->add_option("--delta-t", sun.delta_t_s, "TT - UT in seconds (default: the Espenak-Meeus model for the year)");
-    app->add_flag("-v,--verbose", sun.verbose, "Report the sun and light vector on stderr");
+    app->add_flag("-v,--verbose", sun.verbose, "Report the sun, the light vector and the context read on stderr");
+    lat->needs(lon);
+    lon->needs(lat);
+}
+
+void add_sun_options(CLI::App* app, SunOptions& sun) {
+    auto* az = app->add_option("--azimuth,--az", sun.azimuth,
+                               "Sun azimuth, degrees clockwise from true north (grid north for DEMs without CRS)");
+    auto* grid = app->add_option("--grid-azimuth", sun.grid_azimuth,
+                                 "Sun azimuth, degrees clockwise from grid north (gdaldem's -az)");
+    auto* alt = app->add_option("--altitude,--alt", sun.altitude, "Sun altitude above the horizon, degrees")
+                    ->check(CLI::Range(-90.0, 90.0));
+    auto* time = app->add_option("--time", sun.time,
+                                 "Instant, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with --tz");
+    auto* tz = app->add_option("--tz", sun.tz, "IANA time zone of a local --time, e.g. Europe/Vilnius");
+    add_place_options(app, sun);
     az->excludes(grid);
     time->excludes(az)->excludes(grid)->excludes(alt);
     tz->needs(time);
-    lat->needs(lon);
-    lon->needs(lat);
 }
 
 SunSpread sun_spread(const Dem& dem, double unix_seconds, const SunOptions& sun) {

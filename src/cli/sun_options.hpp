@@ -30,6 +30,9 @@ struct SunOptions {
 
 /// Registers the options (--az and --alt are aliases of --azimuth and --altitude).
 void add_sun_options(CLI::App* app, SunOptions& sun);
+/// The part every command with a sun has, series included: the place (--lat/--lon,
+/// --convergence), refraction, delta T, -v.
+void add_place_options(CLI::App* app, SunOptions& sun);
 
 /// The sun direction for a DEM, in grid terms.
 struct ResolvedSun {

@@ -40,21 +40,21 @@ void accumulate(const std::vector<std::uint8_t>& mask, const SeriesSample& s, Se
     }
 }
 
-void mark_nodata(const std::vector<float>& heights, std::vector<float>& product) {
+void mark_nodata(const std::vector<std::uint8_t>& nodata, std::vector<float>& product) {
     if (product.empty()) return;
-    for (std::size_t i = 0; i < heights.size(); ++i)
-        if (std::isnan(heights[i])) product[i] = kNaN;
+    for (std::size_t i = 0; i < nodata.size(); ++i)
+        if (nodata[i]) product[i] = kNaN;
 }
 
 }  // namespace
 
-SeriesResult run_series(const std::vector<float>& heights, int width, int height,
+SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,
                         const ShadowOptions& options,
                         const std::function<void(int, const std::vector<std::uint8_t>&)>& on_mask,
                         const std::function<void(int, int)>& progress) {
     SeriesResult r;
-    const std::size_t n = heights.size();
+    const std::size_t n = target.pixel_count();
     if (products.sunhours) r.sunhours.assign(n, 0.0f);
     if (products.firstlight) r.firstlight.assign(n, kNaN);
     if (products.lastlight) r.lastlight.assign(n, kNaN);
@@ -64,14 +64,19 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     std::vector<std::uint8_t> mask;
     const int total = int(samples.size());
     for (int k = 0; k < total; ++k) {
-        engine.compute(samples[k].light, mask);
+        engine.compute(samples[k].light, target, mask);
         if (on_mask) on_mask(k, mask);
         accumulate(mask, samples[k], r);
         if (progress) progress(k + 1, total);
     }
-    mark_nodata(heights, r.sunhours);
-    mark_nodata(heights, r.firstlight);
-    mark_nodata(heights, r.lastlight);
+    std::vector<std::uint8_t> nodata(n);
+    for (int row = 0; row < target.height; ++row)
+        for (int col = 0; col < target.width; ++col)
+            nodata[std::size_t(row) * target.width + col] =
+                std::isnan(heights[std::size_t(target.y0 + row) * width + target.x0 + col]);
+    mark_nodata(nodata, r.sunhours);
+    mark_nodata(nodata, r.firstlight);
+    mark_nodata(nodata, r.lastlight);
     return r;
 }
 

@@ -34,7 +34,7 @@ TEST(Series, ProductsEqualComposedMasks) {
     }
     ShadowOptions o;
     int streamed = 0;
-    const SeriesResult r = run_series(t.h, t.width, t.height, samples, {}, o,
+    const SeriesResult r = run_series(t.h, t.width, t.height, {0, 0, t.width, t.height}, samples, {}, o,
                                       [&](int, const std::vector<std::uint8_t>&) { ++streamed; }, {});
     EXPECT_EQ(streamed, 9);
     std::vector<float> hours(t.h.size(), 0.0f), first(t.h.size(), NAN), last(t.h.size(), NAN);

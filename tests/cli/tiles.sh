@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Seamless tiles: a DEM cut into tiles, each tile computed with the tile folder (or a VRT of it)
+# as --context, mosaicked with gdalbuildvrt, equals the run on the whole mosaic bit for bit —
+# for mask, relief (with and without -compute_edges, multidirectional) and every series
+# product; --srcwin and --projwin equal the cropped whole run; every output keeps its target's
+# georeferencing (gdalinfo). Lights are fixed (grid azimuth, --pixel-size --force-pixel-size,
+# series at a given --lat/--lon/--convergence) so that every tile uses the whole run's light.
+# usage: tiles.sh HILLSHADOW OUT_DIR DEM TILE_X TILE_Y [CROP_W CROP_H]
+set -euo pipefail
+hs=$1 out=$2/tiles_$(basename "$3" .tif) dem=$3 tx=$4 ty=$5
+rm -rf "$out"; mkdir -p "$out/tiles" "$out/t"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# The whole mosaic, cropped first when asked (so that the tiles divide it).
+if [ $# -ge 7 ]; then gdal_translate -q -srcwin 0 0 "$6" "$7" "$dem" "$out/src.tif"; else cp "$dem" "$out/src.tif"; fi
+read -r W H < <(gdalinfo -json "$out/src.tif" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
+for ((y = 0; y < H; y += ty)); do
+  for ((x = 0; x < W; x += tx)); do
+    w=$((x + tx > W ? W - x : tx)) h=$((y + ty > H ? H - y : ty))
+    gdal_translate -q -srcwin $x $y $w $h "$out/src.tif" "$out/tiles/t_$(printf %05d $y)_$(printf %05d $x).tif"
+  done
+done
+tiles=("$out"/tiles/*.tif)
+gdalbuildvrt -q "$out/tiles.vrt" "${tiles[@]}"
+gdal_translate -q "$out/tiles.vrt" "$out/whole.tif"
+echo "$(basename "$dem"): ${W}x${H} in ${#tiles[@]} tiles of ${tx}x${ty}"
+
+# Pixels of two rasters (all bands), compared byte for byte after gdal_translate to raw.
+same_pixels() {
+  gdal_translate -q -of ENVI "$1" "$out/a.bin" && gdal_translate -q -of ENVI "$2" "$out/b.bin"
+  cmp -s "$out/a.bin" "$out/b.bin"
+}
+# Size, geotransform (1e-9 of a pixel) and CRS of two rasters, as gdalinfo reads them.
+same_georef() {
+  python3 - "$1" "$2" <<'PY'
+import json, subprocess, sys
+def info(p):
+    j = json.loads(subprocess.check_output(["gdalinfo", "-json", p]))
+    return j["size"], j["geoTransform"], j["coordinateSystem"]["wkt"]
+a, b = info(sys.argv[1]), info(sys.argv[2])
+ok = a[0] == b[0] and a[2] == b[2] and all(abs(p - q) <= 1e-9 * abs(a[1][1]) for p, q in zip(a[1], b[1]))
+sys.exit(0 if ok else 1)
+PY
+}
+nodata_of() { gdalinfo "$1" | sed -n 's/.*NoData Value=//p'; }
+run_tiles() {  # run_tiles LABEL CONTEXT_FORM COMMAND [ARGS...]; outputs $out/t/<tile>.tif
+  local label=$1 form=$2 cmd=$3; shift 3
+  rm -f "$out"/t/*
+  for t in "${tiles[@]}"; do
+    local ctx=("${tiles[@]}")
+    [ "$form" = vrt ] && ctx=("$out/tiles.vrt")
+    "$hs" "$cmd" "$t" "$out/t/$(basename "$t")" "$@" -q --context "${ctx[@]}" || fail "$label: $cmd failed on $t"
+    same_georef "$t" "$out/t/$(basename "$t")" || fail "$label: georeferencing of $(basename "$t") differs from the tile's"
+  done
+  gdalbuildvrt -q -overwrite "$out/mosaic.vrt" "$out"/t/*.tif
+}
+compare_whole() {  # compare_whole LABEL COMMAND [ARGS...]
+  local label=$1 cmd=$2; shift 2
+  "$hs" "$cmd" "$out/whole.tif" "$out/whole_out.tif" "$@" -q
+  same_pixels "$out/mosaic.vrt" "$out/whole_out.tif" || fail "$label: the tiled mosaic differs from the whole run"
+  [ "$(nodata_of "$out/whole_out.tif")" = "$(nodata_of "$out/t/$(basename "${tiles[0]}")")" ] || fail "$label: nodata differs from the whole run's"
+  echo "ok: $label"
+}
+
+fixed=(--pixel-size 70,90 --force-pixel-size)
+lights=("100 2" "135 3.5" "200 5" "260 7" "300 10" "10 20" "45 35" "170 60")
+for l in "${lights[@]}"; do
+  set -- $l
+  run_tiles "mask az $1 alt $2" list mask --grid-azimuth "$1" --altitude "$2" "${fixed[@]}"
+  compare_whole "mask az $1 alt $2 (tile list)" mask --grid-azimuth "$1" --altitude "$2" "${fixed[@]}"
+done
+run_tiles "mask vrt" vrt mask --grid-azimuth 77 --altitude 4 "${fixed[@]}"
+compare_whole "mask az 77 alt 4 (VRT context)" mask --grid-azimuth 77 --altitude 4 "${fixed[@]}"
+run_tiles "relief" vrt relief -az 120 -alt 6 -compute_edges -s 1 "${fixed[@]}"
+compare_whole "relief -compute_edges (VRT context)" relief -az 120 -alt 6 -compute_edges -s 1 "${fixed[@]}"
+run_tiles "relief" list relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
+compare_whole "relief -multidirectional, no -compute_edges (tile list)" relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
+
+# series: every product of a day (about 30 lights, sunrise and sunset included).
+sun=(--date 2026-06-21 --step 30m --lat 44.2 --lon 5.3 --convergence 0.7 "${fixed[@]}" --products masks,sunhours,firstlight,lastlight)
+"$hs" series "$out/whole.tif" -o "$out/whole_day" "${sun[@]}" -q
+rm -rf "$out/day"; mkdir -p "$out/day"
+for t in "${tiles[@]}"; do
+  "$hs" series "$t" -o "$out/day/$(basename "$t" .tif)" "${sun[@]}" -q --context "${tiles[@]}" || fail "series failed on $t"
+done
+for p in masks sunhours firstlight lastlight; do
+  gdalbuildvrt -q -overwrite "$out/day_$p.vrt" "$out"/day/*_$p.tif
+  same_pixels "$out/day_$p.vrt" "$out/whole_day_$p.tif" || fail "series $p: the tiled mosaic differs from the whole run"
+done
+echo "ok: series masks, sunhours, firstlight, lastlight ($(gdalinfo "$out/whole_day_masks.tif" | grep -c '^Band ') samples)"
+
+# --srcwin and --projwin: a window of the whole DEM, the rest of it as context.
+read -r X0 Y0 WW WH <<<"$((W / 3 + 1)) $((H / 4 + 3)) $((W / 3)) $((H / 2))"
+for l in "100 3" "250 8"; do
+  set -- $l
+  "$hs" mask "$out/whole.tif" "$out/whole_m.tif" --grid-azimuth "$1" --altitude "$2" "${fixed[@]}" -q
+  gdal_translate -q -srcwin $X0 $Y0 $WW $WH "$out/whole_m.tif" "$out/crop.tif"
+  "$hs" mask "$out/whole.tif" "$out/win.tif" --grid-azimuth "$1" --altitude "$2" "${fixed[@]}" -q --srcwin $X0 $Y0 $WW $WH
+  same_pixels "$out/crop.tif" "$out/win.tif" || fail "--srcwin differs from the cropped whole run (az $1 alt $2)"
+  same_georef "$out/crop.tif" "$out/win.tif" || fail "--srcwin georeferencing differs from gdal_translate -srcwin's"
+done
+read -r ULX ULY LRX LRY < <(gdalinfo -json "$out/crop.tif" | python3 -c '
+import json,sys; j=json.load(sys.stdin); g=j["geoTransform"]; w,h=j["size"]
+print(g[0], g[3], g[0]+w*g[1], g[3]+h*g[5])')
+"$hs" mask "$out/whole.tif" "$out/projwin.tif" --grid-azimuth 250 --altitude 8 "${fixed[@]}" -q --projwin $ULX $ULY $LRX $LRY
+same_pixels "$out/crop.tif" "$out/projwin.tif" || fail "--projwin differs from the cropped whole run"
+echo "ok: --srcwin and --projwin equal the cropped whole run"
