@@ -11,7 +11,7 @@ packages=(
   libcli11-dev libgtest-dev libtinyxml2-dev
   libhowardhinnant-date-dev tzdata
   libvulkan-dev glslc mesa-vulkan-drivers
-  gdal-bin python3
+  gdal-bin python3 time parallel
 )
 
 missing=()

@@ -1,11 +1,16 @@
 # Per-tile hours of direct sun for a folder of DEM tiles, then one mosaic: a worked example of
-# hillshadow in a Makefile. Every product is written atomically, so an interrupted `make`
-# never leaves a half-written tile that a later run would trust.
+# hillshadow in a Makefile. Each tile is computed with the whole folder as --context, so
+# terrain beyond a tile's edge casts its shadows into it and the mosaic has no seams; only the
+# part of the neighbours that can shadow the tile is read. Every product is written
+# atomically, so an interrupted `make` never leaves a half-written tile that a later run
+# would trust.
 #
 #   make -f scripts/tiles.mk TILES=dem_tiles OUT=out/tiles DATE=2026-06-21 TZ=Europe/Vilnius -j4
 #
-# Note: each tile is shaded on its own, so terrain beyond a tile's edge casts no shadow into it;
-# give the tiles an overlap (a buffer) as wide as the longest shadow you care about.
+# Each tile takes the sun and ground pixel size at its own centre (the most accurate light for
+# it). To reproduce a whole-mosaic run bit for bit instead, fix the light for every tile:
+#   SERIES_FLAGS="--lat 54.7 --lon 25.3 --convergence 0 --pixel-size 30 --force-pixel-size"
+# A product depends on every tile, since any neighbour may shadow it.
 
 HILLSHADOW ?= hillshadow
 TILES ?= tiles
@@ -22,8 +27,8 @@ tz_flag := $(if $(TZ),--tz $(TZ))
 .PHONY: all clean
 all: $(OUT)/sunhours.vrt
 
-$(OUT)/%_sunhours.tif: $(TILES)/%.tif | $(OUT)
-	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q $(SERIES_FLAGS)
+$(OUT)/%_sunhours.tif: $(TILES)/%.tif $(tiles) | $(OUT)
+	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q $(SERIES_FLAGS) --context $(tiles)
 
 $(OUT)/sunhours.vrt: $(sunhours)
 	gdalbuildvrt -q -overwrite $@ $^

@@ -7,6 +7,7 @@
 # series at a given --lat/--lon/--convergence) so that every tile uses the whole run's light.
 # usage: tiles.sh HILLSHADOW OUT_DIR DEM TILE_X TILE_Y [CROP_W CROP_H]
 set -euo pipefail
+[ -f "$3" ] || { echo "skipped: $3 not found (the shared DEMs are absent)"; exit 77; }
 hs=$1 out=$2/tiles_$(basename "$3" .tif) dem=$3 tx=$4 ty=$5
 rm -rf "$out"; mkdir -p "$out/tiles" "$out/t"
 fail() { echo "FAIL: $*"; exit 1; }
