@@ -5,7 +5,9 @@
 #  2. wall time and peak RSS of `hillshadow mask` against `gdaldem hillshade` on the same file;
 #  3. `hillshadow relief` (with and without cast shadows, multidirectional) against gdaldem;
 #  4. a day series at 10-minute steps: per-step cost against a standalone `mask` run;
-#  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU.
+#  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU;
+#  6. seamless tiles: per-tile cost of `mask --context` against the same tile alone, over a 3x3
+#     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read.
 # DEMs: a 2048x2048 synthetic fBm and the largest shared DEM (when ../shared is there).
 # usage: scripts/bench.sh [--quick]   (--quick: fewer lights, no brute force on the large DEM)
 set -euo pipefail
@@ -81,6 +83,11 @@ print(f"   {steps} steps in {total:.2f} s: {total / steps:.3f} s per step; stand
       f" per-step / mask = {total / steps / one:.2f}x (target <= 0.7x)")
 print(f"   whole day {total:.1f} s vs 221 s for WhiteboxTools TimeInDaylight: {221 / total:.0f}x faster (target >= 10x)")
 PY
+
+if [ -n "$largest" ]; then
+  echo
+  scripts/bench-tiles.sh "$largest"
+fi
 
 if [ -x build/tests/hillshadow_bench_vulkan ]; then
   echo
