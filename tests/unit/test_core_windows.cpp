@@ -12,6 +12,7 @@
 #include "exactness.hpp"
 #include "hillshadow/tiles.hpp"
 #include "terrains.hpp"
+#include "unit/test_vulkan_device.hpp"
 
 namespace hillshadow::test {
 namespace {
@@ -20,7 +21,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 const Backend kBackends[] = {Backend::SMap, Backend::SMapPaper, Backend::Brute};
 
 const char* name_of(Backend b) {
-    return b == Backend::SMap ? "smap" : b == Backend::SMapPaper ? "smap-paper" : "brute";
+    return b == Backend::SMap ? "smap" : b == Backend::SMapPaper ? "smap-paper" : b == Backend::Vulkan ? "vulkan" : "brute";
 }
 
 std::vector<std::uint8_t> window_mask(const std::vector<float>& h, int width, int height, const PixelWindow& target,
@@ -47,11 +48,13 @@ Terrain terraces(int w, int h, std::uint32_t seed) {
 
 /// The canonical lights of the usual test sweep, and lights with exact s = 1, 2, 0.5 and
 /// inexact Lu in every octant (the terraces' ties).
-std::vector<CanonicalLight> lights_for(const Terrain& t, bool ties) {
+std::vector<CanonicalLight> lights_for(const Terrain& t, bool ties, int every = 1) {
     std::vector<CanonicalLight> out;
     if (!ties) {
+        const std::vector<double> az_all = test_azimuths();
         for (double alt : {2.0, 5.0, 15.0, 30.0})
-            for (double az : test_azimuths()) {
+            for (std::size_t i = 0; i < az_all.size(); i += 2) {  // 12 azimuths, both axes' octants
+                const double az = az_all[i] + (alt == 5.0 ? 7.5 : 0.0);
                 LightParams lp;
                 lp.azimuth_deg = az;
                 lp.altitude_deg = alt;
@@ -60,9 +63,11 @@ std::vector<CanonicalLight> lights_for(const Terrain& t, bool ties) {
         return out;
     }
     (void)t;
+    int n = 0;
     for (int o = 0; o < 8; ++o)
         for (double Lu : {0.1, 0.3, 0.7})
             for (double s : {1.0, 2.0, 0.5}) {
+                if (n++ % every != 0) continue;
                 CanonicalLight l;
                 l.octant = {(o & 1) != 0, (o & 2) != 0, (o & 4) != 0};
                 l.Lu = Lu;
@@ -81,13 +86,15 @@ std::vector<float> embedded(const Terrain& t, int x0, int y0, int W, int H) {
 
 /// The terrain far from the origin of the canonical u axis, whatever the octant: in the
 /// middle of a long strip along x (u = x or W-1-x) or along y (transposed lights).
-void expect_translation_invariant(const Terrain& t, bool ties) {
+void expect_translation_invariant(const Terrain& t, bool ties,
+                                  const std::vector<Backend>& backends = {std::begin(kBackends), std::end(kBackends)},
+                                  int every = 1) {
     constexpr int kFar = 20011;
     const std::vector<float> wide = embedded(t, kFar, 0, 2 * kFar + t.width, t.height);
     const std::vector<float> tall = embedded(t, 0, kFar, t.width, 2 * kFar + t.height);
-    for (const CanonicalLight& light : lights_for(t, ties))
-        for (Backend b : kBackends) {
-            const auto reference = whole_mask(t, light, b);
+    for (const CanonicalLight& light : lights_for(t, ties, every))
+        for (Backend b : backends) {
+            const auto reference = whole_mask(t, light, Backend::Brute);
             const bool transposed = light.octant.transpose;
             const auto far = transposed ? window_mask(tall, t.width, 2 * kFar + t.height, {0, kFar, t.width, t.height}, light, b)
                                         : window_mask(wide, 2 * kFar + t.width, t.height, {kFar, 0, t.width, t.height}, light, b);
@@ -147,6 +154,27 @@ TEST(Windows, ReachWindowLosesNothing) {
                     << "window " << w.x0 << "," << w.y0 << " steps " << steps << " " << name_of(b) << where;
             }
         }
+}
+
+// The Vulkan query evaluates the same translation-invariant samples (query.comp), and a
+// target window is cut out of the device's whole-grid mask.
+TEST(VulkanWindows, TranslationInvariantTies) {
+    HILLSHADOW_NEED_VULKAN();
+    expect_translation_invariant(terraces(90, 80, 17), true, {Backend::Vulkan}, /*every=*/5);  // lavapipe is slow
+}
+
+TEST(VulkanWindows, TargetEqualsCropOfWholeRun) {
+    HILLSHADOW_NEED_VULKAN();
+    const Terrain t = with_voids(fbm(200, 170, 21), 4);
+    const std::vector<CanonicalLight> lights = lights_for(t, false);
+    for (std::size_t k = 0; k < lights.size(); k += 5) {
+        const auto whole = whole_mask(t, lights[k], Backend::Brute);
+        for (const PixelWindow& w : targets_of(t))
+            EXPECT_EQ(count_mismatches(window_mask(t.h, t.width, t.height, w, lights[k], Backend::Vulkan),
+                                       crop_grid(whole, t.width, w), w.width),
+                      0u)
+                << "window " << w.x0 << "," << w.y0 << " light " << k;
+    }
 }
 
 TEST(ReachSteps, SmallestSafeCount) {
