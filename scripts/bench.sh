@@ -39,7 +39,7 @@ echo "== 2. wall time (best of 3) and peak RSS: hillshadow mask vs gdaldem hills
 printf "%-34s %8s %9s %8s %9s %7s %12s\n" dem pixels gdaldem_s RSS_MiB mask_s RSS_MiB mask/gdaldem
 for dem in "$fbm" $largest; do
   read -r g_s g_rss < <(scripts/measure.py 3 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q)
-  read -r m_s m_rss < <(scripts/measure.py 3 $hs mask "$dem" "$work/mask.tif" --az 315 --alt 15 -q)
+  read -r m_s m_rss < <(scripts/measure.py 3 $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
   read -r w h < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
   printf "%-34s %8s %9s %8s %9s %7s %12s\n" "$(basename "$dem")" "$((w * h))" "$g_s" "$g_rss" "$m_s" "$m_rss" \
     "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')")"

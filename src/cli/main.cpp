@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        return report("error: ", std::string(e.what()) + " (see --help)", kExitUsage);
+        const std::string hint = cli::retired_spelling_hint(argc, argv);
+        return report("error: ", hint.empty() ? std::string(e.what()) + " (see --help)" : hint, kExitUsage);
     }
     try {
         for (const cli::Command& c : commands)

@@ -92,11 +92,13 @@ ResolvedSun sun_from_true_azimuth(const Dem& dem, const std::string& path, const
 }  // namespace
 
 void add_sun_options(CLI::App* app, SunOptions& sun) {
-    auto* az = app->add_option("--azimuth,--az", sun.azimuth,
+    // One meaning per spelling: --azimuth is the only true azimuth, gdaldem's -az is --grid-azimuth
+    // (src/cli/legacy_spellings.cpp); there is no --az or --alt.
+    auto* az = app->add_option("--azimuth", sun.azimuth,
                                "Sun azimuth, degrees clockwise from true north (grid north for DEMs without CRS)");
     auto* grid = app->add_option("--grid-azimuth", sun.grid_azimuth,
                                  "Sun azimuth, degrees clockwise from grid north (gdaldem's -az)");
-    auto* alt = app->add_option("--altitude,--alt", sun.altitude, "Sun altitude above the horizon, degrees")
+    auto* alt = app->add_option("--altitude", sun.altitude, "Sun altitude above the horizon, degrees (gdaldem's -alt)")
                     ->check(CLI::Range(-90.0, 90.0));
     auto* time = app->add_option("--time", sun.time,
                                  "Instant, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with --tz");

@@ -27,7 +27,8 @@ struct SunOptions {
     bool verbose = false;
 };
 
-/// Registers the options (--az and --alt are aliases of --azimuth and --altitude).
+/// Registers the options: --azimuth (true north) and --grid-azimuth (grid north, gdaldem's -az);
+/// no --az or --alt spelling, so that each spelling has one meaning.
 void add_sun_options(CLI::App* app, SunOptions& sun);
 
 /// The sun direction for a DEM, in grid terms.

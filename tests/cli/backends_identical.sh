@@ -8,7 +8,7 @@ mkdir -p "$out"
 for light in "110 8" "300 3" "45 30"; do
   set -- $light
   for b in smap smap-paper brute; do
-    "$hs" mask "$dem" "$out/$b.tif" --az "$1" --alt "$2" --backend "$b" -q
+    "$hs" mask "$dem" "$out/$b.tif" --azimuth "$1" --altitude "$2" --backend "$b" -q
     gdal_translate -q -of XYZ "$out/$b.tif" "$out/$b.xyz"
   done
   for b in smap-paper brute; do

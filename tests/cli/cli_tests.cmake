@@ -48,12 +48,14 @@ hillshadow_cli_test(no_command 2 "error: " )
 # The version printed is project(VERSION)'s, the single source of truth.
 add_test(NAME cli.version COMMAND ${HS} --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^hillshadow ${PROJECT_VERSION}\n$")
-hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the horizon" mask ${SAMPLE} ${OUT}/below.tif --az 110 --alt -2)
+hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the horizon" mask ${SAMPLE} ${OUT}/below.tif --azimuth 110 --altitude -2)
 hillshadow_cli_test(gdal_spellings 0 "" mask ${SAMPLE} ${OUT}/gdal_spellings.tif -az 110 -alt 8 -of GTiff -co COMPRESS=LZW -co TILED=YES -q)
 hillshadow_cli_test(png_output 0 "" mask ${SAMPLE} ${OUT}/mask.png ${LIGHT} -q)
 hillshadow_cli_test(no_georef_warning 0 "warning: .*no georeferencing" mask ${FIX}/plain_grid.tif ${OUT}/plain.tif ${LIGHT})
 hillshadow_cli_test(force_pixel_size 0 "" mask ${SAMPLE} ${OUT}/forced.tif ${LIGHT} --pixel-size 90 --force-pixel-size -q)
 
+# One meaning per spelling: -az is gdaldem's grid azimuth, --azimuth a true azimuth; no --az, --alt.
+add_test(NAME cli.azimuth_spellings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/azimuth_spellings.sh ${HS} ${SAMPLE} ${OUT})
 # Every backend gives the same mask through the CLI, compared by GDAL (0 differing pixels).
 add_test(NAME cli.backends_identical COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/backends_identical.sh ${HS} ${SAMPLE} ${OUT})
 # The help of every option appears in the man page and the man page lists no unknown option.

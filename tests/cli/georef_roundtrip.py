@@ -28,7 +28,7 @@ def check(hillshadow, dem, out):
     # GDAL has no EXR driver here: compare an EXR with the GeoTIFF it was made from (same
     # pixels, nodata as NaN), except for the georeferencing, which EXR inputs do not carry.
     src = gdalinfo(dem.replace("_f32.exr", ".tif") if exr else dem, stats=True)
-    cmd = [hillshadow, "mask", dem, out, "--az", "135", "--alt", "20", "-q"]
+    cmd = [hillshadow, "mask", dem, out, "--azimuth", "135", "--altitude", "20", "-q"]
     if exr or "geoTransform" not in src:
         cmd += ["--pixel-size", "30"]
     subprocess.run(cmd, check=True)

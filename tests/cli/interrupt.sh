@@ -8,9 +8,9 @@ hs=$1 sample=$2 dir=$3/interrupt
 mkdir -p "$dir"
 big=$dir/big.tif
 [ -s "$big" ] || gdal_translate -q -outsize 3000 3000 -r bilinear "$sample" "$big"
-"$hs" mask "$sample" "$dir/out.tif" --az 110 --alt 8 -q
+"$hs" mask "$sample" "$dir/out.tif" --azimuth 110 --altitude 8 -q
 before=$(md5sum <"$dir/out.tif")
-"$hs" mask "$big" "$dir/out.tif" --az 110 --alt 1 --backend brute --threads 1 -q &
+"$hs" mask "$big" "$dir/out.tif" --azimuth 110 --altitude 1 --backend brute --threads 1 -q &
 pid=$!
 sleep 1.5
 kill -INT $pid

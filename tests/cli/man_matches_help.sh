@@ -18,7 +18,13 @@ for o in $options; do
   # Here-strings, not pipes: under pipefail `echo | grep -q` fails when grep exits early.
   grep -qE -- "(^|[^a-zA-Z0-9-])$o([^a-zA-Z0-9-]|$)" <<<"$man_text" || { echo "FAIL: $o is in --help but not in the man page"; fail=1; }
 done
+# Spellings the man page names only to say that they are not options (one meaning per spelling).
+retired="--az --alt"
+for o in $retired; do
+  grep -qx -- "$o" <<<"$options" && { echo "FAIL: $o is in --help, but the man page says it is not an option"; fail=1; }
+done
 for o in $(grep -oE -- '--[a-z][a-z0-9-]*' <<<"$man_text" | sort -u); do
+  grep -qxF -- "$o" <<<"${retired// /$'\n'}" && continue
   grep -qx -- "$o" <<<"$options" || { echo "FAIL: $o is in the man page but in no --help"; fail=1; }
 done
 [ $fail -eq 0 ] && echo "ok: $(echo "$options" | wc -l) options agree"
