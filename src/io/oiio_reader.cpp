@@ -41,9 +41,13 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path) {
     return in;
 }
 
-// The names used in Dem::sample_type; "" for the types a DEM is not stored in.
+// The names used in Dem::sample_type; "" for the types a DEM is not stored in. 8-bit samples
+// (an 8-bit PNG) are heights as stored, like every integer type: 0..255, or 0..65535 in a
+// 16-bit PNG heightmap; -z and -s scale them.
 std::string sample_type_name(TypeDesc type) {
     switch (type.basetype) {
+        case TypeDesc::UINT8: return "uint8";
+        case TypeDesc::INT8: return "int8";
         case TypeDesc::INT16: return "int16";
         case TypeDesc::UINT16: return "uint16";
         case TypeDesc::INT32: return "int32";
@@ -63,6 +67,8 @@ std::size_t convert(const std::vector<unsigned char>& raw, std::vector<float>& o
 
 std::size_t convert_to_float(TypeDesc type, const std::vector<unsigned char>& raw, std::vector<float>& out) {
     switch (type.basetype) {
+        case TypeDesc::UINT8: return convert<std::uint8_t>(raw, out);
+        case TypeDesc::INT8: return convert<std::int8_t>(raw, out);
         case TypeDesc::INT16: return convert<std::int16_t>(raw, out);
         case TypeDesc::UINT16: return convert<std::uint16_t>(raw, out);
         case TypeDesc::INT32: return convert<std::int32_t>(raw, out);
@@ -106,7 +112,7 @@ Dem read_with_oiio(const std::string& path, const std::string& band) {
     dem.sample_type = sample_type_name(type);
     if (dem.sample_type.empty())
         throw Error(path + ": unsupported sample type " + std::string(type.c_str()) +
-                    " (expected Int16, UInt16, Int32, UInt32, Float32, Float64 or half)");
+                    " (expected 8-, 16- or 32-bit integers, Float32, Float64 or half)");
     const auto raw = read_native_channel(*in, choice.index, type, path);
     dem.nodata_count = convert_to_float(type, raw, dem.heights);
     return dem;

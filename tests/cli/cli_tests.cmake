@@ -56,6 +56,8 @@ hillshadow_cli_test(force_pixel_size 0 "" mask ${SAMPLE} ${OUT}/forced.tif ${LIG
 
 # One meaning per spelling: -az is gdaldem's grid azimuth, --azimuth a true azimuth; no --az, --alt.
 add_test(NAME cli.azimuth_spellings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/azimuth_spellings.sh ${HS} ${SAMPLE} ${OUT})
+# 8- and 16-bit PNG heightmaps: the stored integers are the heights.
+add_test(NAME cli.integer_png COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/integer_png.sh ${HS} ${OUT})
 # Every backend gives the same mask through the CLI, compared by GDAL (0 differing pixels).
 add_test(NAME cli.backends_identical COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/backends_identical.sh ${HS} ${SAMPLE} ${OUT})
 # The help of every option appears in the man page and the man page lists no unknown option.
