@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package needed to build, test and benchmark hillshadow.
-# Idempotent: installs only what is missing. Needs root (or sudo).
+# Installs every Debian 12 package needed to build, test and benchmark hillshadow: this is
+# the single list. Every program a test or script runs comes from it (scripts/test.sh fails a
+# test that would skip for a missing one). Idempotent: installs only what is missing. Needs
+# root (or sudo).
 set -euo pipefail
 
 packages=(
@@ -12,6 +14,10 @@ packages=(
   libhowardhinnant-date-dev tzdata
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
+  proj-bin      # proj -V: the convergence oracle of the geodesy tests
+  man-db        # man -l: the man page renders without groff warnings (cli.man_renders)
+  parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
+  procps        # free: bench.sh names the machine
 )
 
 missing=()

@@ -74,7 +74,7 @@ const GridCase kGridCases[] = {
 std::string geoconvert_zone_option(const std::string& zone) { return zone.size() == 1 ? "0" : zone; }
 
 TEST(GeodesyUtmUps, PositionAndConvergenceMatchGeoConvert) {
-    if (!test::have_program("GeoConvert")) GTEST_SKIP() << "GeoConvert not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeoConvert"), "GeoConvert");
     MaxError position("UTM/UPS centre vs GeoConvert (deg)"), convergence("UTM/UPS gamma vs GeoConvert -c (deg)");
     for (const GridCase& c : kGridCases) {
         const std::string input = c.zone + " " + fmt(c.easting) + " " + fmt(c.northing) + "\\n";
@@ -113,7 +113,7 @@ TEST(GeodesyUtmUps, SameAsGeographicLibUtmups) {
 }
 
 TEST(GeodesyUtmUps, Grs80ZonesAreWithinMicrodegreesOfWgs84) {
-    if (!test::have_program("GeoConvert")) GTEST_SKIP() << "GeoConvert not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeoConvert"), "GeoConvert");
     // ETRS89 33N, NAD83 11N, SIRGAS 2000 25S: GRS 80 differs from WGS 84 by 0.1 mm in b.
     const GridCase cases[] = {{25833, "33n", 400000, 5800000}, {26911, "11n", 390000, 3817500},
                               {31985, "25s", 293770, 9115766}};
@@ -154,7 +154,7 @@ TEST(GeodesyUtmUps, UserDefinedUtmByProjectionCode) {
 // ---- A user-defined Transverse Mercator against GeoConvert ----------------------------------
 
 TEST(GeodesyUserDefined, TransverseMercatorMatchesShiftedUtm) {
-    if (!test::have_program("GeoConvert")) GTEST_SKIP() << "GeoConvert not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeoConvert"), "GeoConvert");
     // lon0 10.5, k0 0.9999, FE 300 km, FN -200 km on WGS 84. TM's geometry depends only on
     // lon - lon0, and its coordinates scale with k0, so the same point in UTM zone 31 (central
     // meridian 3) is at lon - 7.5 with coordinates rescaled by 0.9996 / 0.9999.
@@ -195,8 +195,8 @@ TEST(GeodesyAzimuth, GridEqualsTrueMinusConvergence) {
 }
 
 TEST(GeodesyAzimuth, GridNorthAndEastOfAUtmPoint) {
-    if (!test::have_program("GeoConvert") || !test::have_program("GeodSolve"))
-        GTEST_SKIP() << "GeoConvert or GeodSolve not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeoConvert") && test::have_program("GeodSolve"),
+        "GeoConvert or GeodSolve");
     // True azimuths (GeodSolve) of 10 m steps up and right in the grid of zone 31N, far east of
     // the central meridian (gamma about 2.7 degrees): grid azimuths must come out 0 and 90.
     const double e = 800000, n = 5000000;

@@ -58,8 +58,8 @@ TEST_P(SharedDem, LocatedAndMatchesGdaltransform) {
     }
     const DemGeodesy g = dem_geodesy(dem);
     EXPECT_FALSE(g.crs_description.empty());
-    if (!test::have_program("gdaltransform") || !test::have_program("GeodSolve"))
-        GTEST_SKIP() << "gdaltransform or GeodSolve not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("gdaltransform") && test::have_program("GeodSolve"),
+        "gdaltransform or GeodSolve");
     const double c = std::floor(dem.width / 2.0) + 0.5, r = std::floor(dem.height / 2.0) + 0.5;
     const auto ll = gdal_lonlat(path_of(GetParam()), {{c, r}, {c + 1, r}, {c, r + 1}});
     ASSERT_EQ(ll.size(), 6u) << GetParam();

@@ -104,7 +104,7 @@ std::vector<ProjCase> projection_cases() {
 }
 
 TEST(GeodesyProjections, PositionAndConvergenceMatchProj) {
-    if (!have_proj_tools()) GTEST_SKIP() << "gdaltransform or proj not installed";
+    HILLSHADOW_NEED_TOOLS(have_proj_tools(), "gdaltransform or proj");
     MaxError position("LCC/PS/TM centre vs gdaltransform (deg)"), convergence("LCC/PS/TM gamma vs proj -V (deg)");
     for (const ProjCase& c : projection_cases()) {
         const auto ll = proj_inverse(c.proj, c.ellps, c.x, c.y);
@@ -123,7 +123,7 @@ TEST(GeodesyProjections, PositionAndConvergenceMatchProj) {
 }
 
 TEST(GeodesyProjections, PixelToGeographicUsesPixelCentres) {
-    if (!have_proj_tools()) GTEST_SKIP() << "gdaltransform or proj not installed";
+    HILLSHADOW_NEED_TOOLS(have_proj_tools(), "gdaltransform or proj");
     const ProjCase c = projection_cases().front();
     const Dem dem = test::dem_around(c.tags, c.x, c.y, 50, 50, 4, 6);
     // Pixel (0, 0)'s centre is half a pixel in from the top-left corner.
@@ -166,7 +166,7 @@ TEST(GeodesyWebMercator, PixelScaleAt49North) {
     EXPECT_NEAR(g.pixel.x, 100 * std::cos(phi) / w, 1e-6);
     EXPECT_NEAR(g.pixel.y, 100 * std::cos(phi) * (1 - e2) / (w * w * w), 1e-3);  // linearised
     EXPECT_NEAR(100 / g.pixel.x, 1.52, 0.005);
-    if (!test::have_program("GeodSolve")) return;
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeodSolve"), "GeodSolve");  // the checks above have run
     const Dem dem = test::dem_around(test::epsg_projected_keys(3857), 1000000, y, 100, 100);
     const GeoPoint below = pixel_to_geographic(dem, 1.5, 2.5);
     const auto s = test::geodsolve_inverse(g.center.lat_deg, g.center.lon_deg, below.lat_deg, below.lon_deg);
@@ -179,7 +179,7 @@ TEST(GeodesyWebMercator, PixelScaleAt49North) {
 // ---- Geographic CRSs ------------------------------------------------------------------------
 
 TEST(GeodesyGeographic, PixelSizeMatchesGeodSolve) {
-    if (!test::have_program("GeodSolve")) GTEST_SKIP() << "GeodSolve not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("GeodSolve"), "GeodSolve");
     struct Case {
         GeoTiffTags tags;
         std::string ellipsoid_option;  // GeodSolve -e a f

@@ -2,6 +2,7 @@
 // chosen point, and the command-line oracles (GeographicLib's tools, PROJ, GDAL) run via popen.
 #pragma once
 
+#include "required_tools.hpp"
 #include "test_shell.hpp"
 
 #include <cstdint>

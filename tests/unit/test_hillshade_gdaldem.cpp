@@ -46,9 +46,9 @@ class SharedDemHillshade : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SharedDemHillshade, MatchesGdaldem) {
     if (shared_dems().empty()) GTEST_SKIP() << "shared DEM folder absent: " << shared_dem_dir();
-    if (!have_gdaldem()) GTEST_SKIP() << "gdaldem not installed";
+    HILLSHADOW_NEED_TOOLS(have_gdaldem(), "gdaldem");
     const std::string name = GetParam();
-    if (name.size() < 4 || name.substr(name.size() - 4) != ".tif") GTEST_SKIP() << "not a GeoTIFF";
+    if (name.size() < 4 || name.substr(name.size() - 4) != ".tif") GTEST_SKIP() << "not a GeoTIFF: gdaldem cannot read EXR (a skip by design)";
     const std::string path = (shared_dem_dir() / name).string();
     const std::string scratch = hillshade_scratch("shared_" + name);
     const Dem dem = read_dem(path);
@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(SharedDems, SharedDemHillshade, ::testing::ValuesIn(dem
 // gdaldem's default GeoTIFF output and the raw ENVI output the suite reads are the same bytes
 // (both go through the same Create path and the same Float32 -> Byte conversion).
 TEST(HillshadeOracle, EnviOutputEqualsGeoTiffOutput) {
-    if (!have_gdaldem()) GTEST_SKIP() << "gdaldem not installed";
+    HILLSHADOW_NEED_TOOLS(have_gdaldem(), "gdaldem");
     const std::string dir = hillshade_scratch("envi_vs_gtiff");
     const std::string dem = dir + "/ramp.tif", tif = dir + "/shade.tif", bin = dir + "/shade.bin";
     // A small DEM with relief in both directions, written by gdal_translate from an ASCII grid.

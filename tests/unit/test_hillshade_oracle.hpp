@@ -3,6 +3,7 @@
 // no second process is needed), and comparing pixel by pixel.
 #pragma once
 
+#include "required_tools.hpp"
 #include "test_shell.hpp"
 
 #include <cstddef>

@@ -116,7 +116,7 @@ std::vector<HillshadeParams> sweep(const Dem& dem, Sweep kind) {
 }
 
 void check_against_gdaldem(const Synthetic& s, Sweep kind = Sweep::Full) {
-    if (!have_gdaldem()) GTEST_SKIP() << "gdaldem not installed";
+    HILLSHADOW_NEED_TOOLS(have_gdaldem(), "gdaldem");
     const std::string dir = hillshade_scratch("synthetic_" + s.name);
     const std::string path = write_synthetic(s, dir);
     const Dem dem = read_dem(path);

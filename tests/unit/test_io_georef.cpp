@@ -174,7 +174,7 @@ TEST_F(GeorefRoundTrip, PixelIsPointMatchesGdal) {
     EXPECT_TRUE(dem.georef.pixel_is_point);
     ASSERT_TRUE(dem.georef.geotransform.has_value());
     EXPECT_EQ(*dem.georef.geotransform, (std::array<double, 6>{9.75, 0.5, 0, 50.125, 0, -0.25}));
-    if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     const auto info = test::gdalinfo(path);
     for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ((*dem.georef.geotransform)[i], info["geoTransform"][i].number);
     EXPECT_EQ(info["metadata"][""]["AREA_OR_POINT"].string, "Point");
@@ -187,7 +187,7 @@ TEST_F(GeorefRoundTrip, ModelTransformationMatchesGdal) {
     const Dem dem = read_dem(path);
     ASSERT_TRUE(dem.georef.geotransform.has_value());
     EXPECT_EQ(*dem.georef.geotransform, (std::array<double, 6>{600000, 20, 0, 5000000, 0, -20}));
-    if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     const auto info = test::gdalinfo(path);
     for (int i = 0; i < 6; ++i) EXPECT_EQ((*dem.georef.geotransform)[i], info["geoTransform"][i].number);
 }
@@ -215,7 +215,7 @@ TEST_F(GeorefRoundTrip, GeotransformWithoutTagsIsWritten) {
     georef.geotransform = std::array<double, 6>{1000, 5, 0, 2000, 0, -5};
     const std::string path = write_with("bare", georef);
     EXPECT_EQ(read_dem(path).georef.geotransform, georef.geotransform);
-    if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     const auto info = test::gdalinfo(path);
     for (int i = 0; i < 6; ++i) EXPECT_EQ((*georef.geotransform)[i], info["geoTransform"][i].number);
 }

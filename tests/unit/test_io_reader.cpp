@@ -44,7 +44,7 @@ class GdalVariants : public ::testing::Test {
 protected:
     void SetUp() override {
         if (test::shared_dem_dir().empty()) GTEST_SKIP() << "shared DEM folder absent";
-        if (!test::have_program("gdal_translate")) GTEST_SKIP() << "gdal_translate not installed";
+        HILLSHADOW_NEED_TOOLS(test::have_program("gdal_translate"), "gdal_translate");
         dir_ = test::scratch_dir_for_this_test();
         original_ = read_dem(source_path());
     }

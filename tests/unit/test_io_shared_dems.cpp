@@ -131,7 +131,7 @@ class SharedDemIo : public ::testing::Test {
 protected:
     void SetUp() override {
         if (test::shared_dem_dir().empty()) GTEST_SKIP() << "shared DEM folder absent";
-        if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+        HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     }
 };
 

@@ -2,6 +2,7 @@
 // oracle (with a minimal JSON reader, enough for gdalinfo's output).
 #pragma once
 
+#include "required_tools.hpp"
 #include "test_shell.hpp"
 
 #include <map>

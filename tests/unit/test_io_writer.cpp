@@ -87,7 +87,7 @@ protected:
         dir_ = test::scratch_dir_for_this_test();
     }
     void require_gdalinfo() {
-        if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+        HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     }
     std::string dir_;
 };
@@ -159,7 +159,7 @@ TEST_F(Writer, FloatNanNodataAndReadDemRoundTrip) {
     EXPECT_TRUE(std::isnan(*dem.nodata));
     EXPECT_EQ(dem.nodata_count, 1u);
     EXPECT_TRUE(same_heights(dem.heights, raster.bands_f32[0]));
-    if (!test::have_program("gdalinfo")) GTEST_SKIP() << "gdalinfo not installed";
+    HILLSHADOW_NEED_TOOLS(test::have_program("gdalinfo"), "gdalinfo");
     EXPECT_EQ(test::gdalinfo(path)["bands"][0]["noDataValue"].string, "NaN");
 }
 
