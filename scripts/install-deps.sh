@@ -15,7 +15,7 @@ packages=(
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
   proj-bin      # proj -V: the convergence oracle of the geodesy tests
-  man-db        # man -l: the man page renders without groff warnings (cli.man_renders)
+  man-db        # man -l: the man page renders without groff warnings (cli.man_render)
   parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
   procps        # free: bench.sh names the machine
 )

@@ -62,6 +62,13 @@ add_test(NAME cli.integer_png COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/integer_png.
 add_test(NAME cli.backends_identical COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/backends_identical.sh ${HS} ${SAMPLE} ${OUT})
 # The help of every option appears in the man page and the man page lists no unknown option.
 add_test(NAME cli.man_matches_help COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/man_matches_help.sh ${HS} ${CMAKE_SOURCE_DIR}/man/hillshadow.1)
+# ... and the same choice lists (--backend, --products, ...), the real sun/info --json keys, and
+# it renders without groff warnings (man_drift.py; man_renders skips without man-db, 77).
+foreach(check choices json render)
+  add_test(NAME cli.man_${check} COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/man_drift.py ${check} ${HS}
+           ${CMAKE_SOURCE_DIR}/man/hillshadow.1 ${SAMPLE})
+endforeach()
+set_tests_properties(cli.man_render PROPERTIES SKIP_RETURN_CODE 77)
 # Georeferencing round trip for every shared DEM, checked with gdalinfo -json.
 add_test(NAME cli.georef_roundtrip COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/georef_roundtrip.py ${HS} ${HILLSHADOW_SHARED_DEM_DIR} ${OUT}/roundtrip)
 set_tests_properties(cli.georef_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
