@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
 # Fresh Debian 12 machine to results on the bundled sample DEM: dependencies, Release build,
-# then a shadow mask, shaded relief with and without cast shadows (PNG previews to compare),
-# and the hours of direct sun on the summer solstice. Outputs go to ./out/.
+# installation of the binary and man page (cmake --install: /usr/local, or $PREFIX; with sudo
+# when not root), then a shadow mask, shaded relief with and without cast shadows (PNG previews
+# to compare), and the hours of direct sun on the summer solstice. Outputs go to ./out/; after
+# it, the README's examples work as written (`hillshadow` is on PATH, `man hillshadow` works).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+$sudo cmake --install build ${PREFIX:+--prefix "$PREFIX"} >/dev/null
+installed=$(grep '/bin/hillshadow$' build/install_manifest.txt)
+man_page=$(grep '/man1/hillshadow.1$' build/install_manifest.txt)
 mkdir -p out
 hs=build/hillshadow dem=tests/data/jacksboro_fault_3as.tif
 low_sun=(--grid-azimuth 110 --altitude 6 -s 111120 -q)
@@ -21,3 +28,6 @@ echo "  jacksboro_relief_cast_shadows.png   the same as a picture, sun at 6 degr
 echo "  jacksboro_relief_local_only.png     gdaldem-style shading of the same light, without cast shadows"
 echo "  jacksboro_fault_3as_sunhours.tif    hours of direct sun on 21 June, per pixel"
 echo "  jacksboro_fault_3as_firstlight.tif  terrain sunrise (local clock hours), _lastlight.tif terrain sunset"
+echo "demo: installed $installed ($("$installed" --version)) and $man_page (man hillshadow)"
+on_path=$(command -v hillshadow || true)
+[ "$on_path" = "$installed" ] || echo "demo: note: 'hillshadow' on PATH is ${on_path:-nothing}; add $(dirname "$installed") to PATH"
