@@ -109,5 +109,8 @@ hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --da
 hillshadow_cli_test(series_bad_product 2 "unknown product 'shade'" series ${SAMPLE} --date 2026-06-21 --step 1h --products shade -o ${OUT}/series_bad_product)
 hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 2026-06-21 --step 1h)
 hillshadow_cli_test(series_bad_date 2 "--date '2026-02-30'" series ${SAMPLE} --date 2026-02-30 --step 1h -o ${OUT}/series_bad_date)
+# Every hillshadow command line of the README's sh blocks runs (GNU parallel lines included).
+add_test(NAME cli.readme_examples COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/readme_examples.sh ${HS} ${CMAKE_SOURCE_DIR}/README.md ${SAMPLE} ${OUT})
+set_tests_properties(cli.readme_examples PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline examples of scripts/ (Makefile over tiles + gdalbuildvrt, a month of sun hours).
 add_test(NAME cli.pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
