@@ -48,16 +48,27 @@ hillshadow_cli_test(no_command 2 "error: " )
 # The version printed is project(VERSION)'s, the single source of truth.
 add_test(NAME cli.version COMMAND ${HS} --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^hillshadow ${PROJECT_VERSION}\n$")
-hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the horizon" mask ${SAMPLE} ${OUT}/below.tif --az 110 --alt -2)
+hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the horizon" mask ${SAMPLE} ${OUT}/below.tif --azimuth 110 --altitude -2)
 hillshadow_cli_test(gdal_spellings 0 "" mask ${SAMPLE} ${OUT}/gdal_spellings.tif -az 110 -alt 8 -of GTiff -co COMPRESS=LZW -co TILED=YES -q)
 hillshadow_cli_test(png_output 0 "" mask ${SAMPLE} ${OUT}/mask.png ${LIGHT} -q)
 hillshadow_cli_test(no_georef_warning 0 "warning: .*no georeferencing" mask ${FIX}/plain_grid.tif ${OUT}/plain.tif ${LIGHT})
 hillshadow_cli_test(force_pixel_size 0 "" mask ${SAMPLE} ${OUT}/forced.tif ${LIGHT} --pixel-size 90 --force-pixel-size -q)
 
+# One meaning per spelling: -az is gdaldem's grid azimuth, --azimuth a true azimuth; no --az, --alt.
+add_test(NAME cli.azimuth_spellings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/azimuth_spellings.sh ${HS} ${SAMPLE} ${OUT})
+# 8- and 16-bit PNG heightmaps: the stored integers are the heights.
+add_test(NAME cli.integer_png COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/integer_png.sh ${HS} ${OUT})
 # Every backend gives the same mask through the CLI, compared by GDAL (0 differing pixels).
 add_test(NAME cli.backends_identical COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/backends_identical.sh ${HS} ${SAMPLE} ${OUT})
 # The help of every option appears in the man page and the man page lists no unknown option.
 add_test(NAME cli.man_matches_help COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/man_matches_help.sh ${HS} ${CMAKE_SOURCE_DIR}/man/hillshadow.1)
+# ... and the same choice lists (--backend, --products, ...), the real sun/info --json keys, and
+# it renders without groff warnings (man_drift.py; man_renders skips without man-db, 77).
+foreach(check choices json render)
+  add_test(NAME cli.man_${check} COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/man_drift.py ${check} ${HS}
+           ${CMAKE_SOURCE_DIR}/man/hillshadow.1 ${SAMPLE})
+endforeach()
+set_tests_properties(cli.man_render PROPERTIES SKIP_RETURN_CODE 77)
 # Georeferencing round trip for every shared DEM, checked with gdalinfo -json.
 add_test(NAME cli.georef_roundtrip COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/georef_roundtrip.py ${HS} ${HILLSHADOW_SHARED_DEM_DIR} ${OUT}/roundtrip)
 set_tests_properties(cli.georef_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
@@ -98,6 +109,9 @@ hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --da
 hillshadow_cli_test(series_bad_product 2 "unknown product 'shade'" series ${SAMPLE} --date 2026-06-21 --step 1h --products shade -o ${OUT}/series_bad_product)
 hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 2026-06-21 --step 1h)
 hillshadow_cli_test(series_bad_date 2 "--date '2026-02-30'" series ${SAMPLE} --date 2026-02-30 --step 1h -o ${OUT}/series_bad_date)
+# Every hillshadow command line of the README's sh blocks runs (GNU parallel lines included).
+add_test(NAME cli.readme_examples COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/readme_examples.sh ${HS} ${CMAKE_SOURCE_DIR}/README.md ${SAMPLE} ${OUT})
+set_tests_properties(cli.readme_examples PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline examples of scripts/ (Makefile over tiles + gdalbuildvrt, a month of sun hours).
 add_test(NAME cli.pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/tiles_tests.cmake)
