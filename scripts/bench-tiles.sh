@@ -10,13 +10,8 @@ hs=build/hillshadow
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 echo
 echo "== 6. seamless tiles: 3x3 tiles of $(basename "$largest"), mask --context (the tile folder) vs the tile alone (best of 3)"
-mkdir -p "$work/tiles"
 read -r W H < <(gdalinfo -json "$largest" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
-tw=$(((W + 2) / 3)) th=$(((H + 2) / 3))
-for r in 0 1 2; do for c in 0 1 2; do
-  x=$((c * tw)) y=$((r * th)); w=$((x + tw > W ? W - x : tw)) h=$((y + th > H ? H - y : th))
-  gdal_translate -q -srcwin $x $y $w $h "$largest" "$work/tiles/t_${r}${c}.tif"
-done; done
+scripts/cut-tiles.sh "$largest" "$work/tiles" $(((W + 2) / 3)) $(((H + 2) / 3))
 printf "   %-5s %-7s %9s %9s %7s  %s\n" alt tile alone_s ctx_s ratio "window read: XOFF YOFF XSIZE YSIZE in the tile's pixel grid (Mpx)"
 for alt in 10 30; do
   light=(--grid-azimuth 135 --altitude $alt -q)

@@ -47,6 +47,12 @@ const CLI::Validator kPositive(
     },
     "NUMBER>0");
 
+}  // namespace
+
+const CLI::Validator& positive_number() { return kPositive; }
+
+namespace {
+
 std::string describe(const PixelSize& p) {
     std::ostringstream os;
     os << p.x << " x " << p.y;

@@ -42,6 +42,9 @@ struct EngineOptions {
     bool quiet = false;
 };
 
+/// CLI11 validator: a finite number > 0.
+const CLI::Validator& positive_number();
+
 void add_input_options(CLI::App* app, InputOptions& in);
 void add_output_options(CLI::App* app, OutputOptions& out);
 /// --of and --co alone (commands that name their outputs themselves).

@@ -11,17 +11,6 @@ namespace hillshadow::cli {
 
 namespace {
 
-const CLI::Validator kPositiveMetres(
-    [](std::string& text) {
-        try {
-            const double v = std::stod(text);
-            if (std::isfinite(v) && v > 0) return std::string();
-        } catch (const std::exception&) {
-        }
-        return "expected a distance > 0, got '" + text + "'";
-    },
-    "METRES>0");
-
 std::string describe(const PixelWindow& w) {
     return std::to_string(w.x0) + " " + std::to_string(w.y0) + " " + std::to_string(w.width) + " " +
            std::to_string(w.height);
@@ -87,7 +76,7 @@ void add_tile_options(CLI::App* app, TileOptions& t) {
     app->add_option("--max-distance", t.max_distance,
                     "Ignore terrain farther than this toward the sun beyond the target (an approximation; "
                     "default: none)")
-        ->check(kPositiveMetres);
+        ->check(positive_number());
 }
 
 Target open_target(const InputOptions& in, const TileOptions& tiles) {

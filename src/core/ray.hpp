@@ -20,6 +20,9 @@ struct CanonicalGrid {
     int N = 0;
     std::vector<float> h;
     float max_height = -INFINITY;  ///< highest valid cell (for the brute force's early exit)
+    /// Lowest valid cell, when the grid's maker knows it (make_canonical_grid); +inf otherwise,
+    /// and then make_geometry scans the grid for it.
+    float min_height = INFINITY;
 
     const float* row(int v) const { return h.data() + std::size_t(v) * W; }
 };

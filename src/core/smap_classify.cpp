@@ -275,12 +275,16 @@ SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
         geo.luv[v] = light.Lu * double(v);
         geo.floor_luv[v] = int(std::floor(geo.luv[v]));
     }
-    double lo = kInf, hi = -kInf;
-    for (float h : g.h)
-        if (!std::isnan(h)) {
-            lo = std::min(lo, double(h));
-            hi = std::max(hi, double(h));
-        }
+    double lo = g.min_height, hi = g.max_height;
+    if (!(lo <= hi)) {  // the grid's maker did not record its range
+        lo = kInf;
+        hi = -kInf;
+        for (float h : g.h)
+            if (!std::isnan(h)) {
+                lo = std::min(lo, double(h));
+                hi = std::max(hi, double(h));
+            }
+    }
     const double magnitude = std::isfinite(lo) ? std::max(std::abs(lo), std::abs(hi)) + (hi - lo) : 0.0;
     // About 1e6 times the rounding error of any q value: see the argument in core/smap.hpp.
     geo.delta = 1e-9 * (1.0 + magnitude + light.s * double(g.N));

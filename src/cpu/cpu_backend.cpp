@@ -76,8 +76,11 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     g.W = size.W;
     g.N = size.N;
     g.h = core::to_canonical(heights, width, height, octant);
-    for (float h : g.h)
+    // The height range, once per grid and octant instead of once per light (make_geometry).
+    for (float h : g.h) {
         if (h > g.max_height) g.max_height = h;  // NaN compares false
+        if (h < g.min_height) g.min_height = h;
+    }
     return g;
 }
 
@@ -93,7 +96,10 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
     smap.geo = core::make_geometry(g, light);
     smap.kind = kind;
     const core::SMapGeometry& geo = smap.geo;
-    smap.next.assign(std::size_t(geo.stride) * geo.N, core::kNoLink);
+    // The sweep over every beam writes every link, so the buffer kept from the last light
+    // needs no fill; a focus (or the doubling steps) leaves links unwritten: kNoLink first.
+    if (pass1 == Pass1::Sweep && !focus) smap.next.resize(std::size_t(geo.stride) * geo.N);
+    else smap.next.assign(std::size_t(geo.stride) * geo.N, core::kNoLink);
     const int nthreads = resolve_threads(threads);
 
     if (pass1 == Pass1::Sweep) {

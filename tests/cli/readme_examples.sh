@@ -4,7 +4,7 @@
 # hillshadow first on PATH (no installation needed), each in a fresh directory that holds what
 # the examples name, as the repository does after scripts/demo.sh:
 #   dem.tif      the bundled sample DEM            heights.exr  a float OpenEXR DEM made from it
-#   dem_tiles/   four tiles of it (*.tif)          out/         an empty folder
+#   dem_tiles/   four tiles of it, t_00_00.tif .. t_01_01.tif (scripts/cut-tiles.sh)          out/         an empty folder
 # Each must exit 0 within 5 minutes. The lines are listed as they run; a failure shows the
 # line and its stderr. A line that needs GNU parallel is not run without it (the test then
 # skips, status 77), unless HILLSHADOW_REQUIRE_TOOLS=1, when that fails.
@@ -30,10 +30,7 @@ inputs=$out/inputs
 cp "$sample" "$inputs/dem.tif"
 # OpenImageIO reads the Int16 sample as normalised floats: scale back to metres.
 oiiotool "$sample" --ch 0 --mulc 32767 -d float -o "$inputs/heights.exr"
-for tile in "0 0" "200 0" "0 170" "200 170"; do
-  set -- $tile
-  gdal_translate -q -srcwin "$1" "$2" 203 174 "$sample" "$inputs/dem_tiles/t_$1_$2.tif"
-done
+"$(dirname "$0")/../../scripts/cut-tiles.sh" "$sample" "$inputs/dem_tiles" 202 172  # t_00_00 .. t_01_01
 
 echo "README: ${#lines[@]} hillshadow command lines; in each run's folder: dem.tif, heights.exr, dem_tiles/*.tif, out/"
 failed=0 not_run=0 n=0

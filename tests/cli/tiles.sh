@@ -15,12 +15,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 # The whole mosaic, cropped first when asked (so that the tiles divide it).
 if [ $# -ge 7 ]; then gdal_translate -q -srcwin 0 0 "$6" "$7" "$dem" "$out/src.tif"; else cp "$dem" "$out/src.tif"; fi
 read -r W H < <(gdalinfo -json "$out/src.tif" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
-for ((y = 0; y < H; y += ty)); do
-  for ((x = 0; x < W; x += tx)); do
-    w=$((x + tx > W ? W - x : tx)) h=$((y + ty > H ? H - y : ty))
-    gdal_translate -q -srcwin $x $y $w $h "$out/src.tif" "$out/tiles/t_$(printf %05d $y)_$(printf %05d $x).tif"
-  done
-done
+"$(dirname "$0")/../../scripts/cut-tiles.sh" "$out/src.tif" "$out/tiles" "$tx" "$ty"
 tiles=("$out"/tiles/*.tif)
 gdalbuildvrt -q "$out/tiles.vrt" "${tiles[@]}"
 gdal_translate -q "$out/tiles.vrt" "$out/whole.tif"

@@ -11,11 +11,7 @@ hs=$1 out=$2/tiles_context dem=$3
 rm -rf "$out"; mkdir -p "$out/tiles"
 fail() { echo "FAIL: $*"; exit 1; }
 read -r W H < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
-tx=$(((W + 2) / 3)) ty=$(((H + 2) / 3))
-for r in 0 1 2; do for c in 0 1 2; do
-  x=$((c * tx)) y=$((r * ty)); w=$((x + tx > W ? W - x : tx)) h=$((y + ty > H ? H - y : ty))
-  gdal_translate -q -srcwin $x $y $w $h "$dem" "$out/tiles/t_${r}${c}.tif"
-done; done
+"$(dirname "$0")/../../scripts/cut-tiles.sh" "$dem" "$out/tiles" $(((W + 2) / 3)) $(((H + 2) / 3))
 fixed=(--pixel-size 70,90 --force-pixel-size -q)
 
 # Expect: status, one line on stderr matching a regex, no output file.
@@ -30,12 +26,12 @@ expect_error() {
   ls "$(dirname "$output")" | grep -q '\.tmp' && fail "a temporary file was left in $(dirname "$output")"
   echo "ok: $regex"
 }
-centre=$out/tiles/t_11.tif
-gdal_translate -q -a_ullr $(gdalinfo -json "$out/tiles/t_01.tif" | python3 -c '
+centre=$out/tiles/t_01_01.tif
+gdal_translate -q -a_ullr $(gdalinfo -json "$out/tiles/t_00_01.tif" | python3 -c '
 import json,sys; j=json.load(sys.stdin); g=j["geoTransform"]; w,h=j["size"]
-print(g[0]+0.5*g[1], g[3], g[0]+(w+0.5)*g[1], g[3]+h*g[5])') "$out/tiles/t_01.tif" "$out/shifted.tif"
-gdal_translate -q -tr $(gdalinfo -json "$dem" | python3 -c 'import json,sys; g=json.load(sys.stdin)["geoTransform"]; print(2*g[1], -2*g[5])') "$out/tiles/t_01.tif" "$out/coarse.tif"
-gdal_translate -q -a_srs EPSG:32617 "$out/tiles/t_01.tif" "$out/other_crs.tif"
+print(g[0]+0.5*g[1], g[3], g[0]+(w+0.5)*g[1], g[3]+h*g[5])') "$out/tiles/t_00_01.tif" "$out/shifted.tif"
+gdal_translate -q -tr $(gdalinfo -json "$dem" | python3 -c 'import json,sys; g=json.load(sys.stdin)["geoTransform"]; print(2*g[1], -2*g[5])') "$out/tiles/t_00_01.tif" "$out/coarse.tif"
+gdal_translate -q -a_srs EPSG:32617 "$out/tiles/t_00_01.tif" "$out/other_crs.tif"
 gdalbuildvrt -q -tr $(gdalinfo -json "$dem" | python3 -c 'import json,sys; g=json.load(sys.stdin)["geoTransform"]; print(0.5*g[1], -0.5*g[5])') "$out/resampled.vrt" "$out"/tiles/*.tif
 o=$out/o.tif
 expect_error 1 "shifted.tif: origin is not a whole number of pixels" "$o" mask "$centre" "$o" --grid-azimuth 90 --altitude 5 "${fixed[@]}" --context "$out/shifted.tif"
@@ -50,7 +46,7 @@ expect_error 2 "--max-distance" "$o" mask "$dem" "$o" --grid-azimuth 90 --altitu
 
 # A hole: without the west tile, the centre tile equals the whole run over the mosaic with a
 # nodata hole there (gdalbuildvrt fills holes with the tiles' nodata).
-holed=("$out"/tiles/t_0*.tif "$out"/tiles/t_11.tif "$out"/tiles/t_12.tif "$out"/tiles/t_2*.tif)
+holed=("$out"/tiles/t_00_*.tif "$out"/tiles/t_01_01.tif "$out"/tiles/t_01_02.tif "$out"/tiles/t_02_*.tif)
 gdalbuildvrt -q "$out/holed.vrt" "${holed[@]}"
 gdal_translate -q "$out/holed.vrt" "$out/holed.tif"
 light=(--grid-azimuth 270 --altitude 3 "${fixed[@]}")

@@ -14,11 +14,7 @@ same_pixels() {
   cmp -s "$out/a.bin" "$out/b.bin"
 }
 read -r W H < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
-t=$(((W + 2) / 3)) u=$(((H + 2) / 3))
-for r in 0 1 2; do for c in 0 1 2; do
-  x=$((c * t)) y=$((r * u)); w=$((x + t > W ? W - x : t)) h=$((y + u > H ? H - y : u))
-  gdal_translate -q -srcwin $x $y $w $h "$dem" "$out/dem_tiles/t_${r}${c}.tif"
-done; done
+"$src/scripts/cut-tiles.sh" "$dem" "$out/dem_tiles" $(((W + 2) / 3)) $(((H + 2) / 3))
 fixed="--lat 39.2 --lon 42.1 --convergence 0 --pixel-size 70,90 --force-pixel-size"
 day=(DATE=2026-06-21 STEP=1h TZ=Europe/Istanbul)
 
