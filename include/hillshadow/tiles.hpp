@@ -8,7 +8,8 @@
 //    user-defined CRS) and pixel grid (the same pixel size, origins an integral number of
 //    pixels apart, within 1e-6 pixel). Areas no raster covers, and nodata, are no terrain.
 //    Where rasters overlap, the later one in the list wins; the input always supplies its own
-//    pixels.
+//    pixels. Tiles given directly are checked when the mosaic is opened; the sources of a VRT
+//    only when a read meets them (a continent-wide VRT costs a job only the tiles it reads).
 //  * Exactness: a target computed with context equals the same pixels of the run on the whole
 //    mosaic (the ray arithmetic is translation-invariant, shadow.hpp). Only the terrain that
 //    can shadow the target is read: toward the light, up to

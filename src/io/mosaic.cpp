@@ -56,13 +56,18 @@ void place_on_lattice(const std::array<double, 6>& input, const std::array<doubl
     y0 = int(std::lround(fy));
 }
 
+/// A context raster's CRS and geotransform against the input's.
+void check_context(const Dem& h, const std::string& path, const Dem& input) {
+    if (!same_crs(input.georef, h.georef))
+        throw Error(path + ": CRS (" + crs_name(h.georef) + ") differs from the input's (" + crs_name(input.georef) + ")");
+    if (!h.georef.geotransform) throw Error(path + ": no geotransform: cannot place it around the input");
+}
+
 /// The header of a GeoTIFF context raster, checked against the input.
 Dem context_header(const std::string& path, const std::string& band, const Dem& input) {
     if (!io::has_tiff_signature(path)) throw Error(path + ": context rasters must be GeoTIFF tiles or a VRT of them");
     Dem h = io::open_tiff_raster(path, band).header;
-    if (!same_crs(input.georef, h.georef))
-        throw Error(path + ": CRS (" + crs_name(h.georef) + ") differs from the input's (" + crs_name(input.georef) + ")");
-    if (!h.georef.geotransform) throw Error(path + ": no geotransform: cannot place it around the input");
+    check_context(h, path, input);
     return h;
 }
 
@@ -116,11 +121,9 @@ void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
     const io::VrtMosaic vrt = io::read_vrt(path, band);
     int vx = 0, vy = 0;
     place_on_lattice(*input_.georef.geotransform, vrt.geotransform, path, vx, vy);
+    // The sources are checked when they are read: a continent-wide VRT costs only the tiles
+    // that a target's reach meets.
     for (MosaicSource s : vrt.sources) {
-        require_file(s.path);
-        const Dem h = context_header(s.path, s.band, input_);
-        if (!PixelWindow{0, 0, h.width, h.height}.contains(s.file_window))
-            throw Error(path + ": source '" + s.path + "' SrcRect reaches beyond the file");
         s.x0 += vx;
         s.y0 += vy;
         if (same_file(s.path, input_path_)) continue;  // the input supplies its own pixels
@@ -145,7 +148,11 @@ Dem DemMosaic::read(const PixelWindow& window) const {
                 std::copy_n(input_pixels_.data() + std::size_t(fy + r) * input_.width + fx, part.width,
                             out + std::size_t(r) * window.width);
         } else {
+            require_file(s.path);
             io::TiffRaster t = io::open_tiff_raster(s.path, s.band);
+            check_context(t.header, s.path, input_);
+            if (!PixelWindow{0, 0, t.header.width, t.header.height}.contains(s.file_window))
+                throw Error(s.path + ": the VRT's SrcRect reaches beyond the file");
             io::read_band_window(t.tif.get(), t.layout, t.channel, t.header.nodata, std::uint32_t(fx), std::uint32_t(fy),
                                  std::uint32_t(part.width), std::uint32_t(part.height), out, std::size_t(window.width), s.path);
         }
