@@ -2,8 +2,11 @@
 //
 // Conventions:
 //  * Every output is written to a temporary file in the target directory and renamed into
-//    place only when complete. A failed run, an exception or SIGINT/SIGTERM/SIGHUP (after
+//    place only when complete and verified: the writer, its close and an fsync() succeeded,
+//    and for EXR and PNG (whose library may not report a failed buffered write) every byte
+//    written reached the file. A failed run, an exception or a terminating signal (after
 //    install_interrupt_cleanup()) leaves no partial file behind.
+//  * OutputBatch commits several outputs together: all of them appear, or none.
 //  * GeoTIFF outputs carry the input's georeferencing verbatim (every GeoKey, the model tags)
 //    and declare their own nodata value with the GDAL_NODATA tag, so `gdalinfo` shows the same
 //    CRS and geotransform as for the input DEM.
@@ -12,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -88,8 +92,47 @@ void check_output_writable(const std::string& path);
 void write_raster(const std::string& path, const OutputRaster& raster, const Georef& georef,
                   const WriteOptions& options);
 
-/// Installs SIGINT/SIGTERM/SIGHUP handlers that delete pending temporary outputs and then
-/// re-raise the signal (so the shell sees the usual "killed by signal" status).
+/// Outputs committed together, all or nothing. write_raster() writes and verifies each raster
+/// into a hidden temporary beside its path (as the free write_raster does, without renaming);
+/// commit() then renames every one into place. When a write or the commit fails, or the batch
+/// is destroyed without commit(), none of the new files appears and files that already had
+/// those names are left as they were (a commit that fails half-way puts the earlier files back
+/// from hard links it made first). Terminating signals remove the temporaries, as for
+/// write_raster. Not thread-safe; a batch commits once.
+///
+///     OutputBatch batch;
+///     batch.write_raster("a.tif", a, georef, options);   // throws: nothing appears
+///     batch.write_raster("b.png", b, georef, options);
+///     batch.commit();                                     // a.tif and b.png, or neither
+class OutputBatch {
+public:
+    OutputBatch();
+    ~OutputBatch();  ///< removes the temporaries of an uncommitted batch
+    OutputBatch(const OutputBatch&) = delete;
+    OutputBatch& operator=(const OutputBatch&) = delete;
+
+    /// Writes and verifies raster for path. @exception Error (also: path already in the batch,
+    /// or the batch committed), UsageError  as write_raster; the batch itself stays usable.
+    void write_raster(const std::string& path, const OutputRaster& raster, const Georef& georef,
+                      const WriteOptions& options);
+
+    /// Renames every output into place. @exception Error  then none of them is in place.
+    void commit();
+
+    /// The paths written so far, in order.
+    std::vector<std::string> paths() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+/// Installs handlers for every catchable signal whose default action ends the process
+/// (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1/2, SIGXCPU, SIGXFSZ, SIGVTALRM,
+/// SIGPROF, SIGPOLL, the real-time signals, and the faults SIGABRT, SIGBUS, SIGFPE, SIGILL,
+/// SIGSEGV, SIGSYS, SIGTRAP) that delete pending temporary outputs and then re-raise the signal
+/// (so the shell sees the usual "killed by signal" status). Signals already ignored (nohup,
+/// SIGXFSZ ignored so that writes fail with EFBIG) stay ignored.
 void install_interrupt_cleanup();
 
 }  // namespace hillshadow

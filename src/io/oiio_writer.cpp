@@ -1,8 +1,17 @@
 #include "io/oiio_writer.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <mutex>
 #include <set>
 #include <vector>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "hillshadow/error.hpp"
@@ -56,6 +65,75 @@ std::vector<Out> interleave(const std::vector<std::vector<In>>& bands, std::size
     return out;
 }
 
+// The file OpenImageIO writes into, through write(2) with every result checked. OpenImageIO
+// 2.4's own file writer ignores a failed fwrite()/fclose() in places (a full disk then gives
+// an empty or truncated file and a success); with this proxy the first failure is kept, and
+// the file must end up exactly as long as the furthest byte written.
+class CheckedFile final : public OIIO::Filesystem::IOProxy {
+public:
+    explicit CheckedFile(const std::string& path) : IOProxy(path, Write) {
+        fd_ = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+        if (fd_ < 0) error_ = errno;
+    }
+    ~CheckedFile() override {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    const char* proxytype() const override { return "hillshadow_checked_file"; }
+    bool seek(int64_t offset) override {
+        if (offset < 0) return false;
+        m_pos = offset;
+        return true;
+    }
+    size_t read(void*, size_t) override { return 0; }
+    size_t pread(void*, size_t, int64_t) override { return 0; }
+    size_t write(const void* buf, size_t size) override {
+        const size_t n = pwrite(buf, size, m_pos);
+        m_pos += int64_t(n);
+        return n;
+    }
+    size_t pwrite(const void* buf, size_t size, int64_t offset) override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (fd_ < 0 || offset < 0) return 0;
+        const char* p = static_cast<const char*>(buf);
+        size_t done = 0;
+        while (done < size) {
+            const ssize_t n = ::pwrite(fd_, p + done, size - done, off_t(offset + int64_t(done)));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                if (error_ == 0) error_ = n < 0 ? errno : ENOSPC;
+                break;
+            }
+            done += size_t(n);
+        }
+        end_ = std::max(end_, offset + int64_t(done));
+        return done;
+    }
+    size_t size() const override { return size_t(end_); }
+
+    /// The errno of a failed open, else 0.
+    int finish_error_if_unopened() const { return fd_ < 0 ? error_ : 0; }
+
+    /// Syncs and closes the file. @return 0, or the errno of the first failure of any step
+    /// (EIO when the file on disk is not as long as what was written).
+    int finish() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (fd_ < 0) return error_ ? error_ : EBADF;
+        if (error_ == 0 && ::fsync(fd_) != 0 && errno != EINVAL) error_ = errno;
+        struct stat st {};
+        if (error_ == 0 && ::fstat(fd_, &st) != 0) error_ = errno;
+        if (error_ == 0 && (st.st_size != end_ || end_ == 0)) error_ = EIO;
+        if (::close(fd_) != 0 && error_ == 0 && errno != EINTR) error_ = errno;
+        fd_ = -1;
+        return error_;
+    }
+
+private:
+    int fd_ = -1;
+    int error_ = 0;
+    int64_t end_ = 0;
+    std::mutex mutex_;
+};
+
 }  // namespace
 
 void write_with_oiio(const std::string& file_path, const std::string& target, const OutputRaster& raster,
@@ -63,8 +141,14 @@ void write_with_oiio(const std::string& file_path, const std::string& target, co
     const char* format_name = format == OutputFormat::EXR ? "openexr" : "png";
     auto out = OIIO::ImageOutput::create(format_name);
     if (!out) throw Error(target + ": cannot write: no " + format_name + " writer (" + one_line(OIIO::geterror()) + ")");
-    const OIIO::ImageSpec spec = spec_for(raster, format, options);
-    if (!out->open(file_path, spec)) throw Error(target + ": cannot write: " + one_line(out->geterror()));
+    if (!out->supports("ioproxy"))
+        throw Error(target + ": cannot write: this OpenImageIO cannot write " + format_name + " through a checked file");
+    CheckedFile file(file_path);
+    if (const int err = file.finish_error_if_unopened())
+        throw Error(target + ": cannot write: " + std::strerror(err));
+    OIIO::ImageSpec spec = spec_for(raster, format, options);
+    if (!out->set_ioproxy(&file) || !out->open(file_path, spec))
+        throw Error(target + ": cannot write: " + one_line(out->geterror()));
 
     const std::size_t pixels = std::size_t(raster.width) * raster.height;
     bool ok = false;
@@ -75,7 +159,10 @@ void write_with_oiio(const std::string& file_path, const std::string& target, co
         ok = out->write_image(TypeDesc::FLOAT, interleave<float>(raster.bands_u8, pixels).data());
     else
         ok = out->write_image(TypeDesc::UINT8, interleave<std::uint8_t>(raster.bands_u8, pixels).data());
-    if (!ok || !out->close()) throw Error(target + ": cannot write: " + one_line(out->geterror()));
+    const bool closed = out->close();
+    // The file's own error first: OpenImageIO's message for a short write is often vague.
+    if (const int err = file.finish()) throw Error(target + ": cannot write: " + std::strerror(err));
+    if (!ok || !closed) throw Error(target + ": cannot write: " + one_line(out->geterror()));
 }
 
 }  // namespace hillshadow::io

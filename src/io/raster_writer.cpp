@@ -77,24 +77,36 @@ void check_output_writable(const std::string& path) {
 
 void write_raster(const std::string& path, const OutputRaster& raster, const Georef& georef,
                   const WriteOptions& options) {
+    io::write_pending(path, raster, georef, options)->commit();
+}
+
+namespace io {
+
+std::unique_ptr<PendingOutput> write_pending(const std::string& path, const OutputRaster& raster,
+                                             const Georef& georef, const WriteOptions& options) {
     // Every check runs before the temporary file exists, so a rejected call touches nothing.
     const OutputFormat format = resolve_output_format(options.format, path);
     validate_creation_options(options.creation_options, format);
     check_bands(raster, path);
-    const io::GTiffOptions gtiff = io::parse_gtiff_options(
+    const GTiffOptions gtiff = parse_gtiff_options(
         format == OutputFormat::GTiff ? options.creation_options : std::vector<std::string>{});
-    if (format == OutputFormat::GTiff) io::check_gtiff_options_for(raster, gtiff);
+    if (format == OutputFormat::GTiff) check_gtiff_options_for(raster, gtiff);
     else check_image_output(raster, format, path);
     check_output_writable(path);
     // Loaded before the temporary exists, for the same reason.
-    const io::OiioModule* oiio = format == OutputFormat::GTiff ? nullptr : &io::oiio_module("cannot write " + path);
+    const OiioModule* oiio = format == OutputFormat::GTiff ? nullptr : &oiio_module("cannot write " + path);
 
-    io::PendingOutput pending(path);
+    auto pending = std::make_unique<PendingOutput>(path);
+    // The OpenImageIO module checks that every byte it was given reached the file (its writers
+    // may not report a failed buffered write); libtiff reports every failed write itself.
     if (oiio)
-        oiio->write_image(pending.temp_path(), path, raster, format, options);
+        oiio->write_image(pending->temp_path(), path, raster, format, options);
     else
-        io::write_geotiff(pending.temp_path(), path, raster, georef, options, gtiff);
-    pending.commit();
+        write_geotiff(pending->temp_path(), path, raster, georef, options, gtiff);
+    pending->verify();
+    return pending;
 }
+
+}  // namespace io
 
 }  // namespace hillshadow

@@ -100,3 +100,4 @@ hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 
 hillshadow_cli_test(series_bad_date 2 "--date '2026-02-30'" series ${SAMPLE} --date 2026-02-30 --step 1h -o ${OUT}/series_bad_date)
 # The pipeline examples of scripts/ (Makefile over tiles + gdalbuildvrt, a month of sun hours).
 add_test(NAME cli.pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
+include(${CMAKE_CURRENT_LIST_DIR}/robustness_tests.cmake)

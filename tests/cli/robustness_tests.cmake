@@ -1,0 +1,7 @@
+# Hostile inputs and failing disks (tracker issue 13): each script states what it checks.
+# Included from cli_tests.cmake, with its variables (HS, SAMPLE, OUT).
+set(ROBUST ${CMAKE_SOURCE_DIR}/tests/cli)
+
+# A full file system for every output format: exit 1 and nothing left, or the whole file.
+add_test(NAME cli.full_disk COMMAND ${ROBUST}/full_disk.sh ${HS} ${SAMPLE} ${OUT})
+set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
