@@ -14,12 +14,22 @@ namespace {
 namespace fs = std::filesystem;
 
 void require_regular_file(const std::string& path) {
+    // Decided by stat() alone, before anything opens the path: opening a FIFO blocks until a
+    // writer appears, and a device such as /dev/zero never ends.
     std::error_code ec;
     const auto status = fs::status(path, ec);
-    if (!fs::exists(status)) throw Error(path + ": no such file");
-    if (fs::is_directory(status)) throw Error(path + ": is a directory, not a raster");
-    if (fs::is_regular_file(status) && fs::file_size(path, ec) == 0)
-        throw Error(path + ": empty file, not a raster");
+    switch (status.type()) {
+        case fs::file_type::not_found: throw Error(path + ": no such file");
+        case fs::file_type::regular: break;
+        case fs::file_type::directory: throw Error(path + ": is a directory, not a raster");
+        case fs::file_type::fifo: throw Error(path + ": is a FIFO (named pipe), not a regular file");
+        case fs::file_type::character: throw Error(path + ": is a character device, not a regular file");
+        case fs::file_type::block: throw Error(path + ": is a block device, not a regular file");
+        case fs::file_type::socket: throw Error(path + ": is a socket, not a regular file");
+        default:
+            throw Error(path + (ec ? ": cannot access: " + ec.message() : std::string(": not a regular file")));
+    }
+    if (fs::file_size(path, ec) == 0 && !ec) throw Error(path + ": empty file, not a raster");
 }
 
 }  // namespace

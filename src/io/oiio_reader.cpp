@@ -1,15 +1,25 @@
 #include "io/oiio_reader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include "hillshadow/error.hpp"
 #include "io/channel_choice.hpp"
+#include "io/raster_budget.hpp"
 #include "io/sample_convert.hpp"
 
 namespace hillshadow::io {
@@ -24,21 +34,105 @@ std::string first_line(const std::string& text) {
     return line;
 }
 
+// Keeps what the libraries under OpenImageIO print themselves (libpng's "libpng error: ..."
+// lines) off stderr while it lives: the command line promises one error line, and OpenImageIO
+// records the same reason for geterror(). Reading runs before any other thread could print.
+class QuietStderr {
+public:
+    QuietStderr() {
+        std::fflush(stderr);
+        saved_ = ::dup(STDERR_FILENO);
+        const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+        if (null >= 0) ::close(null);
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, STDERR_FILENO);
+            ::close(saved_);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_ = -1;
+};
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+// The OpenImageIO reader for path, chosen by signature, else by extension; "" for none. The
+// reader is never left to OpenImageIO's probing, which tries every format it knows on the
+// file (and spins forever on some inputs, such as the contents of /dev/urandom).
+std::string format_of(const std::string& path) {
+    unsigned char magic[8] = {};
+    std::ifstream file(path, std::ios::binary);
+    file.read(reinterpret_cast<char*>(magic), sizeof magic);
+    const std::streamsize got = file.gcount();
+    static const unsigned char kExr[4] = {0x76, 0x2f, 0x31, 0x01};
+    static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+    if (got >= 4 && std::memcmp(magic, kExr, 4) == 0) return "openexr";
+    if (got >= 8 && std::memcmp(magic, kPng, 8) == 0) return "png";
+    const std::string ext = lower_extension(path);
+    if (ext == ".exr") return "openexr";
+    if (ext == ".png") return "png";
+    return "";
+}
+
 std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path) {
+    const std::string format = format_of(path);
+    if (format.empty()) throw Error(path + ": not a readable raster (not a GeoTIFF, OpenEXR or PNG file)");
+    // A format name, not a file name: OpenImageIO creates that reader and tries no other.
+    auto in = OIIO::ImageInput::create(format);
+    if (!in) throw Error(path + ": cannot read: no " + format + " reader (" + first_line(OIIO::geterror()) + ")");
     // A channel flagged as unassociated alpha must not be multiplied into the heights.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
-    if (!in) {
-        const std::string why = first_line(OIIO::geterror());
-        if (why.empty() || why.find("could not find a format reader") != std::string::npos)
-            throw Error(path + ": not a raster file (no image reader recognises it)");
-        throw Error(path + ": not a readable raster (" + why + ")");
+    OIIO::ImageSpec opened;
+    if (!in->open(path, opened, config)) {
+        const std::string why = first_line(in->geterror());
+        throw Error(path + ": not a readable raster (" + (why.empty() ? "not a valid " + format + " file" : why) + ")");
     }
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw Error(path + ": empty raster");
+    if (spec.deep) throw Error(path + ": deep images are not supported");
     return in;
+}
+
+// The largest expansion of the file's compression (OpenEXR names it in "compression").
+double max_ratio(const std::string& format, const OIIO::ImageSpec& spec, std::string& codec) {
+    if (format == "png") {
+        codec = "PNG (DEFLATE)";
+        return kDeflateMaxRatio;
+    }
+    std::string compression = spec.get_string_attribute("compression", "none");
+    codec = "OpenEXR " + compression;
+    if (compression == "none") return 1.0;
+    if (compression == "rle") return kRunLengthMaxRatio;
+    if (compression == "zip" || compression == "zips") return kDeflateMaxRatio;
+    // PXR24 packs 32-bit floats into 24 bits before DEFLATE.
+    if (compression == "pxr24") return kDeflateMaxRatio * 4.0 / 3.0;
+    return kUnknownMaxRatio;
+}
+
+// Before the pixels are allocated: the claimed size against the file and the machine.
+void check_claimed_size(const std::string& path, const OIIO::ImageInput& in) {
+    const OIIO::ImageSpec& spec = in.spec();
+    const double width = spec.width, height = spec.height;
+    std::error_code ec;
+    const double stored = double(std::filesystem::file_size(path, ec));
+    std::string codec;
+    const double ratio = max_ratio(in.format_name(), spec, codec);
+    // Every channel is stored, whichever is read.
+    const double decoded = width * height * double(spec.pixel_bytes(true));
+    if (!ec) check_expansion(path, width, height, decoded, stored, ratio, codec);
+    check_memory_for(path, width, height);
 }
 
 // The names used in Dem::sample_type; "" for the types a DEM is not stored in.
@@ -92,7 +186,9 @@ std::vector<unsigned char> read_native_channel(OIIO::ImageInput& in, int channel
 }  // namespace
 
 Dem read_with_oiio(const std::string& path, const std::string& band) {
+    QuietStderr quiet;
     auto in = open_image(path);
+    check_claimed_size(path, *in);
     const OIIO::ImageSpec& spec = in->spec();
 
     Dem dem;

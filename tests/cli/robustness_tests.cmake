@@ -5,3 +5,7 @@ set(ROBUST ${CMAKE_SOURCE_DIR}/tests/cli)
 # A full file system for every output format: exit 1 and nothing left, or the whole file.
 add_test(NAME cli.full_disk COMMAND ${ROBUST}/full_disk.sh ${HS} ${SAMPLE} ${OUT})
 set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Devices, FIFOs, directories, random bytes, 8-byte PNG/EXR: exit 1 at once, one line, no output.
+add_test(NAME cli.special_inputs COMMAND ${ROBUST}/special_inputs.sh ${HS} ${OUT})
+set_tests_properties(cli.special_inputs PROPERTIES TIMEOUT 300)
