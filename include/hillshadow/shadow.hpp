@@ -8,7 +8,8 @@
 //   and terrain height h' linearly interpolated along u between the grid points floor(u') and
 //   floor(u') + 1 of line v' (only floor(u') when u' is integral). P is in shadow iff some
 //   sample has h' > w' (strict). The first sample outside the map (u' < 0, u' > W - 1 or
-//   v' < 0) ends the ray: lit. A sample touching a nodata cell never occludes. The grid query
+//   v' < 0) ends the ray: lit. A sample touching a nodata cell (NaN; read_dem makes every
+//   non-finite height, +-Inf included, nodata) never occludes. The grid query
 //   tests every pixel centre at its own height; nodata pixels are output as nodata.
 //
 // Conventions: masks are row-major in the original raster's layout; threads = 0 uses every

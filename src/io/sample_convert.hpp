@@ -1,5 +1,6 @@
 // Conversion of native DEM samples to the float32 heights of Dem (see raster.hpp): nodata and
-// NaN become a quiet NaN and are counted. Header-only, because both the libtiff reader in the
+// every non-finite height (NaN, +-Inf, and a Float64 beyond the float range, which would
+// become Inf) become a quiet NaN and are counted. The backends are exact only on finite heights. Header-only, because both the libtiff reader in the
 // library and the OpenImageIO module (a separate shared object) need the very same rules.
 #pragma once
 
@@ -37,14 +38,15 @@ bool equals_nodata(T value, double nodata) {
     else return static_cast<double>(value) == nodata;
 }
 
+/// Whether a sample is no height at all: NaN or infinite once converted to float.
 template <class T>
-bool is_nan_sample(T value) {
+bool is_nonfinite_sample(T value) {
     if constexpr (std::is_integral_v<T>) return false;
-    else return std::isnan(static_cast<float>(value));
+    else return !std::isfinite(static_cast<float>(value));
 }
 
 /// Converts n samples, src[0], src[stride], ..., into out[0..n); returns how many were nodata
-/// or NaN. The three loops keep the per-sample work minimal: this runs over every pixel.
+/// or not finite. The three loops keep the per-sample work minimal: this runs over every pixel.
 template <class T>
 std::size_t convert_samples(const T* src, std::size_t stride, std::size_t n,
                             std::optional<double> nodata, float* out) {
@@ -54,14 +56,14 @@ std::size_t convert_samples(const T* src, std::size_t stride, std::size_t n,
         const double value = *nodata;
         for (std::size_t i = 0; i < n; ++i) {
             const T v = src[i * stride];
-            const bool bad = is_nan_sample(v) || equals_nodata(v, value);
+            const bool bad = is_nonfinite_sample(v) || equals_nodata(v, value);
             out[i] = bad ? nan : static_cast<float>(v);
             invalid += bad;
         }
     } else if constexpr (!std::is_integral_v<T>) {
         for (std::size_t i = 0; i < n; ++i) {
             const float f = static_cast<float>(src[i * stride]);
-            const bool bad = std::isnan(f);
+            const bool bad = !std::isfinite(f);
             out[i] = bad ? nan : f;
             invalid += bad;
         }
