@@ -11,6 +11,7 @@
 #include "io/geotiff_georef.hpp"
 #include "io/tiff_messages.hpp"
 #include "io/tiff_pixels.hpp"
+#include "io/tiff_sanity.hpp"
 
 namespace hillshadow::io {
 namespace {
@@ -77,6 +78,7 @@ Dem read_tiff_dem(const std::string& path, const std::string& band) {
     TiffMetadata meta = read_tiff_metadata(tif.get(), path);
     dem.georef = std::move(meta.georef);
     if (meta.gdal_nodata) dem.nodata = parse_nodata(*meta.gdal_nodata, path);
+    check_tiff_claims(tif.get(), layout, choice.index, path);
     dem.nodata_count = read_band(tif.get(), layout, choice.index, dem.nodata, dem.heights, path);
     return dem;
 }

@@ -9,3 +9,7 @@ set_tests_properties(cli.full_disk PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # Devices, FIFOs, directories, random bytes, 8-byte PNG/EXR: exit 1 at once, one line, no output.
 add_test(NAME cli.special_inputs COMMAND ${ROBUST}/special_inputs.sh ${HS} ${OUT})
 set_tests_properties(cli.special_inputs PROPERTIES TIMEOUT 300)
+
+# Tiny files claiming huge rasters: exit 1 in well under a second, one line, low peak memory.
+add_test(NAME cli.huge_claims COMMAND ${ROBUST}/huge_claims.py ${HS} ${OUT})
+set_tests_properties(cli.huge_claims PROPERTIES TIMEOUT 300)
