@@ -13,3 +13,7 @@ set_tests_properties(cli.special_inputs PROPERTIES TIMEOUT 300)
 # Tiny files claiming huge rasters: exit 1 in well under a second, one line, low peak memory.
 add_test(NAME cli.huge_claims COMMAND ${ROBUST}/huge_claims.py ${HS} ${OUT})
 set_tests_properties(cli.huge_claims PROPERTIES TIMEOUT 300)
+
+# Each catchable terminating signal while an output is being written: no temporary left.
+add_test(NAME cli.signals COMMAND ${ROBUST}/signals.sh ${HS} ${SAMPLE} ${OUT})
+set_tests_properties(cli.signals PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
