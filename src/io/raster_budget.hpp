@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -24,34 +25,79 @@ inline constexpr double kPeakBytesPerPixel = 20.0;
 inline constexpr double kDeflateMaxRatio = 1032.0;
 inline constexpr double kLzwMaxRatio = 4096.0 * 8.0 / 9.0;
 inline constexpr double kRunLengthMaxRatio = 64.0;
-/// For codecs without a small bound (ZSTD, LZMA, PIZ, ...): still rejects a header alone.
-inline constexpr double kUnknownMaxRatio = 1 << 20;
+/// ZSTD: a 4-byte RLE block stands for up to 128 KiB.
+inline constexpr double kZstdMaxRatio = 32768.0;
+/// For codecs without a small bound (LZMA, PIZ, ...): generous, and still rejects a header alone.
+inline constexpr double kUnknownMaxRatio = 65536.0;
 
-/// MemAvailable of /proc/meminfo, lowered to RLIMIT_AS when that is set; 0 when unknown.
-inline double available_memory_bytes() {
-    double available = 0;
-    if (std::FILE* f = std::fopen("/proc/meminfo", "re")) {
-        char line[256];
+namespace budget_detail {
+
+inline void lower_to(double& available, double candidate) {
+    if (candidate > 0 && (available == 0 || candidate < available)) available = candidate;
+}
+
+// The first number of the first line of a file starting with `prefix` (or of the file).
+inline double number_in(const char* path, const char* format) {
+    double value = 0;
+    if (std::FILE* f = std::fopen(path, "re")) {
+        char line[512];
         while (std::fgets(line, sizeof line, f)) {
-            unsigned long long kb = 0;
-            if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) {
-                available = double(kb) * 1024.0;
+            unsigned long long n = 0;
+            if (std::sscanf(line, format, &n) == 1) {
+                value = double(n);
                 break;
             }
         }
         std::fclose(f);
     }
+    return value;
+}
+
+// What the process's cgroup (v2) still allows: memory.max less memory.current; 0 without limit.
+inline double cgroup_room() {
+    char line[512] = {};
+    std::FILE* f = std::fopen("/proc/self/cgroup", "re");
+    if (!f) return 0;
+    std::string group;
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, "0::", 3) == 0) {
+            group = line + 3;
+            while (!group.empty() && (group.back() == '\n' || group.back() == '\r')) group.pop_back();
+            break;
+        }
+    std::fclose(f);
+    if (group.empty()) return 0;
+    const std::string dir = "/sys/fs/cgroup" + (group == "/" ? std::string() : group);
+    const double max = number_in((dir + "/memory.max").c_str(), "%llu");  // "max": no number, 0
+    if (max == 0) return 0;
+    const double current = number_in((dir + "/memory.current").c_str(), "%llu");
+    return max > current ? max - current : 1;
+}
+
+}  // namespace budget_detail
+
+/// The memory a run may count on, in bytes: the smallest of MemAvailable (/proc/meminfo), the
+/// room left in the cgroup's memory.max, RLIMIT_AS, and HILLSHADOW_MEMORY_MB when set; 0 when
+/// none is known.
+inline double available_memory_bytes() {
+    double available = 0;
+    budget_detail::lower_to(available, budget_detail::number_in("/proc/meminfo", "MemAvailable: %llu kB") * 1024.0);
+    budget_detail::lower_to(available, budget_detail::cgroup_room());
     struct rlimit limit {};
-    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
-        const double as = double(limit.rlim_cur);
-        if (available == 0 || as < available) available = as;
+    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+        budget_detail::lower_to(available, double(limit.rlim_cur));
+    if (const char* mb = std::getenv("HILLSHADOW_MEMORY_MB"); mb && *mb) {
+        char* end = nullptr;
+        const double value = std::strtod(mb, &end);
+        if (end != mb && *end == '\0' && value > 0) budget_detail::lower_to(available, value * 1e6);
     }
     return available;
 }
 
 inline std::string gigabytes(double bytes) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+    if (bytes < 1e9) std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
+    else std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
     return text;
 }
 

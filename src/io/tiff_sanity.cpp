@@ -17,6 +17,7 @@ double max_ratio(std::uint16_t compression, std::string& codec) {
         case COMPRESSION_DEFLATE: codec = "DEFLATE"; return kDeflateMaxRatio;
         case COMPRESSION_LZW: codec = "LZW"; return kLzwMaxRatio;
         case COMPRESSION_PACKBITS: codec = "PackBits"; return kRunLengthMaxRatio;
+        case COMPRESSION_ZSTD: codec = "ZSTD"; return kZstdMaxRatio;
         default: codec = "compressed (scheme " + std::to_string(compression) + ")"; return kUnknownMaxRatio;
     }
 }
