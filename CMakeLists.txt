@@ -98,3 +98,5 @@ if(HILLSHADOW_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The readers' fuzz targets (HILLSHADOW_FUZZ=ON with Clang), or their corpus replay tests.
+include(tests/fuzz/fuzz.cmake)

@@ -12,6 +12,7 @@ packages=(
   libhowardhinnant-date-dev tzdata
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
+  clang libclang-rt-14-dev libomp-14-dev  # scripts/fuzz.sh: libFuzzer and sanitizers
 )
 
 missing=()

@@ -84,9 +84,57 @@ std::string format_of(const std::string& path) {
     return "";
 }
 
+// OpenEXR (3.1) believes the sizes in its header: an attribute that claims megabytes past the
+// end of a 500-byte file had it allocate 2 GB before failing. Walks the header (of each part)
+// first: every attribute must lie inside the file. @return "" or what is wrong.
+std::string exr_header_problem(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec || !file) return "";
+    unsigned char version[8];
+    if (!file.read(reinterpret_cast<char*>(version), 8)) return "a truncated OpenEXR header";
+    const bool multipart = version[5] & 0x10;
+    const std::size_t name_max = (version[5] & 0x04) ? 255 : 31;  // long-names flag
+    auto read_name = [&](std::string& name) {
+        name.clear();
+        for (char c; file.get(c);) {
+            if (c == '\0') return true;
+            if (name.size() == name_max) return false;
+            name += c;
+        }
+        return false;
+    };
+    for (int part = 0;; ++part) {
+        std::string name, type;
+        int attributes = 0;
+        while (true) {
+            if (!read_name(name)) return "an unterminated OpenEXR header";
+            if (name.empty()) break;  // end of this header
+            if (!read_name(type)) return "an unterminated OpenEXR header";
+            std::uint32_t bytes = 0;
+            unsigned char raw[4];
+            if (!file.read(reinterpret_cast<char*>(raw), 4)) return "a truncated OpenEXR header";
+            bytes = std::uint32_t(raw[0]) | std::uint32_t(raw[1]) << 8 | std::uint32_t(raw[2]) << 16 |
+                    std::uint32_t(raw[3]) << 24;
+            const std::uint64_t at = std::uint64_t(file.tellg());
+            if (bytes > size || at > size - bytes)
+                return "its OpenEXR attribute '" + name + "' claims " + std::to_string(bytes) +
+                       " bytes, past the end of the file";
+            file.seekg(std::streamoff(bytes), std::ios::cur);
+            ++attributes;
+        }
+        if (!multipart || attributes == 0) return "";
+        if (part > 10000) return "too many OpenEXR parts";
+    }
+}
+
 std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path) {
     const std::string format = format_of(path);
     if (format.empty()) throw Error(path + ": not a readable raster (not a GeoTIFF, OpenEXR or PNG file)");
+    if (format == "openexr")
+        if (const std::string problem = exr_header_problem(path); !problem.empty())
+            throw Error(path + ": not a readable raster (" + problem + ")");
     // A format name, not a file name: OpenImageIO creates that reader and tries no other.
     auto in = OIIO::ImageInput::create(format);
     if (!in) throw Error(path + ": cannot read: no " + format + " reader (" + first_line(OIIO::geterror()) + ")");
