@@ -115,6 +115,14 @@ def main():
     png(p, 100000, 100000)
     cases.append((p, r"claims 100000 x 100000 pixels .* PNG \(DEFLATE\) data"))
 
+    # A 121-byte PGM claiming 46341 x 46341 16-bit pixels: OpenImageIO is no longer asked to
+    # probe formats, so it is not a raster here at all (it used to reach 1.9 GB resident).
+    p = os.path.join(out, "huge.pgm")
+    with open(p, "wb") as f:
+        header = b"P5\n46341 46341\n65535\n"
+        f.write(header + b"\0" * (121 - len(header)))
+    cases.append((p, r"huge.pgm: not a readable raster \(not a GeoTIFF, OpenEXR or PNG file\)"))
+
     failures = 0
     for path, regex in cases:
         for command in (["info", path], ["mask", path, os.path.join(out, "o.tif"), "--azimuth", "110",
