@@ -139,13 +139,15 @@ private:
 void write_with_oiio(const std::string& file_path, const std::string& target, const OutputRaster& raster,
                      OutputFormat format, const WriteOptions& options) {
     const char* format_name = format == OutputFormat::EXR ? "openexr" : "png";
+    // Declared before the writer, so that it outlives it: a writer destroyed on an exception
+    // still closes (and writes) through the proxy.
+    CheckedFile file(file_path);
+    if (const int err = file.finish_error_if_unopened())
+        throw Error(target + ": cannot write: " + std::strerror(err));
     auto out = OIIO::ImageOutput::create(format_name);
     if (!out) throw Error(target + ": cannot write: no " + format_name + " writer (" + one_line(OIIO::geterror()) + ")");
     if (!out->supports("ioproxy"))
         throw Error(target + ": cannot write: this OpenImageIO cannot write " + format_name + " through a checked file");
-    CheckedFile file(file_path);
-    if (const int err = file.finish_error_if_unopened())
-        throw Error(target + ": cannot write: " + std::strerror(err));
     OIIO::ImageSpec spec = spec_for(raster, format, options);
     if (!out->set_ioproxy(&file) || !out->open(file_path, spec))
         throw Error(target + ": cannot write: " + one_line(out->geterror()));
