@@ -36,4 +36,6 @@ print(f"test.sh: {len(skipped)} of {len(cases)} tests skipped (by design: no sha
 for name, reason in skipped:
     print(f"  skipped: {name}" + (f" -- {reason}" if reason else ""))
 PY
+# The readers' fuzz targets, briefly (scripts/fuzz.sh fuzzes longer): 45 s each.
+scripts/fuzz.sh 45 || status=$?
 exit $status

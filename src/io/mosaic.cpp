@@ -7,6 +7,8 @@
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/tiles.hpp"
+#include "io/input_file.hpp"
+#include "io/raster_budget.hpp"
 #include "io/tiff_reader.hpp"
 #include "io/vrt.hpp"
 
@@ -76,11 +78,6 @@ bool same_file(const std::string& a, const std::string& b) {
     return fs::equivalent(a, b, ec);
 }
 
-void require_file(const std::string& path) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such file (context raster)");
-}
-
 void replace_value_by_nan(float* row, int count, double value) {
     const float v = float(value);
     for (int i = 0; i < count; ++i)
@@ -91,6 +88,7 @@ void replace_value_by_nan(float* row, int count, double value) {
 
 DemMosaic::DemMosaic(const std::string& input, const std::string& band, const std::vector<std::string>& context)
     : input_path_(input) {
+    io::require_regular_file(input);
     const bool tiff = io::has_tiff_signature(input);
     input_ = tiff ? io::open_tiff_raster(input, band).header : read_dem(input, band);
     if (!tiff) input_pixels_ = std::move(input_.heights);
@@ -101,7 +99,7 @@ DemMosaic::DemMosaic(const std::string& input, const std::string& band, const st
     if (!context.empty() && (!tiff || !g.geotransform || !g.has_crs()))
         throw Error(input + ": --context needs a georeferenced GeoTIFF input (a CRS and a geotransform) to place the context");
     for (const std::string& path : context) {
-        require_file(path);
+        io::require_regular_file(path);
         if (same_file(path, input)) continue;  // a glob of the tile folder holds the input too
         if (io::is_vrt(path)) add_vrt(path, band);
         else add_tiff(path, band);
@@ -135,6 +133,8 @@ Dem DemMosaic::read(const PixelWindow& window) const {
     Dem d = input_;
     d.width = window.width;
     d.height = window.height;
+    io::check_memory_for(input_path_ + " (the window read, with its context; compute it in --srcwin parts)",
+                         window.width, window.height);
     d.heights.assign(window.pixel_count(), kNaN);
     d.georef = georef_of_window(input_.georef, window);
     for (const MosaicSource& s : sources_) {
@@ -148,7 +148,7 @@ Dem DemMosaic::read(const PixelWindow& window) const {
                 std::copy_n(input_pixels_.data() + std::size_t(fy + r) * input_.width + fx, part.width,
                             out + std::size_t(r) * window.width);
         } else {
-            require_file(s.path);
+            io::require_regular_file(s.path);
             io::TiffRaster t = io::open_tiff_raster(s.path, s.band);
             check_context(t.header, s.path, input_);
             if (!PixelWindow{0, 0, t.header.width, t.header.height}.contains(s.file_window))

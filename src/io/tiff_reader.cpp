@@ -11,6 +11,7 @@
 #include "io/geotiff_georef.hpp"
 #include "io/tiff_messages.hpp"
 #include "io/tiff_pixels.hpp"
+#include "io/tiff_sanity.hpp"
 
 namespace hillshadow::io {
 namespace {
@@ -84,6 +85,7 @@ TiffRaster open_tiff_raster(const std::string& path, const std::string& band) {
 Dem read_tiff_dem(const std::string& path, const std::string& band) {
     TiffRaster r = open_tiff_raster(path, band);
     Dem dem = std::move(r.header);
+    check_tiff_claims(r.tif.get(), r.layout, r.channel, path);
     dem.nodata_count = read_band(r.tif.get(), r.layout, r.channel, dem.nodata, dem.heights, path);
     return dem;
 }
