@@ -9,7 +9,8 @@
 //   floor(u') + 1 of line v' (only floor(u') when u' is integral). P is in shadow iff some
 //   sample has h' > w' (strict). The first sample outside the map (u' < 0, u' > W - 1 or
 //   v' < 0) ends the ray: lit. A sample touching a nodata cell never occludes. The grid query
-//   tests every pixel centre at its own height; nodata pixels are output as nodata.
+//   tests every pixel centre at its own height plus ShadowOptions::above_ground (P.w = h + offset,
+//   in double; offset 0 gives P.w = h exactly); nodata pixels are output as nodata.
 //   Only relative offsets are rounded (see core/ray.hpp, SamplePos): the same terrain placed
 //   anywhere in a larger grid gives bit-identical samples, so a tile computed with its
 //   surroundings as context equals the same pixels of the whole mosaic's run.
@@ -44,6 +45,10 @@ struct ShadowOptions {
     int threads = 0;
     int device = -1;  ///< Vulkan device index (hillshadow devices); -1 = the best one
     std::function<void(double)> progress;  ///< optional
+    /// Height above the terrain of every grid query point, in the DEM's vertical units (taken
+    /// as metres by the CLI): a panel, an observer's eyes. Finite and >= 0 (Error otherwise);
+    /// 0 = on the ground. A positive offset never adds shadow.
+    double above_ground = 0.0;
 };
 
 /// Computes the cast-shadow mask of a DEM (nodata as NaN): kMaskShadow, kMaskLit or

@@ -73,10 +73,11 @@ public:
 
     /// The cast-shadow mask of a width x height DEM (row-major, nodata as NaN) for one light,
     /// written into mask (resized to width*height) in the original layout: exactly
-    /// shadow_mask(heights, width, height, light, {Backend::SMap}).
+    /// shadow_mask(heights, width, height, light, {Backend::SMap}), every pixel queried at its
+    /// height + above_ground (ShadowOptions::above_ground).
     /// @exception Error heights.size() != width*height, or a device failure.
     void compute(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
-                 std::vector<std::uint8_t>& mask);
+                 std::vector<std::uint8_t>& mask, double above_ground = 0.0);
 
     std::string device_name() const;
     const VulkanTimings& last_timings() const;

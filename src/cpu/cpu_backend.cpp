@@ -34,7 +34,7 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
 template <typename PixelFn>
 std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
                                      const Progress& progress, std::size_t* samples,
-                                     PixelFn&& shadowed) {
+                                     PixelFn&& shadowed, double above_ground = 0.0) {
     std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
     std::atomic<std::size_t> total{0};
     for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
@@ -48,7 +48,7 @@ std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const Canonic
                 out[i] = kMaskNodata;
                 continue;
             }
-            const core::QueryPoint P{double(u), double(v), double(row[u])};
+            const core::QueryPoint P{double(u), double(v), double(row[u]) + above_ground};
             out[i] = shadowed(P, samples ? &count : nullptr) ? kMaskShadow : kMaskLit;
         }
         if (samples) total.fetch_add(count, std::memory_order_relaxed);
@@ -134,17 +134,20 @@ std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::Ca
 }
 
 std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
-                                          const CanonicalRect& rect, int threads, const Progress& progress) {
+                                          const CanonicalRect& rect, int threads, const Progress& progress,
+                                          double above_ground) {
+    // grid_point stays valid: the points are at or above their cells' heights.
     return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
         return core::smap_is_shadowed(smap, g, P, /*grid_point=*/true, n);
-    });
+    }, above_ground);
 }
 
 std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
-                                           const CanonicalRect& rect, int threads, const Progress& progress) {
+                                           const CanonicalRect& rect, int threads, const Progress& progress,
+                                           double above_ground) {
     return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
         return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, n);
-    });
+    }, above_ground);
 }
 
 std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const core::RayLight& light,

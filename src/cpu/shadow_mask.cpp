@@ -54,6 +54,10 @@ ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int hei
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
     }
+    if (!(options.above_ground >= 0.0 && std::isfinite(options.above_ground))) {
+        delete state_;
+        throw Error("shadow_mask: the height above ground must be finite and >= 0");
+    }
     try {
         state_->gpu = make_gpu_engine(options);
     } catch (...) {
@@ -100,7 +104,7 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
     if (st.gpu) {
         // The device computes the whole grid; the target is cut out of it.
         std::vector<std::uint8_t>& out = whole ? mask : st.scratch;
-        st.gpu->compute(st.heights, st.width, st.height, light, out);
+        st.gpu->compute(st.heights, st.width, st.height, light, out, o.above_ground);
         if (!whole) crop(out, st.width, target, mask);
         if (o.progress) o.progress(1.0);
         return;
@@ -115,11 +119,11 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
     std::vector<std::uint8_t> canonical_mask;
     if (o.backend == Backend::Brute) {
-        canonical_mask = cpu::query_rect_brute(st.grid, ray, rect, o.threads, o.progress);
+        canonical_mask = cpu::query_rect_brute(st.grid, ray, rect, o.threads, o.progress, o.above_ground);
     } else {
         const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
         cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
-        canonical_mask = cpu::query_rect_smap(st.smap, st.grid, rect, o.threads, o.progress);
+        canonical_mask = cpu::query_rect_smap(st.smap, st.grid, rect, o.threads, o.progress, o.above_ground);
     }
     mask = core::from_canonical(canonical_mask, target.width, target.height, light.octant);
 }

@@ -70,7 +70,7 @@ Engine::Engine(int device_index, int threads_hint)
       threads_(threads_hint > 0 ? threads_hint : omp_get_max_threads()) {}
 
 void Engine::compute(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
-                     std::vector<std::uint8_t>& mask) {
+                     std::vector<std::uint8_t>& mask, double above_ground) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("shadow_mask: the height grid does not match its size");
     const Clock::time_point t0 = Clock::now();
@@ -89,7 +89,7 @@ void Engine::compute(const std::vector<float>& heights, int width, int height, c
     const Clock::time_point t1 = Clock::now();
     build_links(core::RayLight{light.Lu, light.s});
     timings_.build_ms = ms_since(t1);
-    run_query(light, mask);
+    run_query(light, mask, above_ground);
     timings_.total_ms = ms_since(t0);
 }
 
@@ -249,12 +249,12 @@ void Engine::fetch_status() {
                     " ended a shader loop before its bound (a driver limit); no exact result");
 }
 
-void Engine::run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask) {
+void Engine::run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask, double above_ground) {
     const std::uint64_t pixels = std::uint64_t(width_) * std::uint64_t(height_);
     const std::uint64_t words = (pixels + sc::kPixelsPerQueryInvocation - 1) / sc::kPixelsPerQueryInvocation;
     reserve(ctx_, mask_, words * sizeof(std::uint32_t), Memory::Device);
     const QueryPush push{grid_.address(), floor_luv_.address(), next_.address(), mask_.address(), status_.address(),
-                         light.Lu, light.s, width_, height_, W_, N_, geo_.stride,
+                         light.Lu, light.s, above_ground, width_, height_, W_, N_, geo_.stride,
                          light.octant.transpose, light.octant.flip_u, light.octant.flip_v, std::uint32_t(words)};
     const Clock::time_point t0 = Clock::now();
     ctx_.run([&](VkCommandBuffer cmd) {

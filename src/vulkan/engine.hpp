@@ -38,7 +38,7 @@ public:
 
     /// As VulkanShadowEngine::compute.
     void compute(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
-                 std::vector<std::uint8_t>& mask);
+                 std::vector<std::uint8_t>& mask, double above_ground = 0.0);
 
     std::string device_name() const { return ctx_.physical().name; }
     const VulkanTimings& timings() const { return timings_; }
@@ -67,7 +67,7 @@ private:
     void resweep_overflowed(SweepPush push, std::uint32_t count);
     void record_status_copy(VkCommandBuffer cmd) const;
     void fetch_status();
-    void run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask);
+    void run_query(const CanonicalLight& light, std::vector<std::uint8_t>& mask, double above_ground);
 
     Context ctx_;
     ComputePipeline transform_, sweep_, query_;

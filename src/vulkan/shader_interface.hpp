@@ -47,13 +47,13 @@ struct SweepPush {
 /// shaders/query.comp
 struct QueryPush {
     VkDeviceAddress grid, floor_luv, next, mask, status;
-    double Lu, s;
+    double Lu, s, above_ground;
     std::int32_t width, height, W, N, stride;
     std::int32_t transpose, flip_u, flip_v;
     std::uint32_t words;
 };
 
-static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 80 && offsetof(QueryPush, width) == 56,
+static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 80 && offsetof(QueryPush, width) == 64,
               "push-constant blocks must match their GLSL declarations");
 
 }  // namespace hillshadow::vulkan

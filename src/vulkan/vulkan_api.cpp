@@ -30,8 +30,8 @@ VulkanShadowEngine::VulkanShadowEngine(VulkanShadowEngine&&) noexcept = default;
 VulkanShadowEngine& VulkanShadowEngine::operator=(VulkanShadowEngine&&) noexcept = default;
 
 void VulkanShadowEngine::compute(const std::vector<float>& heights, int width, int height,
-                                 const CanonicalLight& light, std::vector<std::uint8_t>& mask) {
-    engine_->compute(heights, width, height, light, mask);
+                                 const CanonicalLight& light, std::vector<std::uint8_t>& mask, double above_ground) {
+    engine_->compute(heights, width, height, light, mask, above_ground);
 }
 
 std::string VulkanShadowEngine::device_name() const { return engine_->device_name(); }

@@ -19,7 +19,7 @@ VulkanShadowEngine::~VulkanShadowEngine() = default;
 VulkanShadowEngine::VulkanShadowEngine(VulkanShadowEngine&&) noexcept = default;
 VulkanShadowEngine& VulkanShadowEngine::operator=(VulkanShadowEngine&&) noexcept = default;
 
-void VulkanShadowEngine::compute(const std::vector<float>&, int, int, const CanonicalLight&, std::vector<std::uint8_t>&) {
+void VulkanShadowEngine::compute(const std::vector<float>&, int, int, const CanonicalLight&, std::vector<std::uint8_t>&, double) {
     throw Error("this hillshadow was built without Vulkan");
 }
 

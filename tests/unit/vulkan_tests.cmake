@@ -4,6 +4,7 @@ if(HILLSHADOW_VULKAN)
   hillshadow_add_unit_test(hillshadow_vulkan_tests
     tests/unit/test_vulkan.cpp
     tests/unit/test_vulkan_links.cpp
+    tests/unit/test_vulkan_above_ground.cpp
   )
   target_link_libraries(hillshadow_vulkan_tests PRIVATE Vulkan::Vulkan)  # engine.hpp's headers
 endif()

@@ -13,7 +13,7 @@ layout(push_constant, std430) uniform Push {
     Ints next;      // the links, stride x N
     Words mask;     // original layout, 4 pixels per word (byte k = pixel 4 * word + k)
     Ints status;    // kStatusLoopCut
-    double Lu, s;
+    double Lu, s, above_ground;  // above_ground: ShadowOptions::above_ground
     int width, height, W, N, stride;
     int transpose, flip_u, flip_v;
     uint words;
@@ -72,7 +72,8 @@ uint pixel_value(uint index) {
     const int v = pc.flip_v != 0 ? pc.N - 1 - vv : vv;
     const float h = pc.grid.h[uint(v) * uint(pc.W) + uint(u)];
     if (is_nodata(h)) return 255u;  // kMaskNodata
-    return is_shadowed(u, v, double(h)) ? 1u : 0u;  // kMaskShadow : kMaskLit
+    precise double w = double(h) + pc.above_ground;
+    return is_shadowed(u, v, w) ? 1u : 0u;  // kMaskShadow : kMaskLit
 }
 
 void main() {
