@@ -11,6 +11,11 @@
 //    the sun above the horizon).
 //  * firstlight / lastlight: the clock time of the first / last sunlit sample; NaN where the
 //    pixel is never lit. Every product is NaN where the DEM is nodata.
+//  * beam: direct-beam energy on the terrain surface, Wh/m^2: the sum over the sunlit samples
+//    of dni_wm2 * max(0, cos theta) * weight_hours, theta the angle between the sample's sun
+//    (grid_azimuth_deg, altitude_deg) and the surface normal (irradiance.hpp, surface_normals).
+//    incidence: the DNI-weighted mean of max(0, cos theta) over the sunlit samples,
+//    beam / sum(dni_wm2 * weight_hours); NaN where never lit (or the DNI is 0 throughout).
 //  * Errors: hillshadow::UsageError for an empty or inverted window or a step <= 0.
 #pragma once
 
@@ -28,6 +33,9 @@ struct SeriesSample {
     double weight_hours = 0;       ///< the interval it stands for
     double local_clock_hours = 0;  ///< local clock time, hours after local midnight
     CanonicalLight light;          ///< the sun at that instant, in the DEM's pixel space
+    double grid_azimuth_deg = 0;   ///< the sun's direction (beam, incidence)
+    double altitude_deg = 0;
+    double dni_wm2 = 0;            ///< direct normal irradiance at that instant (beam, incidence)
 };
 
 /// Sample instants from .. to (inclusive when it falls on the grid) and their weights.
@@ -41,16 +49,27 @@ struct SeriesProducts {
     bool sunhours = true;
     bool firstlight = true;
     bool lastlight = true;
+    bool beam = false;
+    bool incidence = false;
+    LightParams ground;  ///< pixel sizes, -z, -s of the surface normals (beam, incidence)
 };
 
 struct SeriesResult {
     std::vector<float> sunhours, firstlight, lastlight;  ///< empty when not requested
+    std::vector<float> beam, incidence;                  ///< empty when not requested
+    /// Running sums behind beam and incidence (Wh/m^2, double): beam_sum and normal_sum (the
+    /// DNI energy of the sunlit samples), for summing several days; empty unless requested.
+    std::vector<double> beam_sum, normal_sum;
 };
 
 /// Computes the masks of every sample (ShadowEngine: one DEM, many lights) for the pixels of
 /// target (the whole grid, or a window of it with the rest as context: ShadowEngine's target
 /// window), hands each to on_mask (may be empty) as soon as it is computed, and accumulates
 /// the products, target-sized. progress(done, total) is called after each sample.
+/// incidence from the sums (a run's, or several days' added up): beam_sum / normal_sum, NaN
+/// where normal_sum is 0 (nodata stays NaN).
+std::vector<float> incidence_of(const std::vector<double>& beam_sum, const std::vector<double>& normal_sum);
+
 SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,
                         const ShadowOptions& options,

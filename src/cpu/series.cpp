@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hillshadow/error.hpp"
+#include "hillshadow/irradiance.hpp"
 
 namespace hillshadow {
 
@@ -40,6 +41,25 @@ void accumulate(const std::vector<std::uint8_t>& mask, const SeriesSample& s, Se
     }
 }
 
+/// beam and incidence sums of one sample: only lit pixels facing the sun receive energy.
+void accumulate_beam(const std::vector<std::uint8_t>& mask, const SeriesSample& s, const std::vector<double>& normals,
+                     SeriesResult& r) {
+    if (!(s.dni_wm2 > 0)) return;
+    double sun[3];
+    sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
+    const double energy = s.dni_wm2 * s.weight_hours;
+    const std::ptrdiff_t n = std::ptrdiff_t(mask.size());
+    const bool incidence = !r.normal_sum.empty();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (mask[std::size_t(i)] != kMaskLit) continue;
+        const double* nv = normals.data() + 3 * i;
+        const double c = nv[0] * sun[0] + nv[1] * sun[1] + nv[2] * sun[2];
+        if (c > 0) r.beam_sum[std::size_t(i)] += energy * c;
+        if (incidence) r.normal_sum[std::size_t(i)] += energy;
+    }
+}
+
 void mark_nodata(const std::vector<std::uint8_t>& nodata, std::vector<float>& product) {
     if (product.empty()) return;
     for (std::size_t i = 0; i < nodata.size(); ++i)
@@ -47,6 +67,13 @@ void mark_nodata(const std::vector<std::uint8_t>& nodata, std::vector<float>& pr
 }
 
 }  // namespace
+
+std::vector<float> incidence_of(const std::vector<double>& beam_sum, const std::vector<double>& normal_sum) {
+    std::vector<float> out(beam_sum.size());
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = normal_sum[i] > 0 ? float(beam_sum[i] / normal_sum[i]) : kNaN;
+    return out;
+}
 
 SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,
@@ -58,6 +85,13 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     if (products.sunhours) r.sunhours.assign(n, 0.0f);
     if (products.firstlight) r.firstlight.assign(n, kNaN);
     if (products.lastlight) r.lastlight.assign(n, kNaN);
+    const bool beam = products.beam || products.incidence;
+    std::vector<double> normals;
+    if (beam) {
+        normals = surface_normals(heights, width, height, target, products.ground);
+        r.beam_sum.assign(n, 0.0);
+        if (products.incidence) r.normal_sum.assign(n, 0.0);
+    }
     ShadowOptions quiet = options;
     quiet.progress = nullptr;  // progress is per sample here
     ShadowEngine engine(heights, width, height, quiet);
@@ -67,6 +101,7 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         engine.compute(samples[k].light, target, mask);
         if (on_mask) on_mask(k, mask);
         accumulate(mask, samples[k], r);
+        if (beam) accumulate_beam(mask, samples[k], normals, r);
         if (progress) progress(k + 1, total);
     }
     std::vector<std::uint8_t> nodata(n);
@@ -77,6 +112,10 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     mark_nodata(nodata, r.sunhours);
     mark_nodata(nodata, r.firstlight);
     mark_nodata(nodata, r.lastlight);
+    if (products.beam) r.beam.assign(r.beam_sum.begin(), r.beam_sum.end());
+    if (products.incidence) r.incidence = incidence_of(r.beam_sum, r.normal_sum);
+    mark_nodata(nodata, r.beam);
+    mark_nodata(nodata, r.incidence);
     return r;
 }
 

@@ -12,4 +12,5 @@ list(APPEND HILLSHADOW_SOURCES
   src/sun/spa_tables.cpp
   src/sun/sunrise.cpp
   src/sun/time.cpp
+  src/sun/irradiance.cpp
 )

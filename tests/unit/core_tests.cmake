@@ -5,4 +5,6 @@ hillshadow_add_unit_test(hillshadow_core_tests
   tests/unit/test_core_real_dems.cpp
   tests/unit/test_core_windows.cpp
   tests/unit/test_series.cpp
+  tests/unit/test_above_ground.cpp
+  tests/unit/test_beam.cpp
 )

@@ -1,0 +1,173 @@
+// ESRA clear-sky beam irradiance, measured DNI series and surface normals (irradiance.hpp).
+#include "hillshadow/irradiance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "hillshadow/error.hpp"
+#include "hillshadow/time.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    const auto e = s.find_last_not_of(" \t\r");
+    return s.substr(b, e - b + 1);
+}
+
+std::string iso(double t) { return format_iso(t, 0); }
+
+}  // namespace
+
+int day_of_year_utc(double unix_seconds) {
+    const long days = long(std::floor(unix_seconds / 86400.0));
+    // Civil date from days since 1970 (H. Hinnant's civil_from_days), then the day of the year.
+    const long z = days + 719468;
+    const long era = (z >= 0 ? z : z - 146096) / 146097;
+    const long doe = z - era * 146097;
+    const long yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    const long doy_march = doe - (365 * yoe + yoe / 4 - yoe / 100);  // days since March 1
+    const long y = yoe + era * 400 + (doy_march >= 306 ? 1 : 0);
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    // March 1 is day 60 (61 in a leap year); January and February follow the year's December.
+    const long doy = doy_march < 306 ? doy_march + 60 + (leap ? 1 : 0) : doy_march - 306 + 1;
+    return int(doy);
+}
+
+double esra_eccentricity(int day_of_year) {
+    const double day_angle = 2.0 * kPi * double(day_of_year) / 365.25;
+    return 1.0 + 0.03344 * std::cos(day_angle - 0.048869);
+}
+
+double esra_dni(double elevation_deg, int day_of_year, const EsraClearSky& model) {
+    if (!(model.linke > 0) || !std::isfinite(model.linke)) throw UsageError("the Linke turbidity must be > 0");
+    if (!(model.solar_constant_wm2 > 0) || !std::isfinite(model.solar_constant_wm2))
+        throw UsageError("the solar constant must be > 0");
+    if (!(elevation_deg > 0)) return 0.0;
+    const double h = elevation_deg * kDeg;
+    const double m = std::exp(-model.elevation_m / 8434.5) /
+                     (std::sin(h) + 0.50572 * std::pow(elevation_deg + 6.07995, -1.6364));
+    const double rayleigh = m <= 20.0
+                                ? 1.0 / (6.6296 + m * (1.7513 + m * (-0.1202 + m * (0.0065 - m * 0.00013))))
+                                : 1.0 / (10.4 + 0.718 * m);
+    return model.solar_constant_wm2 * esra_eccentricity(day_of_year) * std::exp(-0.8662 * model.linke * m * rayleigh);
+}
+
+double DniSeries::at(double t) const {
+    if (unix_seconds.empty() || t < unix_seconds.front() || t > unix_seconds.back())
+        throw Error(name + ": no DNI at " + iso(t) + " (the series covers " +
+                    (unix_seconds.empty() ? std::string("nothing")
+                                          : iso(unix_seconds.front()) + " .. " + iso(unix_seconds.back())) +
+                    ")");
+    const auto it = std::lower_bound(unix_seconds.begin(), unix_seconds.end(), t);
+    const std::size_t i = std::size_t(it - unix_seconds.begin());
+    if (unix_seconds[i] == t) return dni[i];
+    const double t0 = unix_seconds[i - 1], t1 = unix_seconds[i];
+    if (t1 - t0 > max_gap_seconds)
+        throw Error(name + ": a gap in the DNI series from " + iso(t0) + " to " + iso(t1) + " around " + iso(t));
+    const double f = (t - t0) / (t1 - t0);
+    return dni[i - 1] + f * (dni[i] - dni[i - 1]);
+}
+
+DniSeries read_dni_csv(const std::string& path, const std::string& tz) {
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot read the DNI series");
+    DniSeries s;
+    s.name = path;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const std::string text = trim(line);
+        if (text.empty() || text[0] == '#') continue;
+        const auto comma = text.find(',');
+        const std::string where = path + ":" + std::to_string(number) + ": ";
+        if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+            throw Error(where + "expected two fields, time,dni");
+        const std::string time = trim(text.substr(0, comma)), value = trim(text.substr(comma + 1));
+        if (s.unix_seconds.empty() && time == "time") continue;  // the header row
+        double t = 0;
+        try {
+            t = parse_time(time, tz).unix_seconds;
+        } catch (const Error& e) {
+            throw Error(where + "bad time '" + time + "': " + e.what());
+        }
+        char* end = nullptr;
+        const double dni = std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(dni) || dni < 0)
+            throw Error(where + "bad DNI '" + value + "' (expected a number >= 0, W/m2)");
+        if (!s.unix_seconds.empty() && !(t > s.unix_seconds.back()))
+            throw Error(where + "the times must increase from row to row");
+        s.unix_seconds.push_back(t);
+        s.dni.push_back(dni);
+    }
+    if (s.unix_seconds.empty()) throw Error(path + ": no DNI rows");
+    return s;
+}
+
+std::vector<double> surface_normals(const std::vector<float>& heights, int width, int height,
+                                    const PixelWindow& target, const LightParams& g) {
+    if (heights.size() != std::size_t(width) * std::size_t(height) ||
+        !PixelWindow{0, 0, width, height}.contains(target))
+        throw Error("surface_normals: the target is not inside the height grid");
+    if (!(g.pixel_size_x > 0 && g.pixel_size_y > 0 && g.z_factor > 0 && g.scale > 0))
+        throw UsageError("surface_normals: pixel sizes, z factor and scale must be > 0");
+    const double kx = g.z_factor / g.scale / (8.0 * g.pixel_size_x);
+    const double ky = g.z_factor / g.scale / (8.0 * g.pixel_size_y);
+    std::vector<double> n(3 * target.pixel_count());
+    const auto at = [&](int r, int c) { return heights[std::size_t(r) * width + c]; };
+#pragma omp parallel for schedule(static)
+    for (int row = 0; row < target.height; ++row) {
+        const int r = target.y0 + row;
+        for (int col = 0; col < target.width; ++col) {
+            const int c = target.x0 + col;
+            double* out = n.data() + 3 * (std::size_t(row) * target.width + col);
+            const float centre = at(r, c);
+            if (std::isnan(centre)) {
+                out[0] = out[1] = out[2] = std::numeric_limits<double>::quiet_NaN();
+                continue;
+            }
+            // Neighbour (dr, dc): outside the grid, gdaldem's 2a - b across the edge (the centre
+            // for a one-pixel-wide grid); nodata, the centre.
+            float w[9];
+            for (int dr = -1; dr <= 1; ++dr)
+                for (int dc = -1; dc <= 1; ++dc) {
+                    int rr = r + dr, cc = c + dc;
+                    float v;
+                    if (rr >= 0 && rr < height && cc >= 0 && cc < width) {
+                        v = at(rr, cc);
+                    } else {
+                        // Reflect the missing side through the edge: 2 * edge - inner.
+                        const int er = std::clamp(rr, 0, height - 1), ec = std::clamp(cc, 0, width - 1);
+                        const int ir = std::clamp(2 * er - rr, 0, height - 1), ic = std::clamp(2 * ec - cc, 0, width - 1);
+                        v = 2 * at(er, ec) - at(ir, ic);
+                    }
+                    w[(dr + 1) * 3 + (dc + 1)] = std::isnan(v) ? centre : v;
+                }
+            // Horn: dz/dx (east) and dz/dy (north, up the raster).
+            const double dzdx = double((w[2] + w[5] + w[5] + w[8]) - (w[0] + w[3] + w[3] + w[6])) * kx;
+            const double dzdy = double((w[0] + w[1] + w[1] + w[2]) - (w[6] + w[7] + w[7] + w[8])) * ky;
+            const double inv = 1.0 / std::sqrt(1.0 + dzdx * dzdx + dzdy * dzdy);
+            out[0] = -dzdx * inv;
+            out[1] = -dzdy * inv;
+            out[2] = inv;
+        }
+    }
+    return n;
+}
+
+void sun_vector(double grid_azimuth_deg, double altitude_deg, double out[3]) {
+    const double az = grid_azimuth_deg * kDeg, alt = altitude_deg * kDeg;
+    out[0] = std::sin(az) * std::cos(alt);
+    out[1] = std::cos(az) * std::cos(alt);
+    out[2] = std::sin(alt);
+}
+
+}  // namespace hillshadow
