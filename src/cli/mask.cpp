@@ -15,7 +15,7 @@ namespace hillshadow::cli {
 
 namespace {
 
-int run_mask(const ShadingCommandOptions& o) {
+int run_mask(const ShadingCommandOptions& o, double above_ground) {
     ShadingInput in = prepare_shading(o, /*default_light=*/false);
     const CanonicalLight light = canonical_light(in.light);
     if (o.sun.verbose)
@@ -27,6 +27,7 @@ int run_mask(const ShadingCommandOptions& o) {
     Progress progress(o.engine.quiet);
     ShadowOptions options = shadow_options(o.engine);
     options.progress = progress.callback();
+    options.above_ground = above_ground;
     std::vector<std::uint8_t> mask;
     ShadowEngine(g.grid.heights, g.grid.width, g.grid.height, options).compute(light, g.target, mask);
     progress.finish();
@@ -42,7 +43,9 @@ Command setup_mask(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand(
         "mask", "Exact cast-shadow mask for one sun position: 1 = shadow, 0 = sunlit, 255 = nodata");
     add_shading_command_options(app, *options);
-    return {app, [options] { return run_mask(*options); }};
+    auto above_ground = std::make_shared<double>(0.0);
+    add_above_ground_option(app, *above_ground);
+    return {app, [options, above_ground] { return run_mask(*options, *above_ground); }};
 }
 
 }  // namespace hillshadow::cli

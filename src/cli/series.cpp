@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -18,6 +19,7 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/io.hpp"
+#include "hillshadow/irradiance.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/series.hpp"
 
@@ -35,11 +37,19 @@ struct SeriesOptions {
     std::string date, date_range, tz, from, to, step, products = "sunhours,firstlight,lastlight";
     std::string outdir, prefix;
     bool separate = false;
+    double above_ground = 0.0;
+    double linke = 3.0;
+    std::string dni;  ///< a measured DNI series instead of the clear-sky model
 };
 
 struct Wanted {
     bool masks = false;
-    SeriesProducts products{false, false, false};
+    SeriesProducts products = none();
+    static SeriesProducts none() {
+        SeriesProducts p;
+        p.sunhours = p.firstlight = p.lastlight = false;
+        return p;
+    }
 };
 
 Wanted parse_products(const std::string& list) {
@@ -50,7 +60,10 @@ Wanted parse_products(const std::string& list) {
         else if (item == "sunhours") w.products.sunhours = true;
         else if (item == "firstlight") w.products.firstlight = true;
         else if (item == "lastlight") w.products.lastlight = true;
-        else throw UsageError("--products: unknown product '" + item + "' (expected masks, sunhours, firstlight, lastlight)");
+        else if (item == "beam") w.products.beam = true;
+        else if (item == "incidence") w.products.incidence = true;
+        else throw UsageError("--products: unknown product '" + item +
+                              "' (expected masks, sunhours, firstlight, lastlight, beam, incidence)");
     }
     return w;
 }
@@ -140,9 +153,21 @@ WriteOptions writer(const SeriesOptions& o) { return write_options(o.output); }
 
 std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.substr(14, 2); }  // HHMM
 
+/// Sums of beam and incidence over the days of a --date-range.
+struct BeamTotals {
+    std::vector<double> beam_sum, normal_sum;
+    void add(const SeriesResult& r) {
+        if (beam_sum.empty()) beam_sum.assign(r.beam_sum.size(), 0.0);
+        if (normal_sum.empty()) normal_sum.assign(r.normal_sum.size(), 0.0);
+        for (std::size_t i = 0; i < r.beam_sum.size(); ++i) beam_sum[i] += r.beam_sum[i];
+        for (std::size_t i = 0; i < r.normal_sum.size(); ++i) normal_sum[i] += r.normal_sum[i];
+    }
+};
+
 void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o, const Wanted& w, const DayPlan& day,
-             const std::string& prefix, SeriesProgress& progress, int& done) {
-    const ShadowOptions so = shadow_options(o.engine);
+             const std::string& prefix, SeriesProgress& progress, int& done, BeamTotals& totals) {
+    ShadowOptions so = shadow_options(o.engine);
+    so.above_ground = o.above_ground;
     const int width = g.target.width, height = g.target.height;
     const std::string ext = extension(o);
     OutputRaster masks = OutputRaster::bytes(width, height, {}, kMaskNodata);
@@ -166,6 +191,24 @@ void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o,
     if (w.products.sunhours) write_raster(prefix + "_sunhours" + ext, OutputRaster::floats(width, height, r.sunhours), georef, writer(o));
     if (w.products.firstlight) write_raster(prefix + "_firstlight" + ext, OutputRaster::floats(width, height, r.firstlight), georef, writer(o));
     if (w.products.lastlight) write_raster(prefix + "_lastlight" + ext, OutputRaster::floats(width, height, r.lastlight), georef, writer(o));
+    if (w.products.beam) write_raster(prefix + "_beam" + ext, OutputRaster::floats(width, height, r.beam), georef, writer(o));
+    if (w.products.incidence) write_raster(prefix + "_incidence" + ext, OutputRaster::floats(width, height, r.incidence), georef, writer(o));
+    totals.add(r);
+}
+
+/// The DNI of every sample: the measured series, or the ESRA clear sky at the DEM centre's height.
+void set_dni(std::vector<DayPlan>& days, const SeriesOptions& o, const SunContext& sun) {
+    std::optional<DniSeries> measured;
+    if (!o.dni.empty()) measured = read_dni_csv(o.dni, o.tz);
+    EsraClearSky model;
+    model.linke = o.linke;
+    model.elevation_m = sun.elevation_m;
+    for (DayPlan& d : days)
+        for (SeriesSample& s : d.samples) {
+            if (s.altitude_deg <= 0) s.dni_wm2 = 0;
+            else if (measured) s.dni_wm2 = measured->at(s.unix_seconds);
+            else s.dni_wm2 = esra_dni(s.altitude_deg, day_of_year_utc(s.unix_seconds), model);
+        }
 }
 
 /// Every light of the run with the sun above the horizon: the context must hold what any of
@@ -189,11 +232,13 @@ std::vector<CivilDate> dates_of(const SeriesOptions& o) {
 std::string first_output(const std::string& prefix, const Wanted& w, const std::string& ext) {
     if (w.masks) return prefix + "_masks" + ext;
     if (w.products.sunhours) return prefix + "_sunhours" + ext;
+    if (w.products.beam) return prefix + "_beam" + ext;
+    if (w.products.incidence) return prefix + "_incidence" + ext;
     return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
 int run_series_command(const SeriesOptions& o) {
-    const Wanted w = parse_products(o.products);
+    Wanted w = parse_products(o.products);
     const auto step = parse_duration(o.step);
     if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
     const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
@@ -212,12 +257,35 @@ int run_series_command(const SeriesOptions& o) {
         days.push_back(plan_day(d, from, to, *step, sun));
         total += int(days.back().samples.size());
     }
-    const ContextGrid grid = context_grid(target, lights_above_horizon(days), o.tiles, 0, o.sun.verbose);
+    const bool beam = w.products.beam || w.products.incidence;
+    if (beam) {
+        set_dni(days, o, sun);
+        w.products.ground = sun.base;
+    }
+    // The surface normals of the target's edge pixels need their neighbours: one pixel more.
+    const ContextGrid grid = context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;
+    BeamTotals totals;
     for (const DayPlan& day : days) {
         const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
-        run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done);
+        run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done, totals);
+    }
+    if (dates.size() > 1 && beam) {
+        // --date-range: the totals over every day as well.
+        const int width = grid.target.width, height = grid.target.height;
+        if (w.products.beam) {
+            std::vector<float> sum(totals.beam_sum.begin(), totals.beam_sum.end());
+            for (int r = 0; r < height; ++r)
+                for (int c = 0; c < width; ++c)
+                    if (std::isnan(grid.grid.heights[std::size_t(grid.target.y0 + r) * grid.grid.width + grid.target.x0 + c]))
+                        sum[std::size_t(r) * width + c] = std::numeric_limits<float>::quiet_NaN();
+            write_raster(prefix + "_beam" + extension(o), OutputRaster::floats(width, height, sum), target.dem.georef, writer(o));
+        }
+        if (w.products.incidence)
+            write_raster(prefix + "_incidence" + extension(o),
+                         OutputRaster::floats(width, height, incidence_of(totals.beam_sum, totals.normal_sum)),
+                         target.dem.georef, writer(o));
     }
     return 0;
 }
@@ -236,12 +304,19 @@ Command setup_series(CLI::App& parent) {
     app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM or window)");
     app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
     app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s")->required();
-    app->add_option("--products", o->products, "Comma-separated: masks, sunhours, firstlight, lastlight")
+    app->add_option("--products", o->products,
+                    "Comma-separated: masks, sunhours, firstlight, lastlight, beam, incidence")
         ->capture_default_str();
     app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
     auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif (DIR is created when missing)");
     auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif (its folder is created when missing)");
     outdir->excludes(prefix);
+    add_above_ground_option(app, o->above_ground);
+    app->add_option("--linke", o->linke, "beam, incidence: Linke turbidity of the ESRA clear-sky model")
+        ->check(CLI::Range(0.5, 10.0))
+        ->capture_default_str();
+    app->add_option("--dni", o->dni, "beam, incidence: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
+        ->check(CLI::ExistingFile);
     add_place_options(app, o->sun);
     add_format_options(app, o->output);
     add_light_options(app, o->light);

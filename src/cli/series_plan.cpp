@@ -160,7 +160,10 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
         throw UsageError("the window of " + iso_date(date) + " ends before it starts (--from/--to)");
     for (const SampleTime& t : sample_times(day.from_unix, day.to_unix, step_seconds)) {
         const LightParams lp = light_at(t.unix_seconds, sun);
-        day.samples.push_back({t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)});
+        SeriesSample sample{t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)};
+        sample.grid_azimuth_deg = lp.azimuth_deg;
+        sample.altitude_deg = lp.altitude_deg;
+        day.samples.push_back(sample);
         day.sample_params.push_back(lp);
         day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
     }

@@ -144,6 +144,13 @@ SunSpread sun_spread(const Dem& dem, double unix_seconds, const SunOptions& sun)
     return d;
 }
 
+void add_above_ground_option(CLI::App* app, double& metres) {
+    app->add_option("--above-ground", metres,
+                    "Test each pixel this many metres (vertical units) above the terrain: a panel, an observer's eyes")
+        ->check(CLI::Range(0.0, 100000.0))
+        ->capture_default_str();
+}
+
 void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o) {
     add_input_options(app, o.input);
     add_output_options(app, o.output);

@@ -53,6 +53,9 @@ ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOption
 /// The DEM centre's height (the observer height for the solar position), 0 when nodata.
 double center_height(const Dem& dem);
 
+/// --above-ground METRES (mask, series, points): query points that far above the terrain.
+void add_above_ground_option(CLI::App* app, double& metres);
+
 /// The options every shading command (mask, relief) has, registered together.
 struct ShadingCommandOptions {
     InputOptions input;
