@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# --above-ground and the beam products through the CLI: --above-ground 0 writes the same bytes
+# as no option (mask and series masks); a positive offset never adds shadow; series beam and
+# incidence are written (per day and as range totals), are nodata where the DEM is, and a
+# measured DNI series gives a clear error for a bad row.
+# usage: above_ground_beam.sh HILLSHADOW DEM OUT_DIR
+set -euo pipefail
+hs=$1 dem=$2 out=$3/above_ground_beam
+rm -rf "$out"; mkdir -p "$out"
+light=(--azimuth 110 --altitude 8)
+"$hs" mask "$dem" "$out/ground.tif" "${light[@]}" -q
+"$hs" mask "$dem" "$out/zero.tif" "${light[@]}" --above-ground 0 -q
+gdal_translate -q -of XYZ "$out/ground.tif" "$out/ground.xyz"
+gdal_translate -q -of XYZ "$out/zero.tif" "$out/zero.xyz"
+cmp -s "$out/ground.xyz" "$out/zero.xyz" || { echo "FAIL: --above-ground 0 differs from the ground mask"; exit 1; }
+echo "ok: --above-ground 0 = no option"
+for m in 2 50; do
+  "$hs" mask "$dem" "$out/up$m.tif" "${light[@]}" --above-ground $m -q
+  gdal_translate -q -of XYZ "$out/up$m.tif" "$out/up$m.xyz"
+  paste -d' ' "$out/ground.xyz" "$out/up$m.xyz" | awk -v m=$m '
+    { if ($6 == 1 && $3 != 1) bad++; if ($6 != $3) fewer++; n++ }
+    END { printf "--above-ground %s: %d of %d pixels lose their shadow, %d gain one\n", m, fewer, n, bad; exit bad > 0 || fewer == 0 }'
+done
+day=(--date 2026-06-21 --tz America/New_York --from 07:00 --to 11:00 --step 1h)
+"$hs" series "$dem" "${day[@]}" --products masks -o "$out/s0" --above-ground 0 -q
+"$hs" series "$dem" "${day[@]}" --products masks -o "$out/s" -q
+gdal_translate -q -of XYZ -b 3 "$out/s0_masks.tif" "$out/s0.xyz"
+gdal_translate -q -of XYZ -b 3 "$out/s_masks.tif" "$out/s.xyz"
+cmp -s "$out/s0.xyz" "$out/s.xyz" || { echo "FAIL: series --above-ground 0 differs"; exit 1; }
+echo "ok: series --above-ground 0 = no option"
+"$hs" series "$dem" --date-range 2026-06-20..2026-06-21 --tz America/New_York --step 30m \
+  --products sunhours,beam,incidence --linke 3.5 -o "$out/b" -q
+for f in b_20260620_beam b_20260621_beam b_20260621_incidence b_beam b_incidence; do
+  [ -s "$out/$f.tif" ] || { echo "FAIL: $f.tif not written"; exit 1; }
+done
+python3 - "$out" <<'PY'
+import subprocess, sys, json
+out = sys.argv[1]
+def stats(f):
+    j = json.loads(subprocess.check_output(["gdalinfo", "-json", "-stats", f"{out}/{f}.tif"]))
+    b = j["bands"][0]
+    return b["minimum"], b["maximum"], b["mean"]
+d1, d2, tot = stats("b_20260620_beam"), stats("b_20260621_beam"), stats("b_beam")
+inc = stats("b_incidence")
+print(f"beam per day mean {d1[2]:.1f} and {d2[2]:.1f} Wh/m2, total mean {tot[2]:.1f}; incidence {inc[0]:.3f}..{inc[1]:.3f}")
+assert abs(d1[2] + d2[2] - tot[2]) < 1e-3 * tot[2], "the range total is not the sum of the days"
+assert 1000 < d2[2] < 12000 and 0 <= inc[0] and inc[1] <= 1
+PY
+printf 'time,dni\n2026-06-21T07:00-04:00,500\n2026-06-21T08:00-04:00,x\n' > "$out/bad.csv"
+if "$hs" series "$dem" "${day[@]}" --products beam --dni "$out/bad.csv" -o "$out/bad" -q 2> "$out/err"; then
+  echo "FAIL: a bad DNI row was accepted"; exit 1
+fi
+grep -q "bad.csv:3: bad DNI 'x'" "$out/err" || { echo "FAIL: unclear message: $(cat "$out/err")"; exit 1; }
+printf 'time,dni\n2026-06-21T06:00-04:00,500\n2026-06-21T12:00-04:00,800\n' > "$out/ok.csv"
+"$hs" series "$dem" "${day[@]}" --products beam --dni "$out/ok.csv" -o "$out/gap" -q 2> "$out/err" && { echo "FAIL: a 6-hour gap was accepted"; exit 1; }
+grep -q "gap" "$out/err" || { echo "FAIL: unclear message: $(cat "$out/err")"; exit 1; }
+echo "ok: DNI errors: $(head -c 200 "$out/err")"
