@@ -1,0 +1,186 @@
+// Shadows at arbitrary points (points.hpp): the reference ray cast per point, or the SMap of
+// each light queried at the points.
+#include "hillshadow/points.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/canonical.hpp"
+#include "core/ray.hpp"
+#include "core/smap.hpp"
+#include "cpu/cpu_backend.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/irradiance.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool same_octant(const Octant& a, const Octant& b) {
+    return a.transpose == b.transpose && a.flip_u == b.flip_u && a.flip_v == b.flip_v;
+}
+
+}  // namespace
+
+PointEngine choose_point_engine(std::size_t points, int width, int height, PointEngine requested) {
+    if (requested != PointEngine::Auto) return requested;
+    const double rays = double(points) * double(std::max(width, height));
+    return rays <= kRayCastFactor * double(width) * double(height) ? PointEngine::RayCast : PointEngine::SMap;
+}
+
+struct PointShadowEngine::State {
+    const std::vector<float>& heights;
+    int width, height;
+    ShadowOptions options;
+    PointEngine engine;
+    std::vector<GroundPoint> points;  ///< clamped into the centres' hull
+    std::vector<PointStatus> status;
+    std::vector<double> ground, w;  ///< terrain under each point, and the query height
+    bool have_grid = false;
+    Octant octant;
+    core::CanonicalGrid grid;
+    core::SMap smap;
+};
+
+PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int width, int height,
+                                     const std::vector<GroundPoint>& points, const ShadowOptions& options,
+                                     PointEngine engine)
+    : state_(nullptr) {
+    if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
+        throw Error("points: the height grid does not match its size");
+    auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
+                        points, {}, {}, {}, false, {}, {}, {}};
+    state_ = st;
+    const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
+    for (GroundPoint& p : st->points) {
+        if (!(p.above_ground >= 0 && std::isfinite(p.above_ground))) {
+            delete state_;
+            throw Error("points: a height above ground must be finite and >= 0");
+        }
+        const double nc = std::round(p.col), nr = std::round(p.row);
+        if (!(nc >= 0 && nc < width && nr >= 0 && nr < height)) {
+            st->status.push_back(PointStatus::Outside);
+            st->ground.push_back(kNaN);
+            st->w.push_back(kNaN);
+            continue;
+        }
+        const float nearest = cell(int(nc), int(nr));
+        if (std::isnan(nearest)) {
+            st->status.push_back(PointStatus::Nodata);
+            st->ground.push_back(kNaN);
+            st->w.push_back(kNaN);
+            continue;
+        }
+        p.col = std::clamp(p.col, 0.0, double(width - 1));
+        p.row = std::clamp(p.row, 0.0, double(height - 1));
+        const int c0 = int(std::floor(p.col)), r0 = int(std::floor(p.row));
+        const double fx = p.col - c0, fy = p.row - r0;
+        double h;
+        if (fx == 0 && fy == 0) {
+            h = double(cell(c0, r0));
+        } else {
+            const int c1 = std::min(c0 + 1, width - 1), r1 = std::min(r0 + 1, height - 1);
+            const double top = fx == 0 ? double(cell(c0, r0)) : (1 - fx) * double(cell(c0, r0)) + fx * double(cell(c1, r0));
+            const double bottom =
+                fx == 0 ? double(cell(c0, r1)) : (1 - fx) * double(cell(c0, r1)) + fx * double(cell(c1, r1));
+            h = fy == 0 ? top : (1 - fy) * top + fy * bottom;
+            if (std::isnan(h)) h = double(nearest);
+        }
+        st->status.push_back(PointStatus::Ok);
+        st->ground.push_back(h);
+        st->w.push_back(h + p.above_ground);
+    }
+}
+
+PointShadowEngine::~PointShadowEngine() { delete state_; }
+
+PointEngine PointShadowEngine::engine() const { return state_->engine; }
+const std::vector<PointStatus>& PointShadowEngine::status() const { return state_->status; }
+const std::vector<double>& PointShadowEngine::ground_height() const { return state_->ground; }
+
+void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::uint8_t>& states) {
+    State& st = *state_;
+    const std::ptrdiff_t n = std::ptrdiff_t(st.points.size());
+    states.assign(std::size_t(n), kMaskNodata);
+    if (light.below_horizon) {
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+            if (st.status[std::size_t(i)] == PointStatus::Ok) states[std::size_t(i)] = kMaskShadow;
+        return;
+    }
+    if (!st.have_grid || !same_octant(st.octant, light.octant)) {
+        st.grid = cpu::make_canonical_grid(st.heights, st.width, st.height, light.octant);
+        st.octant = light.octant;
+        st.have_grid = true;
+    }
+    const core::RayLight ray{light.Lu, light.s};
+    const bool smap = st.engine == PointEngine::SMap;
+    if (smap) {
+        const core::LinkKind kind =
+            st.options.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
+        cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, st.options.threads);
+    }
+    const core::CanonicalSize size = core::canonical_size(st.width, st.height, light.octant);
+    const Octant o = light.octant;
+#pragma omp parallel for num_threads(cpu::resolve_threads(st.options.threads)) schedule(dynamic, 64)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (st.status[std::size_t(i)] != PointStatus::Ok) continue;
+        const GroundPoint& p = st.points[std::size_t(i)];
+        // original -> canonical, as core::original_to_canonical (exact for integers)
+        const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
+        const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
+                                 st.w[std::size_t(i)]};
+        const bool shadow = smap ? core::smap_is_shadowed(st.smap, st.grid, P, /*grid_point=*/false)
+                                 : core::brute_is_shadowed(st.grid, ray, P, /*early_exit=*/true);
+        states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;
+    }
+}
+
+PointSeriesResult run_point_series(const std::vector<float>& heights, int width, int height,
+                                   const std::vector<GroundPoint>& points, const std::vector<SeriesSample>& samples,
+                                   const LightParams& ground, const ShadowOptions& options, PointEngine engine,
+                                   bool timeline) {
+    PointShadowEngine e(heights, width, height, points, options, engine);
+    const std::size_t n = points.size();
+    std::vector<float> hours(n, 0.0f), first(n, float(kNaN)), last(n, float(kNaN));
+    std::vector<double> beam(n, 0.0);
+    // The normal of each point's nearest pixel, from its 3x3 window in the whole grid.
+    std::vector<double> normals(3 * n, kNaN);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (e.status()[i] != PointStatus::Ok) continue;
+        const int c = int(std::round(points[i].col)), r = int(std::round(points[i].row));
+        const std::vector<double> one = surface_normals(heights, width, height, {c, r, 1, 1}, ground);
+        std::copy(one.begin(), one.end(), normals.begin() + 3 * std::ptrdiff_t(i));
+    }
+    PointSeriesResult out;
+    std::vector<std::uint8_t> states;
+    for (const SeriesSample& s : samples) {
+        e.compute(s.light, states);
+        if (timeline) out.timeline.insert(out.timeline.end(), states.begin(), states.end());
+        double sun[3];
+        sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
+        const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
+        const double energy = s.dni_wm2 * s.weight_hours;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (states[i] != kMaskLit) continue;
+            hours[i] += w;
+            if (std::isnan(first[i])) first[i] = clock;
+            last[i] = clock;
+            const double* nv = normals.data() + 3 * i;
+            const double c = nv[0] * sun[0] + nv[1] * sun[1] + nv[2] * sun[2];
+            if (s.dni_wm2 > 0 && c > 0) beam[i] += energy * c;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool ok = e.status()[i] == PointStatus::Ok;
+        out.sunhours.push_back(ok ? double(hours[i]) : kNaN);
+        out.firstlight.push_back(ok ? double(first[i]) : kNaN);
+        out.lastlight.push_back(ok ? double(last[i]) : kNaN);
+        out.beam.push_back(ok ? double(float(beam[i])) : kNaN);
+    }
+    return out;
+}
+
+}  // namespace hillshadow
