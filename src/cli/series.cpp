@@ -3,6 +3,10 @@
 // Every product equals what composing `mask --time` at each sample gives.
 #include <unistd.h>
 
+#include <algorithm>
+#include <map>
+#include <set>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -151,7 +155,29 @@ SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
 
 WriteOptions writer(const SeriesOptions& o) { return write_options(o.output); }
 
-std::string clock_name(const std::string& iso) { return iso.substr(11, 2) + iso.substr(14, 2); }  // HHMM
+/// The --separate file name part of each sample: its local clock time HHMM (HHMMSS when some
+/// sample of the day is not on a whole minute), and the UTC offset too (HHMM+0300) where the
+/// local clock repeats (a fall-back day). @exception UsageError  names that still coincide.
+std::vector<std::string> separate_names(const DayPlan& day) {
+    // sample_iso: YYYY-MM-DDTHH:MM:SS followed by Z or +hh:mm.
+    bool seconds = false;
+    for (const std::string& iso : day.sample_iso) seconds = seconds || iso.substr(17, 2) != "00";
+    std::vector<std::string> names;
+    for (const std::string& iso : day.sample_iso)
+        names.push_back(iso.substr(11, 2) + iso.substr(14, 2) + (seconds ? iso.substr(17, 2) : ""));
+    std::map<std::string, int> count;
+    for (const std::string& n : names) ++count[n];
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (count[names[k]] < 2) continue;
+        std::string offset = day.sample_iso[k].substr(19);
+        offset.erase(std::remove(offset.begin(), offset.end(), ':'), offset.end());
+        names[k] += offset;
+    }
+    std::set<std::string> unique(names.begin(), names.end());
+    if (unique.size() != names.size())
+        throw UsageError("--separate: two samples of " + iso_date(day.date) + " would have the same file name");
+    return names;
+}
 
 /// Sums of beam and incidence over the days of a --date-range.
 struct BeamTotals {
@@ -164,19 +190,23 @@ struct BeamTotals {
     }
 };
 
+/// One day's products into the batch (committed by the caller when every day is done).
 void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o, const Wanted& w, const DayPlan& day,
-             const std::string& prefix, SeriesProgress& progress, int& done, BeamTotals& totals) {
+             const std::string& prefix, SeriesProgress& progress, int& done, BeamTotals& totals, OutputBatch& batch) {
     ShadowOptions so = shadow_options(o.engine);
     so.above_ground = o.above_ground;
     const int width = g.target.width, height = g.target.height;
     const std::string ext = extension(o);
     OutputRaster masks = OutputRaster::bytes(width, height, {}, kMaskNodata);
+    const std::vector<std::string> names = o.separate && w.masks ? separate_names(day) : std::vector<std::string>();
+    const auto write_raster = [&](const std::string& path, const OutputRaster& raster, const Georef& gr,
+                                  const WriteOptions& options) { batch.write_raster(path, raster, gr, options); };
     const auto on_mask = [&](int k, const std::vector<std::uint8_t>& mask) {
         if (!w.masks) return;
         if (o.separate) {
             OutputRaster one = OutputRaster::bytes(width, height, {mask}, kMaskNodata);
             one.band_descriptions.push_back(day.sample_iso[k]);
-            write_raster(prefix + "_" + clock_name(day.sample_iso[k]) + ext, one, georef, writer(o));
+            write_raster(prefix + "_" + names[std::size_t(k)] + ext, one, georef, writer(o));
             return;
         }
         masks.bands_u8.push_back(mask);
@@ -237,10 +267,16 @@ std::string first_output(const std::string& prefix, const Wanted& w, const std::
     return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
+/// Bounds of a run: a sample a second at most, and at most this many samples in one run (a
+/// year of 10-minute steps is about 26 000).
+constexpr double kMinStepSeconds = 1.0;
+constexpr int kMaxSamples = 200000;
+
 int run_series_command(const SeriesOptions& o) {
     Wanted w = parse_products(o.products);
     const auto step = parse_duration(o.step);
     if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
+    if (*step < kMinStepSeconds) throw UsageError("--step '" + o.step + "': the shortest step is 1 s");
     const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
     const auto to = o.to.empty() ? std::nullopt : parse_clock(o.to);
     if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
@@ -256,6 +292,9 @@ int run_series_command(const SeriesOptions& o) {
     for (const CivilDate& d : dates) {
         days.push_back(plan_day(d, from, to, *step, sun));
         total += int(days.back().samples.size());
+        if (total > kMaxSamples)
+            throw UsageError("--step " + o.step + ": more than " + std::to_string(kMaxSamples) +
+                             " samples in one run; use a longer step or split the date range");
     }
     const bool beam = w.products.beam || w.products.incidence;
     if (beam) {
@@ -267,9 +306,13 @@ int run_series_command(const SeriesOptions& o) {
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;
     BeamTotals totals;
+    // All or nothing: every product of every day is renamed into place together, at the end.
+    OutputBatch batch;
+    const auto write_raster = [&](const std::string& path, const OutputRaster& raster, const Georef& gr,
+                                  const WriteOptions& options) { batch.write_raster(path, raster, gr, options); };
     for (const DayPlan& day : days) {
         const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
-        run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done, totals);
+        run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done, totals, batch);
     }
     if (dates.size() > 1 && beam) {
         // --date-range: the totals over every day as well.
@@ -287,6 +330,7 @@ int run_series_command(const SeriesOptions& o) {
                          OutputRaster::floats(width, height, incidence_of(totals.beam_sum, totals.normal_sum)),
                          target.dem.georef, writer(o));
     }
+    batch.commit();
     return 0;
 }
 

@@ -118,3 +118,5 @@ include(${CMAKE_CURRENT_LIST_DIR}/tiles_tests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/robustness_tests.cmake)
 # --above-ground (0 = the ground, bit for bit; never more shadow) and the beam products.
 add_test(NAME cli.above_ground_beam COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/above_ground_beam.sh ${HS} ${SAMPLE} ${OUT})
+# series: one file name per sample (--separate), all products or none, the --step floor.
+add_test(NAME cli.series_outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_outputs.sh ${HS} ${SAMPLE} ${OUT})
