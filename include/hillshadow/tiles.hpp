@@ -111,6 +111,8 @@ public:
 private:
     void add_tiff(const std::string& path, const std::string& band);
     void add_vrt(const std::string& path, const std::string& band);
+    /// A context source's CRS, grid and extent, when it is read.
+    void check_source(const Dem& header, const MosaicSource& source) const;
 
     std::string input_path_;
     Dem input_;

@@ -10,6 +10,7 @@
 #include "io/input_file.hpp"
 #include "io/raster_budget.hpp"
 #include "io/tiff_reader.hpp"
+#include "io/tiff_sanity.hpp"
 #include "io/vrt.hpp"
 
 namespace hillshadow {
@@ -129,10 +130,23 @@ void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
     }
 }
 
+void DemMosaic::check_source(const Dem& header, const MosaicSource& s) const {
+    check_context(header, s.path, input_);
+    if (!PixelWindow{0, 0, header.width, header.height}.contains(s.file_window))
+        throw Error(s.path + ": the VRT's SrcRect reaches beyond the file");
+}
+
 Dem DemMosaic::read(const PixelWindow& window) const {
     Dem d = input_;
     d.width = window.width;
     d.height = window.height;
+    // A file read whole gets read_dem's checks of its claims (blocks inside the file, a
+    // possible expansion) before anything of its size is allocated; the input first.
+    const MosaicSource& in = sources_.back();
+    if (input_pixels_.empty() && window.contains({in.x0, in.y0, input_.width, input_.height})) {
+        const io::TiffRaster t = io::open_tiff_raster(in.path, in.band);
+        io::check_tiff_claims(t.tif.get(), t.layout, t.channel, in.path);
+    }
     io::check_memory_for(input_path_ + " (the window read, with its context; compute it in --srcwin parts)",
                          window.width, window.height);
     d.heights.assign(window.pixel_count(), kNaN);
@@ -143,16 +157,17 @@ Dem DemMosaic::read(const PixelWindow& window) const {
         if (part.empty()) continue;
         float* out = d.heights.data() + std::size_t(part.y0 - window.y0) * window.width + (part.x0 - window.x0);
         const int fx = s.file_window.x0 + part.x0 - s.x0, fy = s.file_window.y0 + part.y0 - s.y0;
-        if (&s == &sources_.back() && !input_pixels_.empty()) {
+        const bool is_input = &s == &sources_.back();
+        if (is_input && !input_pixels_.empty()) {
             for (int r = 0; r < part.height; ++r)
                 std::copy_n(input_pixels_.data() + std::size_t(fy + r) * input_.width + fx, part.width,
                             out + std::size_t(r) * window.width);
         } else {
-            io::require_regular_file(s.path);
+            if (!is_input) io::require_regular_file(s.path);  // a VRT's sources are first met here
             io::TiffRaster t = io::open_tiff_raster(s.path, s.band);
-            check_context(t.header, s.path, input_);
-            if (!PixelWindow{0, 0, t.header.width, t.header.height}.contains(s.file_window))
-                throw Error(s.path + ": the VRT's SrcRect reaches beyond the file");
+            if (!is_input) check_source(t.header, s);
+            if (!is_input && part == placed && s.file_window == PixelWindow{0, 0, t.header.width, t.header.height})
+                io::check_tiff_claims(t.tif.get(), t.layout, t.channel, s.path);
             io::read_band_window(t.tif.get(), t.layout, t.channel, t.header.nodata, std::uint32_t(fx), std::uint32_t(fy),
                                  std::uint32_t(part.width), std::uint32_t(part.height), out, std::size_t(window.width), s.path);
         }

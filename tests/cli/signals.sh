@@ -12,14 +12,14 @@ mkdir -p "$dir"
 big=$dir/big.tif
 [ -s "$big" ] || gdal_translate -q -outsize 4000 4000 -r bilinear "$sample" "$big"
 out=$dir/out.exr
-"$hs" mask "$sample" "$out" --az 110 --alt 8 -q
+"$hs" mask "$sample" "$out" --azimuth 110 --altitude 8 -q
 before=$(md5sum <"$out")
 fail=0
 for name in QUIT XFSZ PIPE ALRM USR1 USR2 VTALRM PROF XCPU TERM HUP INT; do
   sig=$(kill -l "$name")
   caught=0
   for attempt in 1 2 3; do
-    "$hs" mask "$big" "$out" --az 110 --alt 8 -q &
+    "$hs" mask "$big" "$out" --azimuth 110 --altitude 8 -q &
     pid=$!
     # Wait for the temporary (it exists while the output is written), then send the signal.
     while kill -0 $pid 2>/dev/null; do
@@ -32,7 +32,7 @@ for name in QUIT XFSZ PIPE ALRM USR1 USR2 VTALRM PROF XCPU TERM HUP INT; do
     set -e
     [ $caught -eq 1 ] && break
     echo "note: SIG$name attempt $attempt: the run ended before its temporary was seen"
-    "$hs" mask "$sample" "$out" --az 110 --alt 8 -q  # the earlier output again
+    "$hs" mask "$sample" "$out" --azimuth 110 --altitude 8 -q  # the earlier output again
     before=$(md5sum <"$out")
   done
   if [ $caught -ne 1 ]; then echo "FAIL: SIG$name: never caught a run writing"; fail=1; continue; fi
