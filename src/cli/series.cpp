@@ -125,34 +125,6 @@ void prepare_output_folder(const std::string& prefix, const std::string& first_o
     check_output_writable(first_output);
 }
 
-SunContext sun_context(const Dem& dem, const SeriesOptions& o) {
-    SunContext c;
-    c.tz = o.tz;
-    c.elevation_m = center_height(dem);
-    c.pressure_mbar = o.sun.pressure_mbar;
-    c.temperature_c = o.sun.temperature_c;
-    c.delta_t_s = o.sun.delta_t_s;
-    std::optional<DemGeodesy> geo;
-    if (dem.georef.has_crs() && dem.georef.geotransform) {
-        try {
-            geo = dem_geodesy(dem);
-        } catch (const Error&) {
-        }
-    }
-    if (!o.sun.lat && !geo)
-        throw UsageError("cannot locate the centre of '" + o.input.path + "' on the Earth: give --lat/--lon");
-    c.lat = o.sun.lat ? *o.sun.lat : geo->center.lat_deg;
-    c.lon = o.sun.lon ? *o.sun.lon : geo->center.lon_deg;
-    if (o.sun.convergence) c.convergence_deg = *o.sun.convergence;
-    else if (geo) c.convergence_deg = geo->convergence_deg;
-    else warn(o.engine, "no CRS: assuming grid north is true north (give --convergence)");
-    c.base = resolve_light(dem, o.input, o.light, o.engine, 0.0, 45.0);
-    if (o.sun.verbose)
-        std::fprintf(stderr, "hillshadow: series at lat %.6f lon %.6f, convergence %.6f deg, pixel size %.6f x %.6f\n",
-                     c.lat, c.lon, c.convergence_deg, c.base.pixel_size_x, c.base.pixel_size_y);
-    return c;
-}
-
 WriteOptions writer(const SeriesOptions& o) { return write_options(o.output); }
 
 /// The --separate file name part of each sample: its local clock time HHMM (HHMMSS when some
@@ -226,21 +198,6 @@ void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o,
     totals.add(r);
 }
 
-/// The DNI of every sample: the measured series, or the ESRA clear sky at the DEM centre's height.
-void set_dni(std::vector<DayPlan>& days, const SeriesOptions& o, const SunContext& sun) {
-    std::optional<DniSeries> measured;
-    if (!o.dni.empty()) measured = read_dni_csv(o.dni, o.tz);
-    EsraClearSky model;
-    model.linke = o.linke;
-    model.elevation_m = sun.elevation_m;
-    for (DayPlan& d : days)
-        for (SeriesSample& s : d.samples) {
-            if (s.altitude_deg <= 0) s.dni_wm2 = 0;
-            else if (measured) s.dni_wm2 = measured->at(s.unix_seconds);
-            else s.dni_wm2 = esra_dni(s.altitude_deg, day_of_year_utc(s.unix_seconds), model);
-        }
-}
-
 /// Every light of the run with the sun above the horizon: the context must hold what any of
 /// them can reach.
 std::vector<LightParams> lights_above_horizon(const std::vector<DayPlan>& days) {
@@ -286,7 +243,7 @@ int run_series_command(const SeriesOptions& o) {
     const std::string prefix = output_prefix(o);
     prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
     Target target = open_target(o.input, o.tiles);
-    const SunContext sun = sun_context(target.dem, o);
+    const SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
     std::vector<DayPlan> days;
     int total = 0;
     for (const CivilDate& d : dates) {
@@ -298,7 +255,7 @@ int run_series_command(const SeriesOptions& o) {
     }
     const bool beam = w.products.beam || w.products.incidence;
     if (beam) {
-        set_dni(days, o, sun);
+        set_dni(days, o.dni, o.linke, o.tz, sun.elevation_m);
         w.products.ground = sun.base;
     }
     // The surface normals of the target's edge pixels need their neighbours: one pixel more.

@@ -6,6 +6,7 @@
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
+#include "hillshadow/irradiance.hpp"
 #include "hillshadow/sun.hpp"
 
 namespace hillshadow::cli {
@@ -168,6 +169,50 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
         day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
     }
     return day;
+}
+
+SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptions& sun, const LightOptions& light,
+                       const EngineOptions& engine, const std::string& tz, const char* command) {
+    SunContext c;
+    c.tz = tz;
+    c.elevation_m = center_height(dem);
+    c.pressure_mbar = sun.pressure_mbar;
+    c.temperature_c = sun.temperature_c;
+    c.delta_t_s = sun.delta_t_s;
+    std::optional<DemGeodesy> geo;
+    if (dem.georef.has_crs() && dem.georef.geotransform) {
+        try {
+            geo = dem_geodesy(dem);
+        } catch (const Error&) {
+        }
+    }
+    if (!sun.lat && !geo)
+        throw UsageError("cannot locate the centre of '" + input.path + "' on the Earth: give --lat/--lon");
+    c.lat = sun.lat ? *sun.lat : geo->center.lat_deg;
+    c.lon = sun.lon ? *sun.lon : geo->center.lon_deg;
+    if (sun.convergence) c.convergence_deg = *sun.convergence;
+    else if (geo) c.convergence_deg = geo->convergence_deg;
+    else warn(engine, "no CRS: assuming grid north is true north (give --convergence)");
+    c.base = resolve_light(dem, input, light, engine, 0.0, 45.0);
+    if (sun.verbose)
+        std::fprintf(stderr, "hillshadow: %s at lat %.6f lon %.6f, convergence %.6f deg, pixel size %.6f x %.6f\n",
+                     command, c.lat, c.lon, c.convergence_deg, c.base.pixel_size_x, c.base.pixel_size_y);
+    return c;
+}
+
+void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,
+             double elevation_m) {
+    std::optional<DniSeries> measured;
+    if (!dni_csv.empty()) measured = read_dni_csv(dni_csv, tz);
+    EsraClearSky model;
+    model.linke = linke;
+    model.elevation_m = elevation_m;
+    for (DayPlan& d : days)
+        for (SeriesSample& s : d.samples) {
+            if (s.altitude_deg <= 0) s.dni_wm2 = 0;
+            else if (measured) s.dni_wm2 = measured->at(s.unix_seconds);
+            else s.dni_wm2 = esra_dni(s.altitude_deg, day_of_year_utc(s.unix_seconds), model);
+        }
 }
 
 }  // namespace hillshadow::cli

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/common_options.hpp"
+#include "cli/sun_options.hpp"
 #include "hillshadow/light.hpp"
 #include "hillshadow/series.hpp"
 #include "hillshadow/time.hpp"
@@ -50,5 +52,16 @@ struct DayPlan {
 /// day, nothing on a polar night), the samples and their lights.
 DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, const std::optional<int>& to_minutes,
                  double step_seconds, const SunContext& sun);
+
+/// The sun context of a run over a DEM (series, points): the place (--lat/--lon, else the DEM
+/// centre), its height, the convergence, refraction, tz and the ground pixel sizes. -v reports
+/// it, naming `command`. @exception UsageError  a DEM that cannot be located without --lat/--lon.
+SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptions& sun, const LightOptions& light,
+                       const EngineOptions& engine, const std::string& tz, const char* command);
+
+/// The DNI of every sample: the measured series of a --dni CSV (when dni_csv is not empty), else
+/// the ESRA clear sky with this Linke turbidity at elevation_m; 0 with the sun below the horizon.
+void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,
+             double elevation_m);
 
 }  // namespace hillshadow::cli
