@@ -11,6 +11,8 @@ list(APPEND HILLSHADOW_SOURCES
   src/io/geotiff_georef.cpp
   src/io/geotiff_writer.cpp
   src/io/mosaic.cpp
+  src/io/points_geojson.cpp
+  src/io/points_reader.cpp
   src/io/oiio_loader.cpp
   src/io/raster_writer.cpp
   src/io/tiff_messages.cpp
