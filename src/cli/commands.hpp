@@ -21,6 +21,8 @@ Command setup_mask(CLI::App& parent);
 Command setup_relief(CLI::App& parent);
 /// `hillshadow series`: shadows over a day, sun hours, first and last light.
 Command setup_series(CLI::App& parent);
+/// `hillshadow points`: shadow, sun hours, first and last light and beam at points.
+Command setup_points(CLI::App& parent);
 /// `hillshadow sun`: solar position, sunrise, transit, sunset.
 Command setup_sun(CLI::App& parent);
 /// `hillshadow info`: what hillshadow reads from a DEM.

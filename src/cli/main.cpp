@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     CLI::App app{"Exact terrain cast shadows from DEMs (Sakalauskas' SMap ray casting).", kProgramName};
     app.set_version_flag("--version", std::string(kProgramName) + " " + kVersion);
     app.require_subcommand(1);
-    const std::vector<cli::Command> commands = {cli::setup_mask(app), cli::setup_relief(app), cli::setup_series(app), cli::setup_sun(app), cli::setup_info(app),
+    const std::vector<cli::Command> commands = {cli::setup_mask(app), cli::setup_relief(app), cli::setup_series(app), cli::setup_points(app),
+                                                cli::setup_sun(app), cli::setup_info(app),
                                                 cli::setup_devices(app)};
 
     std::vector<std::string> args = cli::translate_gdal_spellings(argc, argv);

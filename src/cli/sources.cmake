@@ -11,6 +11,8 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/relief.cpp
   src/cli/series_plan.cpp
   src/cli/series.cpp
+  src/cli/point_placement.cpp
+  src/cli/points.cpp
   src/cli/sun.cpp
   src/cli/info.cpp
   src/cli/devices.cpp

@@ -1,0 +1,311 @@
+// `hillshadow points INPUT POINTS (--time T | --date D | --date-range R --step S) ...`: the
+// shadow state of points (a CSV or GeoJSON) at an instant, or their sun hours, first and last
+// light and beam irradiation over a day, as a CSV or JSON lines table. At pixel centres at
+// height 0 every value equals what `mask --time` and `series` give at that pixel.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common_options.hpp"
+#include "cli/json.hpp"
+#include "cli/point_placement.hpp"
+#include "cli/series_plan.hpp"
+#include "cli/sun_options.hpp"
+#include "cli/tile_context.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/points.hpp"
+#include "hillshadow/points_io.hpp"
+#include "io/atomic_file.hpp"
+
+namespace hillshadow::cli {
+
+namespace {
+
+struct PointsOptions {
+    InputOptions input;
+    std::string points_path;
+    SunOptions sun;  ///< --time, --tz, the place
+    LightOptions light;
+    EngineOptions engine;
+    std::string engine_name = "auto";
+    std::string date, date_range, from, to, step;
+    double above_ground = 0.0;
+    double linke = 3.0;
+    std::string dni;
+    std::string output, format = "csv";
+    bool timeline = false;
+};
+
+/// One column of the table: its name and its text in a CSV and a JSON line.
+struct Cell {
+    std::string key, csv, json;
+};
+using Row = std::vector<Cell>;
+
+std::string number_text(double v, int digits) {
+    if (!std::isfinite(v)) return "";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+Cell number_cell(const std::string& key, double v, int digits) {
+    const std::string t = number_text(v, digits);
+    return {key, t, t.empty() ? "null" : t};
+}
+
+std::string csv_quoted(const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+std::string json_quoted(const std::string& s) {
+    const std::string o = JsonObject().string("k", s).str();  // {"k": "..."}
+    return o.substr(6, o.size() - 7);
+}
+
+Cell text_cell(const std::string& key, const std::string& s) { return {key, csv_quoted(s), json_quoted(s)}; }
+
+const char* status_name(PointStatus s) {
+    switch (s) {
+        case PointStatus::Ok: return "ok";
+        case PointStatus::Outside: return "outside";
+        default: return "nodata";
+    }
+}
+
+/// Float products: 9 digits give the float back exactly.
+constexpr int kProductDigits = 9;
+constexpr int kCoordinateDigits = 15;
+
+Row point_cells(const PointRecord& r, const PlacedPoint& p, PointStatus status) {
+    return {text_cell("id", r.id),
+            number_cell("x", p.x, kCoordinateDigits),
+            number_cell("y", p.y, kCoordinateDigits),
+            number_cell("lon", p.lon, kCoordinateDigits),
+            number_cell("lat", p.lat, kCoordinateDigits),
+            number_cell("height", p.ground.above_ground, kCoordinateDigits),
+            text_cell("status", status_name(status))};
+}
+
+/// The table, as CSV (a header row) or JSON lines; the timeline is one column per sample in a
+/// CSV, one array in a JSON line.
+class Table {
+public:
+    explicit Table(bool jsonl) : jsonl_(jsonl) {}
+    void add(const Row& row, const std::vector<std::uint8_t>* timeline = nullptr,
+             const std::vector<std::string>* timeline_names = nullptr) {
+        if (jsonl_) return add_json(row, timeline);
+        if (!header_done_) {
+            for (std::size_t k = 0; k < row.size(); ++k) out_ << (k ? "," : "") << row[k].key;
+            if (timeline_names)
+                for (const std::string& n : *timeline_names) out_ << "," << n;
+            out_ << "\n";
+            header_done_ = true;
+        }
+        for (std::size_t k = 0; k < row.size(); ++k) out_ << (k ? "," : "") << row[k].csv;
+        if (timeline)
+            for (std::uint8_t s : *timeline) out_ << "," << state_text(s, "");
+        out_ << "\n";
+    }
+    std::string str() const { return out_.str(); }
+
+private:
+    static std::string state_text(std::uint8_t s, const char* nodata) {
+        return s == kMaskShadow ? "1" : s == kMaskLit ? "0" : nodata;
+    }
+    void add_json(const Row& row, const std::vector<std::uint8_t>* timeline) {
+        out_ << "{";
+        for (std::size_t k = 0; k < row.size(); ++k) out_ << (k ? ", " : "") << json_quoted(row[k].key) << ": " << row[k].json;
+        if (timeline) {
+            out_ << ", \"timeline\": [";
+            for (std::size_t k = 0; k < timeline->size(); ++k) out_ << (k ? ", " : "") << state_text((*timeline)[k], "null");
+            out_ << "]";
+        }
+        out_ << "}\n";
+    }
+    bool jsonl_;
+    bool header_done_ = false;
+    std::ostringstream out_;
+};
+
+/// To stdout, or atomically to the -o file.
+void write_table(const std::string& text, const std::string& path) {
+    if (path.empty() || path == "-") {
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+            throw Error("standard output: write error");
+        return;
+    }
+    io::PendingOutput pending(path);
+    {
+        std::ofstream f(pending.temp_path(), std::ios::binary | std::ios::trunc);
+        f << text;
+        f.flush();
+        if (!f) throw Error(path + ": write error");
+    }
+    pending.commit();
+}
+
+std::vector<GroundPoint> ground_points(const std::vector<PlacedPoint>& placed) {
+    std::vector<GroundPoint> g;
+    for (const PlacedPoint& p : placed) g.push_back(p.ground);
+    return g;
+}
+
+PointEngine point_engine(const std::string& name) {
+    if (name == "raycast") return PointEngine::RayCast;
+    if (name == "smap") return PointEngine::SMap;
+    return PointEngine::Auto;
+}
+
+/// --time: one shadow state per point.
+std::string run_instant(const PointsOptions& o, const Dem& dem, const PointFile& file,
+                        const std::vector<PlacedPoint>& placed) {
+    const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/false);
+    const LightParams lp = resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg);
+    PointShadowEngine engine(dem.heights, dem.width, dem.height, ground_points(placed), shadow_options(o.engine),
+                             point_engine(o.engine_name));
+    std::vector<std::uint8_t> states;
+    engine.compute(canonical_light(lp), states);
+    Table table(o.format == "jsonl");
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        Row row = point_cells(file.points[i], placed[i], engine.status()[i]);
+        const std::uint8_t s = states[i];
+        row.push_back(s == kMaskNodata ? Cell{"shadow", "", "null"} : Cell{"shadow", s == kMaskShadow ? "1" : "0", s == kMaskShadow ? "1" : "0"});
+        table.add(row);
+    }
+    return table.str();
+}
+
+std::vector<CivilDate> dates_of(const PointsOptions& o) {
+    if (!o.date_range.empty()) return parse_date_range(o.date_range);
+    const auto d = parse_date(o.date);
+    if (!d) throw UsageError("--date '" + o.date + "': expected YYYY-MM-DD");
+    return {*d};
+}
+
+/// Bounds of a run, as series.
+constexpr double kMinStepSeconds = 1.0;
+constexpr int kMaxSamples = 200000;
+
+std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
+    const auto step = parse_duration(o.step);
+    if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
+    if (*step < kMinStepSeconds) throw UsageError("--step '" + o.step + "': the shortest step is 1 s");
+    const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
+    const auto to = o.to.empty() ? std::nullopt : parse_clock(o.to);
+    if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
+        throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
+    std::vector<DayPlan> days;
+    std::size_t total = 0;
+    for (const CivilDate& d : dates_of(o)) {
+        days.push_back(plan_day(d, from, to, *step, sun));
+        total += days.back().samples.size();
+        if (total > std::size_t(kMaxSamples))
+            throw UsageError("--step " + o.step + ": more than " + std::to_string(kMaxSamples) +
+                             " samples in one run; use a longer step or split the date range");
+    }
+    set_dni(days, o.dni, o.linke, o.sun.tz, sun.elevation_m);
+    return days;
+}
+
+/// --date / --date-range: per point and day, sun hours, first and last light, beam.
+std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& file,
+                     const std::vector<PlacedPoint>& placed) {
+    const SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
+    const std::vector<DayPlan> days = plan_days(o, sun);
+    if (o.timeline && days.size() > 1 && o.format == "csv")
+        throw UsageError("--timeline with --date-range: use --format jsonl (each day has its own samples)");
+    const std::vector<GroundPoint> ground = ground_points(placed);
+    const PointShadowEngine probe(dem.heights, dem.width, dem.height, ground, shadow_options(o.engine), PointEngine::RayCast);
+    Table table(o.format == "jsonl");
+    const std::size_t n = placed.size();
+    for (const DayPlan& day : days) {
+        if (day.samples.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + ")");
+        const PointSeriesResult r = run_point_series(dem.heights, dem.width, dem.height, ground, day.samples, sun.base,
+                                                     shadow_options(o.engine), point_engine(o.engine_name), o.timeline);
+        for (std::size_t i = 0; i < n; ++i) {
+            Row row = point_cells(file.points[i], placed[i], probe.status()[i]);
+            row.push_back(text_cell("date", iso_date(day.date)));
+            row.push_back(number_cell("sunhours", r.sunhours[i], kProductDigits));
+            row.push_back(number_cell("firstlight", r.firstlight[i], kProductDigits));
+            row.push_back(number_cell("lastlight", r.lastlight[i], kProductDigits));
+            row.push_back(number_cell("beam", r.beam[i], kProductDigits));
+            std::vector<std::uint8_t> timeline;
+            if (o.timeline)
+                for (std::size_t k = 0; k < day.samples.size(); ++k) timeline.push_back(r.timeline[k * n + i]);
+            table.add(row, o.timeline ? &timeline : nullptr, o.timeline ? &day.sample_iso : nullptr);
+        }
+    }
+    return table.str();
+}
+
+int run_points_command(const PointsOptions& o) {
+    const bool instant = !o.sun.time.empty();
+    if (!instant && o.step.empty()) throw UsageError("--step is required with --date or --date-range");
+    if (instant && (!o.step.empty() || o.timeline || !o.from.empty() || !o.to.empty() || !o.dni.empty()))
+        throw UsageError("--step, --from, --to, --dni and --timeline go with --date or --date-range, not --time");
+    if (!o.output.empty() && o.output != "-") check_output_writable(o.output);
+    const PointFile file = read_points(o.points_path);
+    Target target = open_target(o.input, TileOptions{});
+    const Dem& dem = target.dem;
+    const std::vector<PlacedPoint> placed = place_points(dem, file, o.above_ground);
+    const std::string text = instant ? run_instant(o, dem, file, placed) : run_days(o, dem, file, placed);
+    write_table(text, o.output);
+    return 0;
+}
+
+}  // namespace
+
+Command setup_points(CLI::App& parent) {
+    auto o = std::make_shared<PointsOptions>();
+    CLI::App* app = parent.add_subcommand(
+        "points", "Shadow, sun hours, first and last light and beam at points of a CSV or GeoJSON");
+    add_input_options(app, o->input);
+    app->add_option("POINTS", o->points_path,
+                    "Points: a CSV with x,y (the DEM's CRS) or lon,lat columns, or a GeoJSON of Points")
+        ->required();
+    auto* time = app->add_option("--time", o->sun.time,
+                                 "Instant, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with --tz");
+    auto* date = app->add_option("--date", o->date, "The day, YYYY-MM-DD (local to --tz)");
+    auto* range = app->add_option("--date-range", o->date_range, "Every day FROM..TO (YYYY-MM-DD..YYYY-MM-DD)");
+    time->excludes(date)->excludes(range);
+    date->excludes(range);
+    app->add_option("--tz", o->sun.tz, "IANA time zone of --time, the day and clock times (default: UTC)");
+    app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM)");
+    app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM)");
+    app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s");
+    app->add_flag("--timeline", o->timeline,
+                  "Also the shadow state at every sample (CSV: one column per sample; JSON lines: an array)");
+    add_above_ground_option(app, o->above_ground);
+    app->add_option("--linke", o->linke, "beam: Linke turbidity of the ESRA clear-sky model")
+        ->check(CLI::Range(0.5, 10.0))
+        ->capture_default_str();
+    app->add_option("--dni", o->dni, "beam: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
+        ->check(CLI::ExistingFile);
+    app->add_option("-o,--output", o->output, "Write the table to FILE (atomically) instead of standard output");
+    app->add_option("--format", o->format, "Table format: csv or jsonl (JSON lines)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"csv", "jsonl"}));
+    app->add_option("--engine", o->engine_name,
+                    "auto (by the work), raycast (one ray per point) or smap (one SMap per sun position)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"auto", "raycast", "smap"}));
+    add_place_options(app, o->sun);
+    add_light_options(app, o->light);
+    app->add_option("--threads", o->engine.threads, "Worker threads (0 = all cores)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 4096));
+    app->add_flag("-q,--quiet", o->engine.quiet, "No warnings on stderr");
+    app->callback([time, date, range] {
+        if (time->count() + date->count() + range->count() == 0) throw CLI::RequiredError("--time, --date or --date-range");
+    });
+    return {app, [o] { return run_points_command(*o); }};
+}
+
+}  // namespace hillshadow::cli
