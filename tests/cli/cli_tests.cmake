@@ -120,3 +120,4 @@ include(${CMAKE_CURRENT_LIST_DIR}/robustness_tests.cmake)
 add_test(NAME cli.above_ground_beam COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/above_ground_beam.sh ${HS} ${SAMPLE} ${OUT})
 # series: one file name per sample (--separate), all products or none, the --step floor.
 add_test(NAME cli.series_outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_outputs.sh ${HS} ${SAMPLE} ${OUT})
+include(${CMAKE_CURRENT_LIST_DIR}/points_tests.cmake)
