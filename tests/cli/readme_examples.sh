@@ -5,6 +5,7 @@
 # the examples name, as the repository does after scripts/demo.sh:
 #   dem.tif      the bundled sample DEM            heights.exr  a float OpenEXR DEM made from it
 #   dem_tiles/   four tiles of it, t_00_00.tif .. t_01_01.tif (scripts/cut-tiles.sh)          out/         an empty folder
+#   points.csv   two lon,lat points on it
 # Each must exit 0 within 5 minutes. The lines are listed as they run; a failure shows the
 # line and its stderr. A line that needs GNU parallel is not run without it (the test then
 # skips, status 77), unless HILLSHADOW_REQUIRE_TOOLS=1, when that fails.
@@ -31,8 +32,9 @@ cp "$sample" "$inputs/dem.tif"
 # OpenImageIO reads the Int16 sample as normalised floats: scale back to metres.
 oiiotool "$sample" --ch 0 --mulc 32767 -d float -o "$inputs/heights.exr"
 "$(dirname "$0")/../../scripts/cut-tiles.sh" "$sample" "$inputs/dem_tiles" 202 172  # t_00_00 .. t_01_01
+printf 'id,lon,lat,height_above_ground\nridge,-84.25,36.60,0\nvalley,-84.15,36.52,2\n' >"$inputs/points.csv"
 
-echo "README: ${#lines[@]} hillshadow command lines; in each run's folder: dem.tif, heights.exr, dem_tiles/*.tif, out/"
+echo "README: ${#lines[@]} hillshadow command lines; in each run's folder: dem.tif, heights.exr, dem_tiles/*.tif, points.csv, out/"
 failed=0 not_run=0 n=0
 for line in "${lines[@]}"; do
   n=$((n + 1))
@@ -59,7 +61,7 @@ for line in "${lines[@]}"; do
   fi
 done
 if [ $failed -gt 0 ]; then
-  echo "FAIL: $failed of ${#lines[@]} README command lines failed (inputs the test provides: dem.tif, heights.exr," \
+  echo "FAIL: $failed of ${#lines[@]} README command lines failed (inputs the test provides: dem.tif, heights.exr, points.csv," \
        "dem_tiles/*.tif, out/; a README example naming another input needs it added here)"
   exit 1
 fi
