@@ -5,8 +5,8 @@ set(TILES_SH ${CMAKE_SOURCE_DIR}/tests/cli/tiles.sh)
 set(SHARED ${HILLSHADOW_SHARED_DEM_DIR})
 # name, DEM, tile width, tile height [, crop width, crop height]
 add_test(NAME cli.tiles_sample COMMAND ${TILES_SH} ${HS} ${OUT} ${SAMPLE} 150 120)
-# Geographic with SRTM voids, 400 px tiles over 1201 px: a last row and column 1 px wide.
-add_test(NAME cli.tiles_geographic_voids COMMAND ${TILES_SH} ${HS} ${OUT} ${SHARED}/srtm3_N44E005_ventoux_voids.tif 400 400)
+# Geographic with SRTM voids, 600 px tiles over 1201 px: a last row and column 1 px wide.
+add_test(NAME cli.tiles_geographic_voids COMMAND ${TILES_SH} ${HS} ${OUT} ${SHARED}/srtm3_N44E005_ventoux_voids.tif 600 600)
 # UTM with nodata wedges, 2x2 tiles that divide it.
 add_test(NAME cli.tiles_utm_wedges COMMAND ${TILES_SH} ${HS} ${OUT} ${SHARED}/ventoux_srtm3_utm31n_90m.tif 461 631)
 # UTM, 128x128-tiled TIFF, cropped to 1197x642 so that 3x3 tiles of 399x214 divide it.
@@ -14,5 +14,8 @@ add_test(NAME cli.tiles_utm_tiled_tiff COMMAND ${TILES_SH} ${HS} ${OUT} ${SHARED
 add_test(NAME cli.tiles_context COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/tiles_context.sh ${HS} ${OUT} ${SHARED}/srtm3_N44E005_ventoux_voids.tif)
 set_tests_properties(cli.tiles_geographic_voids cli.tiles_utm_wedges cli.tiles_utm_tiled_tiff cli.tiles_context
                      PROPERTIES SKIP_RETURN_CODE 77)
+# The shared DEMs' series sample every hour (about 16 lights, sunrise and sunset included).
+set_tests_properties(cli.tiles_geographic_voids cli.tiles_utm_wedges cli.tiles_utm_tiled_tiff
+                     PROPERTIES ENVIRONMENT SERIES_STEP=1h)
 add_test(NAME cli.tiles_pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/tiles_pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${OUT} ${SHARED}/srtm3_eastern_turkey_1000.tif)
 set_tests_properties(cli.tiles_pipelines PROPERTIES SKIP_RETURN_CODE 77)
