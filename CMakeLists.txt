@@ -41,6 +41,8 @@ find_package(GeographicLib REQUIRED)
 find_package(date REQUIRED CONFIG)
 find_path(GEOTIFF_INCLUDE_DIR geotiff.h PATH_SUFFIXES geotiff REQUIRED)
 find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
+# PROJ: the DEM's CRS (EPSG database, user-defined GeoKeys via libgeotiff, inverse projection).
+find_package(PROJ REQUIRED CONFIG)
 # tinyxml2: the VRT mosaics given as --context.
 find_package(tinyxml2 REQUIRED CONFIG)
 
@@ -82,7 +84,7 @@ target_include_directories(hillshadow_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR})
 target_link_libraries(hillshadow_lib
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} ${CMAKE_DL_LIBS}
+  PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} PROJ::proj ${CMAKE_DL_LIBS}
           ${GeographicLib_LIBRARIES} date::date-tz tinyxml2::tinyxml2)
 
 # OpenImageIO lives in a module that hillshadow_lib loads at run time, not at link time.

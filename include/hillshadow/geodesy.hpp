@@ -12,18 +12,23 @@
 //    north measured clockwise from true north. A direction with true azimuth A (clockwise from
 //    true north) has grid azimuth A - gamma (clockwise from grid north, i.e. from "up" in a
 //    north-up raster). Geographic and Web Mercator CRSs have gamma = 0.
-//  * CRSs located: geographic (any GeoKeys; WGS 84 is assumed when the ellipsoid is not given);
-//    the EPSG UTM zones of WGS 84 (32601-32660, 32701-32760), ETRS89 (25828-25838), NAD83
-//    (26901-26923) and SIRGAS 2000 (31965-31985), UPS (32661, 32761), Web Mercator (3857);
-//    user-defined projections given by GeoKeys (Transverse Mercator, Lambert Conformal Conic 1SP
-//    and 2SP, Polar Stereographic, and the UTM ProjectionGeoKey codes 16001-16160), also when
-//    they accompany an EPSG code not listed here. UTM on GRS 80 is computed on GRS 80 (the
-//    WGS 84 formulas would differ by 1e-9 degrees).
+//  * CRSs located: any CRS that PROJ can transform to geographic coordinates. The CRS is built
+//    from the GeoKeys' EPSG codes through PROJ's database (EPSG:3035, 27700, 2056, 2228, 3413,
+//    5041, ...), and for user-defined GeoKeys from libgeotiff's translation of its definition
+//    (GTIFGetDefn, GTIFGetProj4Defn); a compound CRS (ProjectedCSType + VerticalCSType) is
+//    located through its horizontal part. Latitudes and longitudes come from PROJ's inverse
+//    projection to the CRS's own geographic CRS; geodesics (GeographicLib) use its ellipsoid.
+//    A geographic CRS whose ellipsoid is not given is taken to be on WGS 84.
+//  * Units: the geotransform is in the file's horizontal unit (ProjLinearUnits or the CRS's,
+//    e.g. US survey feet for EPSG:2228); ground pixel sizes are metres whatever it is. Heights
+//    are metres unless the file says otherwise: a vertical CRS (VerticalCSTypeGeoKey, e.g.
+//    EPSG:6360 NAVD88 height (ftUS)) or VerticalUnitsGeoKey gives their unit.
 //  * Errors: hillshadow::Error. A CRS that cannot be located gives
 //    "<reason>: cannot locate CRS '<EPSG:n or citation>' on the ellipsoid: give --lat/--lon
 //    (and --convergence)"; callers prepend the file name.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "hillshadow/raster.hpp"
@@ -45,8 +50,40 @@ struct DemGeodesy {
     GeoPoint center;             ///< the centre pixel's centre
     double convergence_deg = 0;  ///< meridian convergence gamma at `center`
     GroundPixelSize pixel;       ///< as ground_pixel_size
-    std::string crs_description; ///< e.g. "EPSG:32611 (UTM zone 11N on WGS 84)"
+    std::string crs_description; ///< e.g. "EPSG:3035 (ETRS89-extended / LAEA Europe on GRS 1980)"
 };
+
+/// A unit of a DEM's coordinates or heights.
+struct CrsUnit {
+    std::string name;     ///< "metre", "US survey foot", "foot", "degree", ...
+    double si = 1.0;      ///< metres (linear) or radians (angular) per unit
+    bool angular = false;
+};
+
+/// What a DEM's georeferencing declares, and whether PROJ locates it. Never throws.
+struct CrsInfo {
+    bool declared = false;                ///< the file declares some CRS (located or not)
+    bool located = false;                 ///< PROJ transforms it to geographic coordinates
+    std::string name;                     ///< "EPSG:3035", "EPSG:26911+5703", the citation, "user-defined" or "none"
+    std::string description;              ///< located: as DemGeodesy::crs_description; otherwise `name`
+    std::string why_not;                  ///< not located: the reason
+    std::optional<CrsUnit> horizontal;    ///< the geotransform's unit, when known
+    CrsUnit vertical{"metre", 1.0, false};  ///< the heights' unit: the file's, else metres
+    bool vertical_declared = false;       ///< the file names the heights' unit (vertical CRS or VerticalUnitsGeoKey)
+};
+CrsInfo crs_info(const Georef& georef);
+
+/// Height units per metre (1 for metres, 3.28084 for feet): the `scale` (gdaldem -s) that goes
+/// with ground pixel sizes in metres.
+double height_units_per_metre(const Georef& georef);
+
+/// Height units per unit of `ground_pixel_size(dem)`: height_units_per_metre when it measures
+/// ground metres or a linear CRS unit is known, else 1 (both are taken to be the same unit).
+double height_units_per_pixel_unit(const Dem& dem);
+
+/// Whether two rasters have the same located CRS: PROJ's equivalence (proj_is_equivalent_to),
+/// with the same units of coordinates and heights. nullopt when either is not located.
+std::optional<bool> equivalent_crs(const Georef& a, const Georef& b);
 
 /// Ground pixel size of a DEM with a geotransform.
 ///  * CRS located on the ellipsoid: geodesic distances (GeographicLib::Geodesic on the CRS's

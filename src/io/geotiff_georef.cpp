@@ -7,9 +7,9 @@
 #include <geotiff/xtiffio.h>
 
 #include "hillshadow/error.hpp"
-#include "io/epsg_tables.hpp"
 #include "io/tiff_messages.hpp"
 #include "io/tiff_tags.hpp"
+#include "sun/crs.hpp"
 
 namespace hillshadow::io {
 namespace {
@@ -44,12 +44,6 @@ std::optional<int> short_key(GTIF* gtif, geokey_t key) {
     return int(value);
 }
 
-std::optional<double> double_key(GTIF* gtif, geokey_t key) {
-    double value = 0;
-    if (GTIFKeyGetDOUBLE(gtif, key, &value, 0, 1) != 1) return std::nullopt;
-    return value;
-}
-
 std::optional<std::string> ascii_key(GTIF* gtif, geokey_t key) {
     char text[1024] = {};
     if (GTIFKeyGetASCII(gtif, key, text, int(sizeof text)) <= 0) return std::nullopt;
@@ -61,39 +55,6 @@ std::optional<std::string> ascii_key(GTIF* gtif, geokey_t key) {
 
 bool is_epsg_code(std::optional<int> code) {
     return code && *code != 0 && *code != kUserDefined;
-}
-
-// Metres per GeogLinearUnits, the unit of the semi-axis keys.
-double geog_linear_unit_m(GTIF* gtif) {
-    if (auto code = short_key(gtif, GeogLinearUnitsGeoKey))
-        if (auto metres = metres_per_linear_unit(*code)) return *metres;
-    return double_key(gtif, GeogLinearUnitSizeGeoKey).value_or(1.0);
-}
-
-std::optional<Ellipsoid> ellipsoid_from_axes(GTIF* gtif) {
-    auto a = double_key(gtif, GeogSemiMajorAxisGeoKey);
-    if (!a || *a <= 0) return std::nullopt;
-    const double unit = geog_linear_unit_m(gtif);
-    if (auto inverse_f = double_key(gtif, GeogInvFlatteningGeoKey))
-        return Ellipsoid{*a * unit, *inverse_f == 0 ? 0.0 : 1.0 / *inverse_f};
-    if (auto b = double_key(gtif, GeogSemiMinorAxisGeoKey)) return Ellipsoid{*a * unit, (*a - *b) / *a};
-    return std::nullopt;
-}
-
-std::optional<Ellipsoid> ellipsoid_of(GTIF* gtif, std::optional<int> projected_code) {
-    if (auto gcs = short_key(gtif, GeographicTypeGeoKey); is_epsg_code(gcs))
-        if (auto e = ellipsoid_of_geographic_crs(*gcs)) return e;
-    if (auto code = short_key(gtif, GeogEllipsoidGeoKey); is_epsg_code(code))
-        if (auto e = ellipsoid_of_ellipsoid_code(*code)) return e;
-    if (auto e = ellipsoid_from_axes(gtif)) return e;
-    if (is_epsg_code(projected_code)) return ellipsoid_of_projected_crs(*projected_code);
-    return std::nullopt;
-}
-
-double projected_linear_unit_m(GTIF* gtif) {
-    if (auto code = short_key(gtif, ProjLinearUnitsGeoKey))
-        if (auto metres = metres_per_linear_unit(*code)) return *metres;
-    return double_key(gtif, ProjLinearUnitSizeGeoKey).value_or(1.0);
 }
 
 std::string citation_of(GTIF* gtif) {
@@ -116,8 +77,10 @@ void interpret_geokeys(GTIF* gtif, Georef& georef) {
     } else if (is_epsg_code(gcs)) {
         georef.epsg = *gcs;
     }
-    georef.ellipsoid = ellipsoid_of(gtif, pcs);
-    if (georef.projected) georef.linear_unit_m = projected_linear_unit_m(gtif);
+    // The ellipsoid and the linear unit as libgeotiff reads them, looked up in PROJ's database.
+    const sun::DeclaredDatum datum = sun::declared_datum(georef.tags);
+    georef.ellipsoid = datum.ellipsoid;
+    if (georef.projected) georef.linear_unit_m = datum.linear_unit_m.value_or(1.0);
     georef.citation = citation_of(gtif);
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
 #include "hillshadow/tiles.hpp"
 #include "io/tiff_reader.hpp"
 #include "io/vrt.hpp"
@@ -28,15 +29,18 @@ std::vector<std::uint16_t> crs_keys(const GeoTiffTags& t) {
 }
 
 bool same_crs(const Georef& a, const Georef& b) {
+    // Located CRSs compare as PROJ objects (an EPSG code and its spelled-out GeoKeys agree).
+    if (const auto equivalent = equivalent_crs(a, b)) return *equivalent;
     if (a.geographic != b.geographic || a.projected != b.projected) return false;
     if (a.epsg || b.epsg) return a.epsg == b.epsg;
     return crs_keys(a.tags) == crs_keys(b.tags) && a.tags.double_params == b.tags.double_params;
 }
 
 std::string crs_name(const Georef& g) {
-    if (g.epsg) return "EPSG:" + std::to_string(*g.epsg);
-    if (!g.has_crs()) return "no CRS";
-    return g.citation.empty() ? "a user-defined CRS" : "'" + g.citation + "'";
+    const CrsInfo info = crs_info(g);
+    if (!info.declared) return "no CRS";
+    if (info.name.rfind("EPSG:", 0) == 0) return info.name;
+    return info.name == "user-defined" ? "a user-defined CRS" : "'" + info.name + "'";
 }
 
 /// Where a raster with geotransform gt lies in the input's pixel grid (its pixel (0, 0)).

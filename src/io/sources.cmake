@@ -6,7 +6,6 @@ list(APPEND HILLSHADOW_SOURCES
   src/io/channel_choice.cpp
   src/io/creation_options.cpp
   src/io/dem_reader.cpp
-  src/io/epsg_tables.cpp
   src/io/gdal_tiff_text.cpp
   src/io/geotiff_georef.cpp
   src/io/geotiff_writer.cpp

@@ -1,111 +1,45 @@
-// The projections of the CRS model, each a thin adapter from GeoTIFF's parameters (false
-// easting/northing, origin latitude, linear unit) to GeographicLib's origin-centred classes.
+// A located CRS: PROJ's transformation from the file's coordinates to the CRS's own geographic
+// CRS, and the meridian convergence from the derivatives of its inverse (the projection).
 #include "sun/crs.hpp"
 
-#include <GeographicLib/Constants.hpp>
-#include <GeographicLib/LambertConformalConic.hpp>
-#include <GeographicLib/Math.hpp>
-#include <GeographicLib/PolarStereographic.hpp>
-#include <GeographicLib/TransverseMercator.hpp>
-
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+
+#include "sun/proj_objects.hpp"
 
 namespace hillshadow::sun {
+
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+/// 1 when `v` is 1 but for rounding (degree = pi/180 rad, read back from PROJ's database).
+double snap_to_one(double v) { return std::abs(v - 1.0) < 1e-12 ? 1.0 : v; }
+
+class ProjCrs {
+public:
+    ProjContext ctx;  // first: destroyed last
+    Pj horizontal;
+    Pj to_geographic;  ///< normalised for visualisation: (easting, northing) -> (lon, lat)
+    double coordinate_scale = 1;  ///< file units -> CRS units
+    double unit_deg = 1;          ///< degrees per angular unit of the geographic CRS
+    double prime_meridian_deg = 0;
+    Ellipsoid ellipsoid;
+    std::string ellipsoid_name, description;
+    mutable std::mutex mutex;
+
+    CrsPoint locate(double x, double y) const;
+
+private:
+    bool forward(double lon_u, double lat_u, double& x, double& y) const;
+    double convergence(double lon_u, double lat_u) const;
+};
+
 namespace {
 
-using GeographicLib::Math;
+bool finite(const PJ_COORD& c) { return std::isfinite(c.xy.x) && std::isfinite(c.xy.y); }
 
-constexpr double kDegree = 180.0 / 3.14159265358979323846;
-
-CrsPoint point(double lat, double lon, double gamma) {
-    const bool ok = std::isfinite(lat) && std::isfinite(lon) && std::isfinite(gamma) &&
-                    std::abs(lat) <= 90.0;
-    return {lat, lon, gamma, ok};
-}
-
-bool same(double a, double b, double tolerance) { return std::abs(a - b) <= tolerance; }
-
-class Geographic final : public Crs {
-public:
-    Geographic(const Ellipsoid& e, double unit_deg, double pm_deg, std::string d)
-        : Crs(e, std::move(d)), unit_deg_(unit_deg), pm_deg_(pm_deg) {}
-    // Longitudes are not wrapped: a grid crossing the antimeridian stays continuous.
-    CrsPoint to_geographic(double x, double y) const override {
-        return point(y * unit_deg_, x * unit_deg_ + pm_deg_, 0.0);
-    }
-
-private:
-    double unit_deg_, pm_deg_;
-};
-
-class WebMercator final : public Crs {
-public:
-    explicit WebMercator(std::string d) : Crs(Ellipsoid{}, std::move(d)) {}
-    // EPSG:3857 is the spherical Mercator formula applied to WGS 84 coordinates: conformal on
-    // the sphere only, and north-up everywhere (gamma = 0).
-    CrsPoint to_geographic(double x, double y) const override {
-        const double a = GeographicLib::Constants::WGS84_a();
-        return point(std::atan(std::sinh(y / a)) * kDegree, x / a * kDegree, 0.0);
-    }
-};
-
-/// A GeographicLib projection with Forward/Reverse(lon0, ...) — TransverseMercator or
-/// LambertConformalConic — placed as GeoTIFF places it: GeographicLib's northings are 0 on its
-/// own origin latitude (the equator for TM, between the standard parallels for LCC), GeoTIFF's
-/// false northing is given at p.lat0, so y is shifted by the northing of (lat0, lon0).
-template <typename Projection>
-class OriginShifted final : public Crs {
-public:
-    OriginShifted(const Ellipsoid& e, Projection projection, const ProjectionParams& p, std::string d)
-        : Crs(e, std::move(d)), projection_(std::move(projection)), p_(p) {
-        double x = 0;
-        projection_.Forward(p.lon0, p.lat0, p.lon0, x, y0_);
-    }
-    CrsPoint to_geographic(double x, double y) const override {
-        double lat = 0, lon = 0, gamma = 0, k = 0;
-        projection_.Reverse(p_.lon0, x * p_.unit_m - p_.false_easting,
-                            y * p_.unit_m - p_.false_northing + y0_, lat, lon, gamma, k);
-        return point(lat, lon, gamma);
-    }
-
-private:
-    Projection projection_;
-    ProjectionParams p_;
-    double y0_ = 0;
-};
-
-using TransverseMercator = OriginShifted<GeographicLib::TransverseMercator>;
-using LambertConic = OriginShifted<GeographicLib::LambertConformalConic>;
-
-class PolarStereo final : public Crs {
-public:
-    PolarStereo(const Ellipsoid& e, GeographicLib::PolarStereographic ps, bool north,
-                const ProjectionParams& p, std::string d)
-        : Crs(e, std::move(d)), ps_(std::move(ps)), north_(north), p_(p) {}
-    // GeographicLib's polar stereographic has its y axis on the Greenwich meridian; rotating
-    // the longitude by lon0 gives GeoTIFF's straight-vertical-pole meridian. Gamma depends on
-    // lon - lon0 only, so it is unchanged by the rotation.
-    CrsPoint to_geographic(double x, double y) const override {
-        double lat = 0, lon = 0, gamma = 0, k = 0;
-        ps_.Reverse(north_, x * p_.unit_m - p_.false_easting, y * p_.unit_m - p_.false_northing,
-                    lat, lon, gamma, k);
-        return point(lat, Math::AngNormalize(lon + p_.lon0), gamma);
-    }
-
-private:
-    GeographicLib::PolarStereographic ps_;
-    bool north_;
-    ProjectionParams p_;
-};
-
-}  // namespace
-
-std::string ellipsoid_name(const Ellipsoid& e) {
-    if (same(e.a, 6378137.0, 1e-6) && e.f > 0) {
-        if (same(1.0 / e.f, 298.257223563, 1e-7)) return "WGS 84";
-        if (same(1.0 / e.f, 298.257222101, 1e-7)) return "GRS 1980";
-    }
+std::string fallback_ellipsoid_name(const Ellipsoid& e) {
     char text[96];
     if (e.f == 0)
         std::snprintf(text, sizeof text, "sphere R=%.3f m", e.a);
@@ -114,61 +48,118 @@ std::string ellipsoid_name(const Ellipsoid& e) {
     return text;
 }
 
-std::unique_ptr<const Crs> make_geographic(const Ellipsoid& e, double unit_deg,
-                                           double prime_meridian_deg, std::string description) {
-    return std::make_unique<Geographic>(e, unit_deg, prime_meridian_deg, std::move(description));
+}  // namespace
+
+bool ProjCrs::forward(double lon_u, double lat_u, double& x, double& y) const {
+    const PJ_COORD c = proj_trans(to_geographic.get(), PJ_INV, proj_coord(lon_u, lat_u, 0, 0));
+    if (!finite(c)) return false;
+    x = c.xy.x;
+    y = c.xy.y;
+    return true;
 }
 
-std::unique_ptr<const Crs> make_web_mercator(std::string description) {
-    return std::make_unique<WebMercator>(std::move(description));
+// gamma = -atan2(dx/dphi, dy/dphi): the direction of the meridian's image in the grid, as
+// PROJ's proj_factors defines it. The derivatives are central differences of order 8 along the
+// meridian, with a step of 0.2 degrees (shorter near a pole): their truncation error is below
+// 1e-14 degrees for the projections of the Earth, and the rounding of coordinates of 1e7 m
+// contributes about 1e-13 degrees. (proj_factors differentiates with h = 1e-5 rad to second
+// order, about 1e-9 degrees: `proj -V` prints 8 decimals.)
+double ProjCrs::convergence(double lon_u, double lat_u) const {
+    static constexpr std::array<double, 4> kWeights = {4.0 / 5, -1.0 / 5, 4.0 / 105, -1.0 / 280};
+    const double lat = lat_u * unit_deg;
+    double h_deg = std::min(0.2, (90.0 - std::abs(lat)) / 4.5);
+    for (int attempt = 0; attempt < 4 && h_deg > 1e-9; ++attempt, h_deg /= 8) {
+        const double h = h_deg / unit_deg;
+        double dx = 0, dy = 0;
+        bool ok = true;
+        for (int k = 1; k <= 4 && ok; ++k) {
+            double xp = 0, yp = 0, xm = 0, ym = 0;
+            ok = forward(lon_u, lat_u + k * h, xp, yp) && forward(lon_u, lat_u - k * h, xm, ym);
+            dx += kWeights[k - 1] * (xp - xm);
+            dy += kWeights[k - 1] * (yp - ym);
+        }
+        if (ok && (dx != 0 || dy != 0)) return -std::atan2(dx, dy) * kDegreesPerRadian + 0.0;  // no -0
+    }
+    return NAN;  // at a pole, or where the projection is undefined around the point
 }
 
-std::unique_ptr<const Crs> make_transverse_mercator(const Ellipsoid& e, const ProjectionParams& p,
-                                                    std::string description) {
-    return std::make_unique<TransverseMercator>(e, GeographicLib::TransverseMercator(e.a, e.f, p.k0), p,
-                                                std::move(description));
+CrsPoint ProjCrs::locate(double x, double y) const {
+    const PJ_COORD c =
+        proj_trans(to_geographic.get(), PJ_FWD, proj_coord(x * coordinate_scale, y * coordinate_scale, 0, 0));
+    if (!finite(c)) return {};
+    CrsPoint p;
+    p.lat_deg = c.xy.y * unit_deg;
+    p.lon_deg = c.xy.x * unit_deg + prime_meridian_deg;
+    p.convergence_deg = convergence(c.xy.x, c.xy.y);
+    p.valid = std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && std::abs(p.lat_deg) <= 90.0 &&
+              std::isfinite(p.convergence_deg);
+    return p;
 }
 
-std::unique_ptr<const Crs> make_utm(const Ellipsoid& e, int zone, bool north, double unit_m,
-                                    std::string description) {
-    ProjectionParams p;
-    p.lon0 = 6.0 * zone - 183.0;  // GeographicLib::UTMUPS's central meridian
-    p.k0 = GeographicLib::Constants::UTM_k0();
-    p.false_easting = 500000.0;
-    p.false_northing = north ? 0.0 : 10000000.0;
-    p.unit_m = unit_m;
-    return make_transverse_mercator(e, p, std::move(description));
+Crs::Crs(std::unique_ptr<ProjCrs> impl) : impl_(std::move(impl)) {}
+Crs::~Crs() = default;
+
+CrsPoint Crs::to_geographic(double x, double y) const {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->locate(x, y);
 }
 
-std::unique_ptr<const Crs> make_ups(const Ellipsoid& e, bool north, double unit_m,
-                                    std::string description) {
-    ProjectionParams p;
-    p.k0 = GeographicLib::Constants::UPS_k0();
-    p.false_easting = p.false_northing = 2000000.0;  // UPS's, as in GeographicLib::UTMUPS
-    p.unit_m = unit_m;
-    return make_polar_stereographic(e, north, std::nullopt, p, std::move(description));
+const Ellipsoid& Crs::ellipsoid() const { return impl_->ellipsoid; }
+const std::string& Crs::ellipsoid_name() const { return impl_->ellipsoid_name; }
+const std::string& Crs::description() const { return impl_->description; }
+
+bool Crs::equivalent_to(const Crs& other) const {
+    if (this == &other) return true;
+    const std::scoped_lock lock(impl_->mutex, other.impl_->mutex);
+    return impl_->coordinate_scale == other.impl_->coordinate_scale &&
+           proj_is_equivalent_to_with_ctx(impl_->ctx.get(), impl_->horizontal.get(), other.impl_->horizontal.get(),
+                                          PJ_COMP_EQUIVALENT);
 }
 
-std::unique_ptr<const Crs> make_lcc_1sp(const Ellipsoid& e, const ProjectionParams& p,
-                                        std::string description) {
-    GeographicLib::LambertConformalConic lcc(e.a, e.f, p.lat0, p.k0);
-    return std::make_unique<LambertConic>(e, std::move(lcc), p, std::move(description));
-}
-
-std::unique_ptr<const Crs> make_lcc_2sp(const Ellipsoid& e, double stdlat1, double stdlat2,
-                                        const ProjectionParams& p, std::string description) {
-    GeographicLib::LambertConformalConic lcc(e.a, e.f, stdlat1, stdlat2, 1.0);
-    return std::make_unique<LambertConic>(e, std::move(lcc), p, std::move(description));
-}
-
-std::unique_ptr<const Crs> make_polar_stereographic(const Ellipsoid& e, bool north,
-                                                    const std::optional<double>& true_scale_lat,
-                                                    const ProjectionParams& p,
-                                                    std::string description) {
-    GeographicLib::PolarStereographic ps(e.a, e.f, true_scale_lat ? 1.0 : p.k0);
-    // SetScale takes the latitude as if for the north pole.
-    if (true_scale_lat) ps.SetScale(std::abs(*true_scale_lat), p.k0);
-    return std::make_unique<PolarStereo>(e, std::move(ps), north, p, std::move(description));
+std::shared_ptr<const Crs> make_crs(ProjContext ctx, Pj horizontal, double coordinate_scale,
+                                    const std::function<std::string(const std::string&)>& describe,
+                                    std::string& why_not) {
+    auto p = std::make_unique<ProjCrs>();
+    PJ_CONTEXT* c = ctx.get();
+    p->ctx = std::move(ctx);
+    p->horizontal = std::move(horizontal);
+    p->coordinate_scale = snap_to_one(coordinate_scale);
+    Pj geographic(proj_crs_get_geodetic_crs(c, p->horizontal.get()));
+    if (!geographic || proj_get_type(geographic.get()) == PJ_TYPE_GEOCENTRIC_CRS) {
+        why_not = "PROJ finds no geographic CRS under it";
+        return nullptr;
+    }
+    Pj operation(proj_create_crs_to_crs_from_pj(c, p->horizontal.get(), geographic.get(), nullptr, nullptr));
+    if (operation) p->to_geographic.reset(proj_normalize_for_visualization(c, operation.get()));
+    if (!p->to_geographic) {
+        why_not = "PROJ cannot transform it to geographic coordinates" +
+                  (p->ctx.last_error().empty() ? "" : " (" + p->ctx.last_error() + ")");
+        return nullptr;
+    }
+    const auto unit = axis_unit(c, geographic.get());
+    if (!unit) {
+        why_not = "PROJ gives no angular unit for its geographic CRS";
+        return nullptr;
+    }
+    p->unit_deg = snap_to_one(unit->si * kDegreesPerRadian);
+    if (Pj pm{proj_get_prime_meridian(c, geographic.get())}) {
+        double longitude = 0, factor = 0;
+        if (proj_prime_meridian_get_parameters(c, pm.get(), &longitude, &factor, nullptr))
+            p->prime_meridian_deg = longitude * factor * kDegreesPerRadian;
+    }
+    Pj ellipsoid(proj_get_ellipsoid(c, geographic.get()));
+    double a = 0, b = 0, inverse_f = 0;
+    int computed = 0;
+    if (!ellipsoid || !proj_ellipsoid_get_parameters(c, ellipsoid.get(), &a, &b, &computed, &inverse_f) || !(a > 0)) {
+        why_not = "PROJ gives no ellipsoid for it";
+        return nullptr;
+    }
+    p->ellipsoid = Ellipsoid{a, inverse_f > 0 ? 1.0 / inverse_f : (a - b) / a};
+    p->ellipsoid_name = name_of(ellipsoid.get());
+    if (p->ellipsoid_name.empty() || p->ellipsoid_name == "unknown" || p->ellipsoid_name == "unnamed")
+        p->ellipsoid_name = fallback_ellipsoid_name(p->ellipsoid);
+    p->description = describe(p->ellipsoid_name);
+    return std::make_shared<const Crs>(std::move(p));
 }
 
 }  // namespace hillshadow::sun

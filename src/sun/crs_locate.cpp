@@ -1,101 +1,289 @@
-// Which CRS a Georef declares, read from its GeoKeys: geographic CRSs, the EPSG UTM/UPS and Web
-// Mercator codes, and user-defined projections described by their GeoKey parameters.
+// Which CRS a Georef declares, as a PROJ object: EPSG codes through PROJ's database, user-defined
+// GeoKeys through libgeotiff (GTIFGetDefn, then GTIFGetProj4Defn), a compound CRS through its
+// horizontal part. The file's own units (ProjLinearUnits, GeogAngularUnits, VerticalUnits)
+// override the EPSG definition's, as GDAL reads them.
+#include <geotiff/geo_normalize.h>
+#include <geotiff/geo_simpletags.h>
+#include <geotiff/geo_tiffp.h>
+#include <geotiff/geotiff.h>
+
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <stdexcept>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <vector>
+#include <list>
+#include <mutex>
+#include <utility>
 
-#include "io/epsg_tables.hpp"
 #include "sun/crs.hpp"
 #include "sun/geokeys.hpp"
+#include "sun/proj_objects.hpp"
 
 namespace hillshadow::sun {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
-// GeoTIFF's ProjCoordTransGeoKey values that the model implements.
-constexpr int kCtTransverseMercator = 1;
-constexpr int kCtLambertConic2SP = 8;
-constexpr int kCtLambertConic1SP = 9;
-constexpr int kCtPolarStereographic = 15;
-
-bool in_range(int v, int first, int last) { return v >= first && v <= last; }
-
 bool is_code(const std::optional<int>& v) { return v && *v != 0 && *v != kUserDefined; }
+
+// ---- What the Georef declares ----------------------------------------------------------------
 
 /// What the keys (or, without keys, the Georef's interpreted fields) say about the CRS.
 struct Declared {
-    std::optional<int> model;  ///< GTModelType
-    std::optional<int> pcs;    ///< ProjectedCSType (may be kUserDefined)
-    std::optional<int> gcs;    ///< GeographicType (may be kUserDefined)
+    std::optional<int> model;      ///< GTModelType
+    std::optional<int> pcs;        ///< ProjectedCSType (may be kUserDefined)
+    std::optional<int> gcs;        ///< GeographicType (may be kUserDefined)
+    std::optional<int> code_only;  ///< an EPSG code of a Georef without keys or model
+    std::optional<int> vertical;   ///< VerticalCSType (may be kUserDefined)
+    bool local = false;            ///< keys name a CRS but no model: GDAL's engineering (local) CRS
+
+    bool any() const { return model || pcs || gcs || code_only || local; }
+    bool projected() const { return model == kModelProjected || (!model && pcs); }
+    bool geographic() const { return model == kModelGeographic || (!model && gcs); }
 };
 
 Declared declared(const Georef& g, const GeoKeys& keys) {
-    Declared d{keys.code(kGTModelType), keys.code(kProjectedCSType), keys.code(kGeographicType)};
-    if (!d.model && (g.projected || g.geographic))
-        d.model = g.projected ? kModelProjected : kModelGeographic;
+    Declared d{keys.code(kGTModelType), keys.code(kProjectedCSType), keys.code(kGeographicType), std::nullopt,
+               keys.code(kVerticalCSType)};
+    if (!d.model && (g.projected || g.geographic)) d.model = g.projected ? kModelProjected : kModelGeographic;
+    // GDAL writes an engineering CRS as a citation and a linear unit, without GTModelType.
+    d.local = !d.model && !d.pcs && !d.gcs && (keys.has(kGTCitation) || keys.has(kProjLinearUnits));
     if (!d.pcs && !d.gcs && g.epsg) {
-        // Without keys, a code is geographic when the Georef says so or when it is a known GCS.
-        const bool gcs = g.geographic || (!g.projected && io::ellipsoid_of_geographic_crs(*g.epsg));
-        (gcs ? d.gcs : d.pcs) = *g.epsg;
+        if (d.model == kModelProjected) d.pcs = g.epsg;
+        else if (d.model == kModelGeographic) d.gcs = g.epsg;
+        else d.code_only = g.epsg;
     }
     return d;
 }
 
-std::string name_of(const Georef& g, const GeoKeys& keys, const Declared& d) {
-    const bool projected = d.model == kModelProjected || (!d.model && d.pcs);
-    const std::optional<int> code = projected ? d.pcs : d.gcs;
-    if (is_code(code)) return "EPSG:" + std::to_string(*code);
+std::string declared_name(const Georef& g, const GeoKeys& keys, const Declared& d) {
+    const std::optional<int> code = d.code_only ? d.code_only : d.projected() ? d.pcs : d.gcs;
+    if (is_code(code)) {
+        std::string name = "EPSG:" + std::to_string(*code);
+        if (is_code(d.vertical)) name.append(1, '+').append(std::to_string(*d.vertical));
+        return name;
+    }
     if (!g.citation.empty()) return g.citation;
     for (int id : {kGTCitation, kPCSCitation, kGeogCitation})
         if (auto text = keys.text(id); text && !text->empty()) return *text;
     return "user-defined";
 }
 
-// ---- Units and the ellipsoid ---------------------------------------------------------------
+// ---- libgeotiff's reading of the keys -------------------------------------------------------
 
-std::optional<double> metres_per_unit(const GeoKeys& keys, int unit_key, int size_key) {
-    const auto code = keys.code(unit_key);
-    if (is_code(code)) return io::metres_per_linear_unit(*code);
-    return keys.number(size_key);
+void ignore_geotiff_message(GTIF*, int, const char*, ...) {}
+
+struct DefnFree {
+    void operator()(GTIFDefn* d) const { GTIFFreeDefn(d); }
+};
+using Defn = std::unique_ptr<GTIFDefn, DefnFree>;
+
+/// GTIFGetDefn over the tags in memory (libgeotiff's "simple tags"), its database lookups made
+/// in `ctx`. Null when the keys define nothing.
+Defn read_defn(PJ_CONTEXT* ctx, const GeoTiffTags& tags) {
+    if (tags.key_directory.size() < 4) return nullptr;
+    struct StFree {
+        void operator()(ST_TIFF* st) const { ST_Destroy(st); }
+    };
+    struct GtifFree {
+        void operator()(GTIF* g) const { GTIFFree(g); }
+    };
+    std::unique_ptr<ST_TIFF, StFree> st(ST_Create());
+    auto directory = tags.key_directory;  // ST_SetKey copies; it takes non-const pointers
+    auto doubles = tags.double_params;
+    std::string ascii = tags.ascii_params;
+    ST_SetKey(st.get(), 34735, int(directory.size()), STT_SHORT, directory.data());
+    if (!doubles.empty()) ST_SetKey(st.get(), 34736, int(doubles.size()), STT_DOUBLE, doubles.data());
+    if (!ascii.empty()) ST_SetKey(st.get(), 34737, 0, STT_ASCII, ascii.data());
+    TIFFMethod methods;
+    GTIFSetSimpleTagsMethods(&methods);
+    std::unique_ptr<GTIF, GtifFree> gtif(GTIFNewWithMethodsEx(st.get(), &methods, ignore_geotiff_message, nullptr));
+    if (!gtif) return nullptr;
+    GTIFAttachPROJContext(gtif.get(), ctx);
+    Defn defn(GTIFAllocDefn());
+    if (!defn || !GTIFGetDefn(gtif.get(), defn.get()) || !defn->DefnSet) return nullptr;
+    return defn;
 }
 
-/// Degrees per GeogAngularUnits (which also measure the projections' angular parameters).
-std::optional<double> angular_unit_deg(const GeoKeys& keys) {
-    const auto code = keys.code(kGeogAngularUnits);
-    if (!code || *code == 9102 || *code == 9122) return 1.0;  // degree, "degree (supplier)"
-    switch (*code) {
-        case 9101: return kDegreesPerRadian;
-        case 9103: return 1.0 / 60.0;    // arc-minute
-        case 9104: return 1.0 / 3600.0;  // arc-second
-        case 9105: return 0.9;           // grad
-        default: break;
+std::optional<Ellipsoid> ellipsoid_of_code(PJ_CONTEXT* ctx, int code) {
+    const std::string text = std::to_string(code);
+    Pj e(proj_create_from_database(ctx, "EPSG", text.c_str(), PJ_CATEGORY_ELLIPSOID, 0, nullptr));
+    double a = 0, b = 0, inverse_f = 0;
+    int computed = 0;
+    if (!e || !proj_ellipsoid_get_parameters(ctx, e.get(), &a, &b, &computed, &inverse_f) || !(a > 0))
+        return std::nullopt;
+    return Ellipsoid{a, inverse_f > 0 ? 1.0 / inverse_f : (a - b) / a};
+}
+
+/// Metres per unit of a linear-unit key (an EPSG code through PROJ's database, or the size key).
+std::optional<Unit> keyed_linear_unit(PJ_CONTEXT* ctx, const GeoKeys& keys, int unit_key, int size_key) {
+    if (const auto code = keys.code(unit_key); is_code(code)) {
+        if (auto u = epsg_unit(ctx, *code, "linear")) return Unit{u->name, u->si, false};
+        return std::nullopt;
     }
-    if (auto radians = keys.number(kGeogAngularUnitSize)) return *radians * kDegreesPerRadian;
+    if (const auto size = keys.number(size_key); size && *size > 0) {
+        char text[48];
+        std::snprintf(text, sizeof text, "%.12g m", *size);
+        return Unit{text, *size, false};
+    }
     return std::nullopt;
 }
 
-std::optional<Ellipsoid> ellipsoid_from_axes(const GeoKeys& keys) {
+std::optional<Unit> keyed_angular_unit(PJ_CONTEXT* ctx, const GeoKeys& keys) {
+    if (const auto code = keys.code(kGeogAngularUnits); is_code(code)) {
+        if (auto u = epsg_unit(ctx, *code, "angular")) return Unit{u->name, u->si, true};
+        return std::nullopt;
+    }
+    if (const auto size = keys.number(kGeogAngularUnitSize); size && *size > 0) {
+        char text[48];
+        std::snprintf(text, sizeof text, "%.12g rad", *size);
+        return Unit{text, *size, true};
+    }
+    return std::nullopt;
+}
+
+std::optional<Ellipsoid> ellipsoid_from_axes(PJ_CONTEXT* ctx, const GeoKeys& keys) {
     const auto a = keys.number(kGeogSemiMajorAxis);
     if (!a || *a <= 0) return std::nullopt;
-    const double unit = metres_per_unit(keys, kGeogLinearUnits, kGeogLinearUnitSize).value_or(1.0);
+    const double unit = keyed_linear_unit(ctx, keys, kGeogLinearUnits, kGeogLinearUnitSize).value_or(Unit{}).si;
     if (auto inverse_f = keys.number(kGeogInvFlattening))
         return Ellipsoid{*a * unit, *inverse_f == 0 ? 0.0 : 1.0 / *inverse_f};
     if (auto b = keys.number(kGeogSemiMinorAxis)) return Ellipsoid{*a * unit, (*a - *b) / *a};
     return std::nullopt;
 }
 
-std::optional<Ellipsoid> ellipsoid_of(const Georef& g, const GeoKeys& keys, const Declared& d) {
-    if (g.ellipsoid) return g.ellipsoid;
-    if (auto code = keys.code(kGeogEllipsoid); is_code(code))
-        if (auto e = io::ellipsoid_of_ellipsoid_code(*code)) return e;
-    // The classic EPSG datum codes are their geographic CRS's code + 2000 (6326 <-> 4326).
-    if (auto datum = keys.code(kGeogGeodeticDatum); datum && in_range(*datum, 6000, 6999))
-        if (auto e = io::ellipsoid_of_geographic_crs(*datum - 2000)) return e;
-    if (is_code(d.gcs))
-        if (auto e = io::ellipsoid_of_geographic_crs(*d.gcs)) return e;
-    return ellipsoid_from_axes(keys);
+// ---- libgeotiff's PROJ definition, made exact -----------------------------------------------
+
+std::string exact(double v) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+
+std::vector<std::string> words(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+
+/// The number a "+key=value" word prints, and how many decimals it has (-1: not a number).
+std::pair<double, int> printed_number(const std::string& value) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0') return {0.0, -1};
+    const auto dot = value.find('.');
+    return {v, dot == std::string::npos ? 0 : int(value.size() - dot - 1)};
+}
+
+/// Ellipsoid words for PROJ: PROJ's own entry where the axes match one (for its name), else
+/// the axes with full precision.
+std::string ellipsoid_words(const Ellipsoid& e) {
+    for (const PJ_ELLPS* l = proj_list_ellps(); l && l->id; ++l) {
+        if (!l->major || !l->ell || std::strncmp(l->major, "a=", 2) != 0) continue;
+        const double a = std::strtod(l->major + 2, nullptr);
+        double b = 0;
+        if (std::strncmp(l->ell, "rf=", 3) == 0) b = a * (1 - 1 / std::strtod(l->ell + 3, nullptr));
+        else if (std::strncmp(l->ell, "b=", 2) == 0) b = std::strtod(l->ell + 2, nullptr);
+        else continue;
+        if (std::abs(a - e.a) < 1e-6 && std::abs(b - e.a * (1 - e.f)) < 1e-6) return std::string("+ellps=") + l->id;
+    }
+    if (e.f == 0) return "+R=" + exact(e.a);
+    return "+a=" + exact(e.a) + " +rf=" + exact(1 / e.f);
+}
+
+/// libgeotiff's PROJ definition of `defn` (GTIFGetProj4Defn) with its numbers restored to full
+/// precision: it prints angles with 9 decimals, lengths with 3 and scale factors with 6, so
+/// each number it printed is replaced by the GTIFDefn value it is the rounding of. The
+/// ellipsoid is `ellipsoid` (datum shifts are dropped: positions stay on the CRS's datum), and
+/// a prime meridian other than Greenwich is added, which libgeotiff leaves out.
+std::string exact_definition(GTIFDefn& defn, const Ellipsoid& ellipsoid) {
+    char* text = GTIFGetProj4Defn(&defn);
+    const std::string printed = text ? text : "";
+    if (text) GTIFFreeMemory(text);
+    std::vector<double> values(defn.ProjParm, defn.ProjParm + std::min(defn.nParms, MAX_GTIF_PROJPARMS));
+    values.push_back(defn.UOMLengthInMeters);
+    std::string out;
+    bool has_pm = false;
+    for (const std::string& w : words(printed)) {
+        const auto eq = w.find('=');
+        const std::string key = w.substr(0, eq);
+        if (key == "+a" || key == "+b" || key == "+R" || key == "+rf" || key == "+ellps" || key == "+datum" ||
+            key == "+towgs84" || key == "+nadgrids" || key == "+no_defs")
+            continue;
+        has_pm = has_pm || key == "+pm";
+        std::string word = w;
+        if (eq != std::string::npos) {
+            const auto [v, decimals] = printed_number(w.substr(eq + 1));
+            if (decimals > 0) {
+                const double half_step = 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9);
+                std::optional<double> match;
+                bool ambiguous = false;
+                for (double c : values)
+                    if (std::abs(c - v) <= half_step) {
+                        ambiguous = ambiguous || (match && *match != c);
+                        match = c;
+                    }
+                if (match && !ambiguous) word = key + "=" + exact(*match);
+            }
+        }
+        out += word + " ";
+    }
+    out += ellipsoid_words(ellipsoid);
+    if (!has_pm && defn.PMLongToGreenwich != 0) out += " +pm=" + exact(defn.PMLongToGreenwich);
+    return out;
+}
+
+// ---- PROJ objects ---------------------------------------------------------------------------
+
+Pj from_database(PJ_CONTEXT* ctx, int code) {
+    const std::string text = std::to_string(code);
+    return Pj(proj_create_from_database(ctx, "EPSG", text.c_str(), PJ_CATEGORY_CRS, 0, nullptr));
+}
+
+/// The horizontal CRS under a compound CRS (its vertical part in `vertical`) or a bound CRS.
+Pj horizontal_part(PJ_CONTEXT* ctx, Pj crs, Pj* vertical) {
+    for (int depth = 0; crs && depth < 4; ++depth) {
+        const PJ_TYPE type = proj_get_type(crs.get());
+        if (type == PJ_TYPE_COMPOUND_CRS) {
+            if (vertical) vertical->reset(proj_crs_get_sub_crs(ctx, crs.get(), 1));
+            crs.reset(proj_crs_get_sub_crs(ctx, crs.get(), 0));
+        } else if (type == PJ_TYPE_BOUND_CRS) {
+            crs.reset(proj_get_source_crs(ctx, crs.get()));
+        } else {
+            break;
+        }
+    }
+    return crs;
+}
+
+bool locatable_type(PJ_TYPE t) {
+    return t == PJ_TYPE_GEOGRAPHIC_2D_CRS || t == PJ_TYPE_GEOGRAPHIC_3D_CRS || t == PJ_TYPE_PROJECTED_CRS;
+}
+
+std::string type_name(PJ_TYPE t) {
+    switch (t) {
+        case PJ_TYPE_GEOCENTRIC_CRS: return "a geocentric CRS";
+        case PJ_TYPE_VERTICAL_CRS: return "a vertical CRS";
+        case PJ_TYPE_ENGINEERING_CRS: return "an engineering CRS";
+        case PJ_TYPE_TEMPORAL_CRS: return "a temporal CRS";
+        default: return "not a geographic or projected CRS";
+    }
+}
+
+/// The conversion's name ("UTM zone 25S"), or its method's when it has none.
+std::string conversion_name(PJ_CONTEXT* ctx, const PJ* crs) {
+    Pj conversion(proj_crs_get_coordoperation(ctx, crs));
+    if (!conversion) return "projection";
+    std::string name = name_of(conversion.get());
+    if (name.empty() || name == "unknown" || name == "unnamed") {
+        const char* method = nullptr;
+        if (proj_coordoperation_get_method_info(ctx, conversion.get(), &method, nullptr, nullptr) && method)
+            name = method;
+    }
+    return name.empty() ? "projection" : name;
 }
 
 // ---- Outcomes -------------------------------------------------------------------------------
@@ -106,222 +294,217 @@ LocatedCrs fail(LocatedCrs out, std::string why) {
     return out;
 }
 
-LocatedCrs succeed(LocatedCrs out, std::unique_ptr<const Crs> crs) {
-    out.crs = std::move(crs);
-    out.why_not.clear();
+struct Vertical {
+    std::string name;  ///< PROJ's name of the vertical CRS, when there is one
+    std::optional<Unit> unit;
+};
+
+/// The vertical CRS (VerticalCSTypeGeoKey, or the vertical part of a compound EPSG code) and
+/// the heights' unit: VerticalUnitsGeoKey, else the vertical CRS's axis unit.
+Vertical vertical_of(PJ_CONTEXT* ctx, const GeoKeys& keys, const Declared& d, const Pj& from_compound) {
+    Vertical v;
+    Pj crs;
+    if (is_code(d.vertical)) crs = from_database(ctx, *d.vertical);
+    const PJ* vertical = crs ? crs.get() : from_compound.get();
+    if (vertical && proj_get_type(vertical) == PJ_TYPE_VERTICAL_CRS) {
+        v.name = name_of(vertical);
+        if (auto u = axis_unit(ctx, vertical)) v.unit = Unit{u->name, u->si, false};
+    }
+    if (auto u = keyed_linear_unit(ctx, keys, kVerticalUnits, -1)) v.unit = u;
+    return v;
+}
+
+/// An EPSG geographic or projected CRS from PROJ's database, with the file's unit override.
+LocatedCrs by_code(LocatedCrs out, ProjContext ctx, const Georef& g, const GeoKeys& keys, const Declared& d,
+                   int code) {
+    PJ_CONTEXT* c = ctx.get();
+    Pj from_compound;
+    Pj crs = horizontal_part(c, from_database(c, code), &from_compound);
+    const Vertical vertical = vertical_of(c, keys, d, from_compound);
+    out.vertical = vertical.unit;
+    if (!crs) return fail(std::move(out), "EPSG:" + std::to_string(code) + " is not in PROJ's database");
+    const PJ_TYPE type = proj_get_type(crs.get());
+    if (!locatable_type(type)) return fail(std::move(out), "EPSG:" + std::to_string(code) + " is " + type_name(type));
+    const auto own = axis_unit(c, crs.get());
+    if (!own) return fail(std::move(out), "PROJ gives no unit for the axes of EPSG:" + std::to_string(code));
+    const bool geographic = type != PJ_TYPE_PROJECTED_CRS;
+    std::optional<Unit> file_unit;
+    if (!keys.empty()) {
+        file_unit = geographic ? keyed_angular_unit(c, keys) : keyed_linear_unit(c, keys, kProjLinearUnits, kProjLinearUnitSize);
+        const bool keyed = geographic ? keys.has(kGeogAngularUnits) || keys.has(kGeogAngularUnitSize)
+                                      : keys.has(kProjLinearUnits) || keys.has(kProjLinearUnitSize);
+        if (keyed && !file_unit)
+            return fail(std::move(out), geographic ? "unsupported GeogAngularUnits" : "unsupported ProjLinearUnits");
+    } else if (!geographic && g.linear_unit_m > 0 && g.linear_unit_m != 1.0) {
+        file_unit = Unit{std::to_string(g.linear_unit_m) + " m", g.linear_unit_m, false};
+    }
+    out.horizontal = file_unit ? *file_unit : Unit{own->name, own->si, geographic};
+    const double scale = out.horizontal->si / own->si;
+    const std::string label = out.name + " (" + name_of(crs.get()) + (vertical.name.empty() ? "" : " + " + vertical.name);
+    std::string why;
+    out.crs = make_crs(std::move(ctx), std::move(crs), scale,
+                       [&](const std::string& ellipsoid) { return label + " on " + ellipsoid + ")"; }, why);
+    if (!out.crs) return fail(std::move(out), why);
     return out;
 }
 
-// ---- Geographic -----------------------------------------------------------------------------
-
-std::optional<double> prime_meridian_deg(const GeoKeys& keys, double unit_deg) {
-    if (auto lon = keys.number(kGeogPrimeMeridianLong)) return *lon * unit_deg;
-    const auto code = keys.code(kGeogPrimeMeridian);
-    if (!code || *code == 8901) return 0.0;  // Greenwich
-    return std::nullopt;
-}
-
-LocatedCrs geographic(LocatedCrs out, const Georef& g, const GeoKeys& keys, const Declared& d) {
-    const auto unit = angular_unit_deg(keys);
-    if (!unit) return fail(std::move(out), "unsupported GeogAngularUnits");
-    const auto pm = prime_meridian_deg(keys, *unit);
-    if (!pm) return fail(std::move(out), "unsupported prime meridian");
-    // Latitude and longitude locate the point whatever the ellipsoid; it only matters at the
-    // 1e-3 level for ground distances, so an unnamed one is taken to be WGS 84.
-    const auto e = ellipsoid_of(g, keys, d);
-    const std::string description =
-        out.name + " geographic" + (e ? " on " + ellipsoid_name(*e) : " (ellipsoid unknown: WGS 84 assumed)");
-    return succeed(std::move(out), make_geographic(e.value_or(Ellipsoid{}), *unit, *pm, description));
-}
-
-// ---- EPSG projected codes -------------------------------------------------------------------
-
-Ellipsoid wgs84() { return Ellipsoid{}; }
-Ellipsoid grs80() { return Ellipsoid{6378137.0, 1.0 / 298.257222101}; }
-
-struct UtmFamily {
-    int first_code, last_code, first_zone;
-    bool north;
-    bool grs80;
-    const char* datum;
-};
-
-// Only codes that EPSG defines as UTM zones: neighbouring codes are other projections.
-constexpr UtmFamily kUtmFamilies[] = {
-    {32601, 32660, 1, true, false, "WGS 84"},       {32701, 32760, 1, false, false, "WGS 84"},
-    {25828, 25838, 28, true, true, "ETRS89"},       {26901, 26923, 1, true, true, "NAD83"},
-    {31965, 31976, 11, true, true, "SIRGAS 2000"},  {31977, 31985, 17, false, true, "SIRGAS 2000"},
-};
-
-std::string utm_name(int zone, bool north) {
-    return "UTM zone " + std::to_string(zone) + (north ? "N" : "S");
-}
-
-LocatedCrs epsg_projected(LocatedCrs out, int code, double unit_m) {
-    const std::string prefix = out.name + " (";
-    if (code == 3857) return succeed(std::move(out), make_web_mercator(prefix + "WGS 84 / Pseudo-Mercator)"));
-    if (code == 32661 || code == 32761) {
-        const bool north = code == 32661;
-        return succeed(std::move(out), make_ups(wgs84(), north, unit_m,
-                                                prefix + "UPS " + (north ? "North" : "South") + " on WGS 84)"));
+/// A user-defined CRS: libgeotiff's GTIFDefn of the keys and its PROJ definition.
+LocatedCrs by_keys(LocatedCrs out, ProjContext ctx, const Georef& g, const GeoKeys& keys, const Declared& d) {
+    PJ_CONTEXT* c = ctx.get();
+    out.vertical = vertical_of(c, keys, d, Pj()).unit;
+    const bool projected = d.projected();
+    Defn defn = read_defn(c, g.tags);
+    if (!defn) return fail(std::move(out), "no GeoKeys define the user-defined CRS");
+    // The ellipsoid: PROJ's database entry of its code, else the axis keys.
+    std::optional<Ellipsoid> ellipsoid;
+    std::string ellipsoid_label;
+    if (is_code(std::optional<int>(defn->Ellipsoid))) {
+        ellipsoid = ellipsoid_of_code(c, defn->Ellipsoid);
+        const std::string code = std::to_string(defn->Ellipsoid);
+        ellipsoid_label = name_of(Pj(proj_create_from_database(c, "EPSG", code.c_str(), PJ_CATEGORY_ELLIPSOID, 0, nullptr)).get());
     }
-    for (const UtmFamily& f : kUtmFamilies) {
-        if (!in_range(code, f.first_code, f.last_code)) continue;
-        const int zone = f.first_zone + code - f.first_code;
-        const Ellipsoid e = f.grs80 ? grs80() : wgs84();
-        const std::string d = prefix + f.datum + " / " + utm_name(zone, f.north) + " on " + ellipsoid_name(e) + ")";
-        return succeed(std::move(out), make_utm(e, zone, f.north, unit_m, d));
+    if (!ellipsoid) ellipsoid = ellipsoid_from_axes(c, keys);
+    if (!ellipsoid && defn->SemiMajor > 0)
+        ellipsoid = Ellipsoid{defn->SemiMajor, (defn->SemiMajor - defn->SemiMinor) / defn->SemiMajor};
+    const bool assumed = !ellipsoid;
+    if (assumed) {
+        if (projected) return fail(std::move(out), "the ellipsoid of the user-defined projection is not given");
+        // Latitude and longitude locate the point whatever the ellipsoid; it only matters at the
+        // 1e-3 level for ground distances, so an unnamed one is taken to be WGS 84.
+        ellipsoid = Ellipsoid{};
     }
-    return fail(std::move(out), "projected CRS code " + std::to_string(code) + " is not one hillshadow knows");
-}
-
-// ---- User-defined projections ---------------------------------------------------------------
-
-std::string number_text(double v) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.10g", v);
-    return text;
-}
-
-/// The GeoTIFF parameters common to the methods, each read from the first key present among
-/// those that writers use for it. Angles become degrees, false coordinates metres.
-ProjectionParams read_params(const GeoKeys& keys, double unit_deg, double unit_m,
-                             std::initializer_list<int> lat_keys, std::initializer_list<int> lon_keys,
-                             std::initializer_list<int> easting_keys,
-                             std::initializer_list<int> northing_keys) {
-    ProjectionParams p;
-    p.lat0 = keys.first_number(lat_keys).value_or(0.0) * unit_deg;
-    p.lon0 = keys.first_number(lon_keys).value_or(0.0) * unit_deg;
-    p.k0 = keys.first_number({kProjScaleAtNatOrigin, kProjScaleAtCenter}).value_or(1.0);
-    p.false_easting = keys.first_number(easting_keys).value_or(0.0) * unit_m;
-    p.false_northing = keys.first_number(northing_keys).value_or(0.0) * unit_m;
-    p.unit_m = unit_m;
-    return p;
-}
-
-std::string describe(const std::string& method, const ProjectionParams& p, const Ellipsoid& e) {
-    return "user-defined " + method + " lat0=" + number_text(p.lat0) + " lon0=" + number_text(p.lon0) + " k0=" +
-           number_text(p.k0) + " FE=" + number_text(p.false_easting) + " m FN=" +
-           number_text(p.false_northing) + " m on " + ellipsoid_name(e);
-}
-
-std::unique_ptr<const Crs> by_method(int method, const GeoKeys& keys, const Ellipsoid& e,
-                                     double unit_deg, double unit_m, const std::string& tail) {
-    switch (method) {
-        case kCtTransverseMercator: {
-            const auto p = read_params(keys, unit_deg, unit_m, {kProjNatOriginLat, kProjFalseOriginLat},
-                                       {kProjNatOriginLong, kProjCenterLong, kProjFalseOriginLong},
-                                       {kProjFalseEasting, kProjFalseOriginEasting, kProjCenterEasting},
-                                       {kProjFalseNorthing, kProjFalseOriginNorthing, kProjCenterNorthing});
-            return make_transverse_mercator(e, p, describe("Transverse Mercator", p, e) + tail);
-        }
-        case kCtLambertConic1SP: {
-            const auto p = read_params(keys, unit_deg, unit_m, {kProjNatOriginLat, kProjFalseOriginLat},
-                                       {kProjNatOriginLong, kProjCenterLong, kProjFalseOriginLong},
-                                       {kProjFalseEasting, kProjFalseOriginEasting},
-                                       {kProjFalseNorthing, kProjFalseOriginNorthing});
-            return make_lcc_1sp(e, p, describe("Lambert Conformal Conic 1SP", p, e) + tail);
-        }
-        case kCtLambertConic2SP: {
-            const auto p = read_params(keys, unit_deg, unit_m, {kProjFalseOriginLat, kProjNatOriginLat},
-                                       {kProjFalseOriginLong, kProjNatOriginLong, kProjCenterLong},
-                                       {kProjFalseOriginEasting, kProjFalseEasting},
-                                       {kProjFalseOriginNorthing, kProjFalseNorthing});
-            const auto lat1 = keys.number(kProjStdParallel1), lat2 = keys.number(kProjStdParallel2);
-            if (!lat1) throw std::runtime_error("no ProjStdParallel1GeoKey");
-            const double s1 = *lat1 * unit_deg, s2 = lat2.value_or(*lat1) * unit_deg;
-            return make_lcc_2sp(e, s1, s2, p,
-                                describe("Lambert Conformal Conic 2SP lat1=" + number_text(s1) +
-                                         " lat2=" + number_text(s2), p, e) + tail);
-        }
-        case kCtPolarStereographic: {
-            const auto p = read_params(keys, unit_deg, unit_m, {kProjNatOriginLat, kProjStdParallel1},
-                                       {kProjStraightVertPoleLong, kProjNatOriginLong, kProjCenterLong},
-                                       {kProjFalseEasting, kProjFalseOriginEasting},
-                                       {kProjFalseNorthing, kProjFalseOriginNorthing});
-            // A latitude of origin off the pole is GDAL's way of writing variant B: it is then
-            // the latitude of true scale.
-            const bool at_pole = std::abs(std::abs(p.lat0) - 90.0) < 1e-9;
-            const std::optional<double> true_scale = at_pole ? std::nullopt : std::optional(p.lat0);
-            return make_polar_stereographic(e, p.lat0 >= 0, true_scale, p,
-                                            describe("Polar Stereographic", p, e) + tail);
-        }
-        default: return nullptr;
-    }
-}
-
-std::optional<std::pair<int, bool>> utm_projection_code(const std::optional<int>& code) {
-    if (!code) return std::nullopt;
-    if (in_range(*code, 16001, 16060)) return std::pair{*code - 16000, true};
-    if (in_range(*code, 16101, 16160)) return std::pair{*code - 16100, false};
-    return std::nullopt;
-}
-
-LocatedCrs user_defined(LocatedCrs out, const Georef& g, const GeoKeys& keys, const Declared& d,
-                        double unit_m) {
-    const auto e = ellipsoid_of(g, keys, d);
-    if (!e) return fail(std::move(out), "the ellipsoid of the user-defined projection is not given");
-    const auto unit_deg = angular_unit_deg(keys);
-    if (!unit_deg) return fail(std::move(out), "unsupported GeogAngularUnits");
-    const std::string tail = out.name == "user-defined" ? "" : " ('" + out.name + "')";
-    const auto projection = keys.code(kProjection);
-    if (const auto utm = utm_projection_code(projection))
-        return succeed(std::move(out), make_utm(*e, utm->first, utm->second, unit_m,
-                                                "user-defined " + utm_name(utm->first, utm->second) +
-                                                    " on " + ellipsoid_name(*e) + tail));
-    const auto method = keys.code(kProjCoordTrans);
-    if (!method) {
+    if (projected && (defn->CTProjection == 0 || defn->CTProjection == kUserDefined)) {
+        const auto projection = keys.code(kProjection);
         const std::string what = is_code(projection) ? "ProjectionGeoKey " + std::to_string(*projection)
                                                      : "no ProjCoordTransGeoKey";
-        return fail(std::move(out), what + " is not a projection hillshadow knows");
+        return fail(std::move(out), what + " is not a projection libgeotiff knows");
     }
-    auto crs = by_method(*method, keys, *e, *unit_deg, unit_m, tail);
-    if (!crs) return fail(std::move(out), "unsupported projection (ProjCoordTransGeoKey " +
-                                              std::to_string(*method) + ")");
-    return succeed(std::move(out), std::move(crs));
+    const std::string definition = exact_definition(*defn, *ellipsoid);
+    if (definition.find("+proj=") == std::string::npos ||
+        (projected && (definition.find("+proj=longlat") != std::string::npos ||
+                       definition.find("+proj=latlong") != std::string::npos)))
+        return fail(std::move(out), "unsupported projection (ProjCoordTransGeoKey " +
+                                        std::to_string(keys.code(kProjCoordTrans).value_or(0)) + ")");
+    Pj crs = horizontal_part(c, Pj(proj_create(c, (definition + " +type=crs").c_str())), nullptr);
+    if (!crs || !locatable_type(proj_get_type(crs.get())))
+        return fail(std::move(out), "invalid projection parameters (PROJ: " +
+                                        (ctx.last_error().empty() ? "'" + definition + "'" : ctx.last_error()) + ")");
+    const auto own = axis_unit(c, crs.get());
+    if (!own) return fail(std::move(out), "PROJ gives no unit for the axes of '" + definition + "'");
+    double scale = 1;
+    if (projected) {
+        out.horizontal = Unit{own->name, own->si, false};
+    } else {
+        // libgeotiff's longlat definition is in degrees; the file's coordinates are in its unit.
+        const auto unit = keyed_angular_unit(c, keys);
+        if ((keys.has(kGeogAngularUnits) || keys.has(kGeogAngularUnitSize)) && !unit)
+            return fail(std::move(out), "unsupported GeogAngularUnits");
+        out.horizontal = unit ? *unit : Unit{own->name, own->si, true};
+        scale = out.horizontal->si / own->si;
+    }
+    const std::string tail = out.name == "user-defined" || out.name == "unknown" ? "" : " ('" + out.name + "')";
+    // A ProjectionGeoKey code names the conversion ("UTM zone 25S") better than its method.
+    std::string conversion;
+    if (const auto code = keys.code(kProjection); is_code(code)) {
+        const std::string text = std::to_string(*code);
+        conversion = name_of(
+            Pj(proj_create_from_database(c, "EPSG", text.c_str(), PJ_CATEGORY_COORDINATE_OPERATION, 0, nullptr)).get());
+    }
+    if (conversion.empty()) conversion = conversion_name(c, crs.get());
+    const std::string what = projected ? "user-defined " + conversion : out.name + " geographic";
+    std::string why;
+    out.crs = make_crs(std::move(ctx), std::move(crs), scale,
+                       [&](const std::string& proj_name) {
+                           if (assumed) return what + " (ellipsoid unknown: WGS 84 assumed)";
+                           return what + " on " + (ellipsoid_label.empty() ? proj_name : ellipsoid_label) +
+                                  (projected ? tail : "");
+                       },
+                       why);
+    if (!out.crs) return fail(std::move(out), why);
+    return out;
 }
 
-LocatedCrs projected(LocatedCrs out, const Georef& g, const GeoKeys& keys, const Declared& d) {
-    const bool unit_keyed = keys.has(kProjLinearUnits) || keys.has(kProjLinearUnitSize);
-    const auto unit_m = unit_keyed ? metres_per_unit(keys, kProjLinearUnits, kProjLinearUnitSize)
-                                   : std::optional(g.linear_unit_m);
-    if (!unit_m || !(*unit_m > 0)) return fail(std::move(out), "unsupported ProjLinearUnits");
-    if (!is_code(d.pcs)) return user_defined(std::move(out), g, keys, d, *unit_m);
-    LocatedCrs by_code = epsg_projected(std::move(out), *d.pcs, *unit_m);
-    // Some writers spell out an EPSG CRS's parameters too: they serve when the code is unknown.
-    if (by_code.crs || !keys.has(kProjCoordTrans)) return by_code;
-    return user_defined(std::move(by_code), g, keys, d, *unit_m);
+LocatedCrs locate_uncached(const Georef& georef) {
+    const GeoKeys keys(georef.tags);
+    const Declared d = declared(georef, keys);
+    LocatedCrs out;
+    out.has_crs = d.any();
+    ProjContext ctx;
+    if (!out.has_crs) {
+        out.vertical = vertical_of(ctx.get(), keys, d, Pj()).unit;
+        out.name = "none";
+        out.why_not = "the DEM has no CRS (geotransform only)";
+        return out;
+    }
+    out.name = declared_name(georef, keys, d);
+    out.vertical = vertical_of(ctx.get(), keys, d, Pj()).unit;
+    if (d.code_only) return by_code(std::move(out), std::move(ctx), georef, keys, d, *d.code_only);
+    if (d.local) {
+        if (auto unit = keyed_linear_unit(ctx.get(), keys, kProjLinearUnits, kProjLinearUnitSize)) out.horizontal = unit;
+        return fail(std::move(out), "an engineering (local) CRS has no latitude and longitude");
+    }
+    if (!d.projected() && !d.geographic())
+        return fail(std::move(out), "unsupported GTModelTypeGeoKey " + std::to_string(*d.model));
+    const std::optional<int> code = d.projected() ? d.pcs : d.gcs;
+    if (is_code(code)) {
+        LocatedCrs by_database = by_code(out, ProjContext(), georef, keys, d, *code);
+        // Some writers spell out an EPSG CRS's parameters too: they serve when PROJ lacks the code.
+        if (by_database.crs || !keys.has(kProjCoordTrans)) return by_database;
+    }
+    return by_keys(std::move(out), std::move(ctx), georef, keys, d);
 }
 
-LocatedCrs locate(LocatedCrs out, const Georef& g, const GeoKeys& keys, const Declared& d) {
-    if (d.model == kModelProjected || (!d.model && d.pcs)) return projected(std::move(out), g, keys, d);
-    if (d.model == kModelGeographic || (!d.model && d.gcs)) return geographic(std::move(out), g, keys, d);
-    return fail(std::move(out), "unsupported GTModelTypeGeoKey " + std::to_string(*d.model));
+/// A Georef's identity for the cache: its keys and the interpreted fields that stand in for them.
+std::string fingerprint(const Georef& g) {
+    std::string key;
+    const auto add = [&key](const void* data, std::size_t size) {
+        key.append(static_cast<const char*>(data), size);
+        key.push_back('|');
+    };
+    add(g.tags.key_directory.data(), g.tags.key_directory.size() * sizeof(std::uint16_t));
+    add(g.tags.double_params.data(), g.tags.double_params.size() * sizeof(double));
+    add(g.tags.ascii_params.data(), g.tags.ascii_params.size());
+    const int flags[] = {g.geographic, g.projected, g.epsg.value_or(-1)};
+    add(flags, sizeof flags);
+    add(&g.linear_unit_m, sizeof g.linear_unit_m);
+    add(g.citation.data(), g.citation.size());
+    return key;
 }
 
 }  // namespace
 
 LocatedCrs locate_crs(const Georef& georef) {
-    const GeoKeys keys(georef.tags);
-    const Declared d = declared(georef, keys);
-    LocatedCrs out;
-    out.has_crs = d.model || d.pcs || d.gcs;
-    if (!out.has_crs) {
-        out.name = "none";
-        out.why_not = "the DEM has no CRS (geotransform only)";
-        return out;
+    static std::mutex mutex;
+    static std::list<std::pair<std::string, LocatedCrs>> recent;  // most recent first
+    constexpr std::size_t kKept = 8;
+    const std::string key = fingerprint(georef);
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        for (auto it = recent.begin(); it != recent.end(); ++it)
+            if (it->first == key) {
+                recent.splice(recent.begin(), recent, it);
+                return it->second;
+            }
     }
-    out.name = name_of(georef, keys, d);
-    // GeographicLib rejects impossible parameters (k0 <= 0, a parallel beyond a pole) by throwing.
-    try {
-        return locate(std::move(out), georef, keys, d);
-    } catch (const std::exception& e) {
-        LocatedCrs bad;
-        bad.has_crs = true;
-        bad.name = name_of(georef, keys, d);
-        bad.why_not = std::string("invalid projection parameters (") + e.what() + ")";
-        return bad;
-    }
+    LocatedCrs located = locate_uncached(georef);
+    const std::lock_guard<std::mutex> lock(mutex);
+    recent.emplace_front(key, located);
+    if (recent.size() > kKept) recent.pop_back();
+    return located;
+}
+
+DeclaredDatum declared_datum(const GeoTiffTags& tags) {
+    DeclaredDatum out;
+    ProjContext ctx;
+    const Defn defn = read_defn(ctx.get(), tags);
+    if (!defn) return out;
+    const GeoKeys keys(tags);
+    if (is_code(std::optional<int>(defn->Ellipsoid))) out.ellipsoid = ellipsoid_of_code(ctx.get(), defn->Ellipsoid);
+    if (!out.ellipsoid) out.ellipsoid = ellipsoid_from_axes(ctx.get(), keys);
+    if (!out.ellipsoid && defn->SemiMajor > 0)
+        out.ellipsoid = Ellipsoid{defn->SemiMajor, (defn->SemiMajor - defn->SemiMinor) / defn->SemiMajor};
+    if (defn->UOMLengthInMeters > 0) out.linear_unit_m = defn->UOMLengthInMeters;
+    return out;
 }
 
 }  // namespace hillshadow::sun

@@ -17,7 +17,7 @@
 
 namespace hillshadow::sun {
 
-/// GeoKey ids used by the CRS model (GeoTIFF 1.0 / 1.1).
+/// GeoKey ids (GeoTIFF 1.0 / 1.1) that the CRS room reads itself; libgeotiff interprets the rest.
 enum GeoKeyId : int {
     kGTModelType = 1024, kGTCitation = 1026,
     kGeographicType = 2048, kGeogCitation = 2049, kGeogGeodeticDatum = 2050,
@@ -36,6 +36,7 @@ enum GeoKeyId : int {
     kProjCenterEasting = 3090, kProjCenterNorthing = 3091,
     kProjScaleAtNatOrigin = 3092, kProjScaleAtCenter = 3093,
     kProjStraightVertPoleLong = 3095,
+    kVerticalCSType = 4096, kVerticalCitation = 4097, kVerticalDatum = 4098, kVerticalUnits = 4099,
 };
 
 constexpr int kUserDefined = 32767;  // KvUserDefined

@@ -1,5 +1,5 @@
 // The public geodesy of a DEM: positions, convergence and ground pixel sizes, on top of the
-// CRS model (sun/crs.hpp).
+// CRS room (sun/crs.hpp: PROJ), with GeographicLib's geodesics.
 #include <GeographicLib/Geodesic.hpp>
 
 #include <cmath>
@@ -22,7 +22,7 @@ std::string cannot_locate(const sun::LocatedCrs& located) {
            "' on the ellipsoid: give --lat/--lon (and --convergence)";
 }
 
-std::unique_ptr<const sun::Crs> required_crs(const Dem& dem) {
+std::shared_ptr<const sun::Crs> required_crs(const Dem& dem) {
     geotransform(dem);  // a missing geotransform is the more basic error: report it first
     sun::LocatedCrs located = sun::locate_crs(dem.georef);
     if (!located.crs) throw Error(cannot_locate(located));
@@ -67,7 +67,7 @@ GroundPixelSize geodesic_pixel_size(const Dem& dem, const sun::Crs& crs) {
     const GeographicLib::Geodesic geodesic(crs.ellipsoid().a, crs.ellipsoid().f);
     const PixelCentre c = centre_pixel(dem);
     return {neighbour_distance(crs, geodesic, gt, c, 1, 0), neighbour_distance(crs, geodesic, gt, c, 0, 1),
-            "geodesic on " + sun::ellipsoid_name(crs.ellipsoid()) + " between neighbouring pixel "
+            "geodesic on " + crs.ellipsoid_name() + " between neighbouring pixel "
             "centres (" + crs.description() + ")"};
 }
 
@@ -94,6 +94,43 @@ GeoPoint pixel_to_geographic(const Dem& dem, double col, double row) {
     const auto crs = required_crs(dem);
     const sun::CrsPoint p = required_point(*crs, geotransform(dem), col, row);
     return {p.lat_deg, p.lon_deg};
+}
+
+CrsInfo crs_info(const Georef& georef) {
+    const sun::LocatedCrs located = sun::locate_crs(georef);
+    CrsInfo info;
+    info.declared = located.has_crs;
+    info.located = located.crs != nullptr;
+    info.name = located.name;
+    info.description = located.crs ? located.crs->description() : located.name;
+    info.why_not = located.why_not;
+    if (located.horizontal)
+        info.horizontal = CrsUnit{located.horizontal->name, located.horizontal->si, located.horizontal->angular};
+    if (located.vertical) {
+        info.vertical = CrsUnit{located.vertical->name, located.vertical->si, false};
+        info.vertical_declared = true;
+    }
+    return info;
+}
+
+double height_units_per_metre(const Georef& georef) {
+    const sun::LocatedCrs located = sun::locate_crs(georef);
+    return located.vertical ? 1.0 / located.vertical->si : 1.0;
+}
+
+double height_units_per_pixel_unit(const Dem& dem) {
+    const sun::LocatedCrs located = sun::locate_crs(dem.georef);
+    if (!located.vertical) return 1.0;
+    if (located.crs) return 1.0 / located.vertical->si;  // ground metres
+    if (located.horizontal && !located.horizontal->angular) return located.horizontal->si / located.vertical->si;
+    return 1.0;
+}
+
+std::optional<bool> equivalent_crs(const Georef& a, const Georef& b) {
+    const sun::LocatedCrs la = sun::locate_crs(a), lb = sun::locate_crs(b);
+    if (!la.crs || !lb.crs) return std::nullopt;
+    const auto vertical_m = [](const sun::LocatedCrs& l) { return l.vertical ? l.vertical->si : 1.0; };
+    return vertical_m(la) == vertical_m(lb) && la.crs->equivalent_to(*lb.crs);
 }
 
 double grid_azimuth_from_true(double true_azimuth_deg, double convergence_deg) {

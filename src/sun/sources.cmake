@@ -1,4 +1,5 @@
-# Sun and geodesy room: ground pixel sizes (GeographicLib).
+# Sun and geodesy room: the DEM's CRS through PROJ (and libgeotiff for user-defined GeoKeys),
+# ground pixel sizes as GeographicLib geodesics.
 list(APPEND HILLSHADOW_SOURCES
   src/sun/ground_pixel.cpp
   src/sun/crs.cpp

@@ -227,20 +227,21 @@ std::string error_of(const Dem& dem) {
 }
 
 TEST(GeodesyErrors, UnknownCrsIsNamedAndPixelSizeFallsBack) {
-    const Dem lambert93 = test::dem_around(test::epsg_projected_keys(2154), 700000, 6600000, 25, 20);
-    EXPECT_EQ(error_of(lambert93), "projected CRS code 2154 is not one hillshadow knows: cannot locate CRS "
-                                   "'EPSG:2154' on the ellipsoid: give --lat/--lon (and --convergence)");
-    EXPECT_THROW(pixel_to_geographic(lambert93, 1.5, 1.5), Error);
-    const GroundPixelSize px = ground_pixel_size(lambert93);
+    // EPSG:3999 is no CRS in PROJ's database.
+    const Dem unknown = test::dem_around(test::epsg_projected_keys(3999), 700000, 6600000, 25, 20);
+    EXPECT_EQ(error_of(unknown), "EPSG:3999 is not in PROJ's database: cannot locate CRS "
+                                 "'EPSG:3999' on the ellipsoid: give --lat/--lon (and --convergence)");
+    EXPECT_THROW(pixel_to_geographic(unknown, 1.5, 1.5), Error);
+    const GroundPixelSize px = ground_pixel_size(unknown);
     EXPECT_EQ(px.x, 25.0);
     EXPECT_EQ(px.y, 20.0);
-    EXPECT_NE(px.source.find("units of CRS 'EPSG:2154'"), std::string::npos) << px.source;
+    EXPECT_NE(px.source.find("units of CRS 'EPSG:3999'"), std::string::npos) << px.source;
 
-    const GeoTiffTags mercator = KeyBuilder().code(kGTModelType, 1).code(kGeographicType, 4326)
-                                     .code(kProjectedCSType, 32767).code(kProjCoordTrans, 7)
-                                     .text(kPCSCitation, "My Mercator").tags();
-    EXPECT_EQ(error_of(test::dem_around(mercator, 0, 0, 1, 1)),
-              "unsupported projection (ProjCoordTransGeoKey 7): cannot locate CRS 'My Mercator' on the "
+    const GeoTiffTags unknown_method = KeyBuilder().code(kGTModelType, 1).code(kGeographicType, 4326)
+                                           .code(kProjectedCSType, 32767).code(kProjCoordTrans, 99)
+                                           .text(kPCSCitation, "My projection").tags();
+    EXPECT_EQ(error_of(test::dem_around(unknown_method, 0, 0, 1, 1)),
+              "unsupported projection (ProjCoordTransGeoKey 99): cannot locate CRS 'My projection' on the "
               "ellipsoid: give --lat/--lon (and --convergence)");
 }
 

@@ -136,8 +136,8 @@ TEST(GeodesyProjections, PixelToGeographicUsesPixelCentres) {
 }
 
 TEST(GeodesyProjections, ParametersServeForAnUnknownEpsgCode) {
-    // EPSG:2154 (Lambert-93) is not in hillshadow's table, but its parameters are spelled out.
-    const GeoTiffTags tags = KeyBuilder().code(kGTModelType, 1).code(kProjectedCSType, 2154)
+    // EPSG:3999 is not in PROJ's database, but the parameters (Lambert-93's) are spelled out.
+    const GeoTiffTags tags = KeyBuilder().code(kGTModelType, 1).code(kProjectedCSType, 3999)
                                  .code(kProjCoordTrans, 8).code(kGeogEllipsoid, 7019)
                                  .number(kProjStdParallel1, 49).number(kProjStdParallel2, 44)
                                  .number(kProjFalseOriginLat, 46.5).number(kProjFalseOriginLong, 3)
@@ -148,7 +148,7 @@ TEST(GeodesyProjections, ParametersServeForAnUnknownEpsgCode) {
     const DemGeodesy user_defined = dem_geodesy(test::dem_around(c.tags, c.x, c.y, 50, 50));
     EXPECT_EQ(by_params.center.lat_deg, user_defined.center.lat_deg);
     EXPECT_EQ(by_params.center.lon_deg, user_defined.center.lon_deg);
-    EXPECT_NE(by_params.crs_description.find("('EPSG:2154')"), std::string::npos) << by_params.crs_description;
+    EXPECT_NE(by_params.crs_description.find("('EPSG:3999')"), std::string::npos) << by_params.crs_description;
 }
 
 // ---- Web Mercator ---------------------------------------------------------------------------
