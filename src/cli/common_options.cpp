@@ -154,9 +154,12 @@ LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOpt
         PixelSize own{std::abs(gt[1]), std::abs(gt[5])};
         // Without -s: ground lengths (geodesics wherever the CRS can be located). With -s:
         // gdaldem's meaning, the geotransform's own units (degrees for geographic DEMs).
+        // Heights in another unit than the pixel sizes (feet over ground metres): the scale is
+        // height units per pixel-size unit, since the ray's rise is in raw height units.
         if (!light.scale) {
             const GroundPixelSize g = ground_pixel_size(dem);
             own = {g.x, g.y};
+            p.scale = height_units_per_pixel_unit(dem);
         }
         if (given && !in.force_pixel_size)
             throw UsageError("'" + in.path + "' is georeferenced (pixel size " + describe(own) +

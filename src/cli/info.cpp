@@ -42,23 +42,28 @@ HeightRange height_range(const Dem& dem) {
 }
 
 struct Facts {
+    CrsInfo crs;
     std::optional<DemGeodesy> geo;
     std::string geo_error;
     HeightRange range;
     std::optional<double> sun_azimuth_spread, sun_elevation_spread;
 };
 
-std::string crs_text(const Dem& dem, const Facts& f) {
+std::string crs_text(const Facts& f) {
     if (f.geo) return f.geo->crs_description;
-    if (dem.georef.epsg) return "EPSG:" + std::to_string(*dem.georef.epsg);
-    if (dem.georef.has_crs()) return dem.georef.citation.empty() ? "user-defined" : dem.georef.citation;
-    return "none";
+    return f.crs.name;
+}
+
+std::optional<std::string> horizontal_unit(const Facts& f) {
+    if (!f.crs.horizontal) return std::nullopt;
+    return f.crs.horizontal->name;
 }
 
 Facts gather(const Dem& dem, const InfoOptions& o) {
     Facts f;
     f.range = height_range(dem);
-    if (dem.georef.geotransform && dem.georef.has_crs()) {
+    f.crs = crs_info(dem.georef);
+    if (dem.georef.geotransform && f.crs.declared) {
         try {
             f.geo = dem_geodesy(dem);
         } catch (const Error& e) {
@@ -84,7 +89,9 @@ void print_json(const Dem& dem, const Facts& f) {
     j.integer("width", dem.width).integer("height", dem.height).string("type", dem.sample_type)
         .string("channel", dem.channel)
         .integer("epsg", dem.georef.epsg ? std::optional<long long>(*dem.georef.epsg) : std::nullopt)
-        .string("crs", crs_text(dem, f));
+        .string("crs", crs_text(f))
+        .string("horizontal_unit", horizontal_unit(f))
+        .string("vertical_unit", f.crs.vertical.name);
     if (dem.georef.geotransform) j.numbers("geotransform", geotransform_of(dem), 17);
     else j.string("geotransform", std::nullopt);
     j.string("registration", dem.georef.geotransform ? std::optional<std::string>(dem.georef.pixel_is_point ? "point" : "area") : std::nullopt);
@@ -106,7 +113,10 @@ void print_text(const std::string& path, const Dem& dem, const Facts& f) {
     std::printf("file          %s\n", path.c_str());
     std::printf("size          %d x %d\n", dem.width, dem.height);
     std::printf("type          %s, channel %s\n", dem.sample_type.c_str(), dem.channel.c_str());
-    std::printf("crs           %s\n", crs_text(dem, f).c_str());
+    std::printf("crs           %s\n", crs_text(f).c_str());
+    std::printf("units         x, y: %s; heights: %s%s\n",
+                f.crs.horizontal ? f.crs.horizontal->name.c_str() : "unknown", f.crs.vertical.name.c_str(),
+                f.crs.vertical_declared ? "" : " (assumed)");
     if (dem.georef.geotransform) {
         const auto& g = *dem.georef.geotransform;
         std::printf("geotransform  %.17g, %.17g, %.17g, %.17g, %.17g, %.17g\n", g[0], g[1], g[2], g[3], g[4], g[5]);

@@ -16,7 +16,7 @@ namespace {
 constexpr double kCornerWarningDeg = 0.5;
 
 std::optional<DemGeodesy> try_geodesy(const Dem& dem) {
-    if (!dem.georef.has_crs() || !dem.georef.geotransform) return std::nullopt;
+    if (!dem.georef.geotransform || !crs_info(dem.georef).declared) return std::nullopt;
     try {
         return dem_geodesy(dem);
     } catch (const Error&) {
@@ -54,9 +54,18 @@ ResolvedSun sun_from_time(const Dem& dem, const std::string& path, const SunOpti
                           const EngineOptions& engine) {
     const Instant when = parse_time(sun.time, sun.tz);
     const std::optional<DemGeodesy> geo = try_geodesy(dem);
-    if (!sun.lat && !geo)
+    if (!sun.lat && !geo) {
+        // A CRS that PROJ cannot locate is an input error, reported as the geodesy words it.
+        if (dem.georef.geotransform && crs_info(dem.georef).declared) {
+            try {
+                dem_geodesy(dem);
+            } catch (const Error& e) {
+                throw Error(path + ": " + e.what());
+            }
+        }
         throw UsageError("cannot locate the centre of '" + path +
                          "' on the Earth (no usable CRS): give --lat/--lon (and --convergence)");
+    }
     const double lat = sun.lat ? *sun.lat : geo->center.lat_deg;
     const double lon = sun.lon ? *sun.lon : geo->center.lon_deg;
     const SolarPosition p = solar_position_at(when.unix_seconds, lat, lon, center_height(dem), sun);
