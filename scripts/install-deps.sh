@@ -9,6 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev
   libtiff-dev libgeotiff-dev zlib1g-dev
+  libproj-dev   # PROJ: every CRS (EPSG database, inverse projections); libgeotiff uses it too
   libgeographiclib-dev geographiclib-tools
   libcli11-dev libgtest-dev
   libtinyxml2-dev  # the VRT mosaics of --context
@@ -16,7 +17,7 @@ packages=(
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
   time          # /usr/bin/time -f %M: peak memory of the bounded context reads (cli.tiles_context)
-  proj-bin      # proj -V: the convergence oracle of the geodesy tests
+  proj-bin      # proj -V, projinfo: the convergence oracle and the feet CRS of the geodesy tests
   man-db        # man -l: the man page renders without groff warnings (cli.man_render)
   parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
   procps        # free: bench.sh names the machine

@@ -95,11 +95,11 @@ void print_json(const Dem& dem, const Facts& f) {
     if (dem.georef.geotransform) j.numbers("geotransform", geotransform_of(dem), 17);
     else j.string("geotransform", std::nullopt);
     j.string("registration", dem.georef.geotransform ? std::optional<std::string>(dem.georef.pixel_is_point ? "point" : "area") : std::nullopt);
-    if (f.geo) j.numbers("pixel_size_m", {f.geo->pixel.x, f.geo->pixel.y}, 12);
+    if (f.geo) j.numbers("pixel_size_m", {f.geo->pixel.x, f.geo->pixel.y}, 15);
     else j.string("pixel_size_m", std::nullopt);
-    j.number("center_lat", f.geo ? std::optional<double>(f.geo->center.lat_deg) : std::nullopt, 12)
-        .number("center_lon", f.geo ? std::optional<double>(f.geo->center.lon_deg) : std::nullopt, 12)
-        .number("convergence", f.geo ? std::optional<double>(f.geo->convergence_deg) : std::nullopt, 12)
+    j.number("center_lat", f.geo ? std::optional<double>(f.geo->center.lat_deg) : std::nullopt, 15)
+        .number("center_lon", f.geo ? std::optional<double>(f.geo->center.lon_deg) : std::nullopt, 15)
+        .number("convergence", f.geo ? std::optional<double>(f.geo->convergence_deg) : std::nullopt, 15)
         .number("nodata", dem.nodata, 17)
         .integer("nodata_count", (long long)dem.nodata_count)
         .number("min", f.range.min, 17)

@@ -173,7 +173,7 @@ ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light)
 
 double center_height(const Dem& dem) {
     const float h = dem.heights[std::size_t(dem.height / 2) * dem.width + dem.width / 2];
-    return std::isnan(h) ? 0.0 : double(h);
+    return std::isnan(h) ? 0.0 : double(h) / height_units_per_metre(dem.georef);  // metres
 }
 
 SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,

@@ -50,7 +50,7 @@ struct ResolvedSun {
 ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
                         const EngineOptions& engine, bool with_default);
 
-/// The DEM centre's height (the observer height for the solar position), 0 when nodata.
+/// The DEM centre's height in metres (the observer height for the solar position), 0 when nodata.
 double center_height(const Dem& dem);
 
 /// The options every shading command (mask, relief) has, registered together.

@@ -115,3 +115,4 @@ set_tests_properties(cli.readme_examples PROPERTIES SKIP_RETURN_CODE 77)
 # The pipeline examples of scripts/ (Makefile over tiles + gdalbuildvrt, a month of sun hours).
 add_test(NAME cli.pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/tiles_tests.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/crs_tests.cmake)
