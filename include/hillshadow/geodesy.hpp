@@ -1,5 +1,6 @@
 // hillshadow — where a DEM lies on the Earth: geographic position, meridian convergence and
-// ground pixel size, from the file's GeoTIFF CRS (GeographicLib).
+// ground pixel size, from the file's GeoTIFF CRS (PROJ for the CRS, GeographicLib for
+// geodesics).
 //
 // Conventions:
 //  * Angles in degrees, lengths in metres. Latitudes and longitudes are geodetic, on the
@@ -8,10 +9,14 @@
 //  * Pixel coordinates are continuous and GDAL's: (0, 0) is the top-left corner of the top-left
 //    pixel, so (col + 0.5, row + 0.5) is the centre of pixel (col, row).
 //  * The centre pixel is (floor(width / 2), floor(height / 2)); DemGeodesy::center is its centre.
-//  * Meridian convergence gamma is GeographicLib's (and `GeoConvert -c`'s): the bearing of grid
-//    north measured clockwise from true north. A direction with true azimuth A (clockwise from
-//    true north) has grid azimuth A - gamma (clockwise from grid north, i.e. from "up" in a
-//    north-up raster). Geographic and Web Mercator CRSs have gamma = 0.
+//  * Meridian convergence gamma is the angle from the meridian's image in the grid to grid
+//    north, clockwise: PROJ's proj_factors / `proj -V` "Convergence", and for conformal
+//    projections GeographicLib's (`GeoConvert -c`'s) bearing of grid north from true north.
+//    It is computed from 8th-order central differences of the projection along the meridian
+//    (about 1e-13 degrees; proj -V's own derivative is good to about 1e-9). A direction with
+//    true azimuth A (clockwise from true north) has grid azimuth A - gamma (clockwise from
+//    grid north, i.e. from "up" in a north-up raster). Geographic and Web Mercator CRSs have
+//    gamma = 0.
 //  * CRSs located: any CRS that PROJ can transform to geographic coordinates. The CRS is built
 //    from the GeoKeys' EPSG codes through PROJ's database (EPSG:3035, 27700, 2056, 2228, 3413,
 //    5041, ...), and for user-defined GeoKeys from libgeotiff's translation of its definition

@@ -50,8 +50,8 @@ struct Georef {
     bool geographic = false;          ///< GTModelTypeGeoKey == ModelTypeGeographic (lat/lon degrees)
     bool projected = false;           ///< GTModelTypeGeoKey == ModelTypeProjected
     std::optional<int> epsg;          ///< ProjectedCSTypeGeoKey or GeographicTypeGeoKey, if an EPSG code
-    std::optional<Ellipsoid> ellipsoid;  ///< of the geographic CRS (or of the projected CRS's base), when known
-    double linear_unit_m = 1.0;       ///< metres per projected linear unit (ProjLinearUnitsGeoKey)
+    std::optional<Ellipsoid> ellipsoid;  ///< of the geographic CRS (or of the projected CRS's base), when known (libgeotiff, PROJ's database)
+    double linear_unit_m = 1.0;       ///< metres per projected linear unit (ProjLinearUnitsGeoKey, else the EPSG CRS's)
     std::string citation;             ///< GTCitationGeoKey / PCSCitationGeoKey / GeogCitationGeoKey, if any
     GeoTiffTags tags;                 ///< verbatim, for writing
 
