@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
-#include <vector>
 #include <list>
 #include <mutex>
+#include <sstream>
 #include <utility>
+#include <vector>
 
 #include "sun/crs.hpp"
 #include "sun/geokeys.hpp"
@@ -23,8 +23,6 @@
 
 namespace hillshadow::sun {
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 bool is_code(const std::optional<int>& v) { return v && *v != 0 && *v != kUserDefined; }
 
@@ -117,31 +115,23 @@ std::optional<Ellipsoid> ellipsoid_of_code(PJ_CONTEXT* ctx, int code) {
     return Ellipsoid{a, inverse_f > 0 ? 1.0 / inverse_f : (a - b) / a};
 }
 
-/// Metres per unit of a linear-unit key (an EPSG code through PROJ's database, or the size key).
+/// The unit a key gives: an EPSG code through PROJ's database, or the size key (metres or
+/// radians). nullopt when absent or not a unit of that kind.
+std::optional<Unit> keyed_unit(PJ_CONTEXT* ctx, const GeoKeys& keys, int unit_key, int size_key, bool angular) {
+    if (const auto code = keys.code(unit_key); is_code(code)) return epsg_unit(ctx, *code, angular);
+    const auto size = keys.number(size_key);
+    if (!size || !(*size > 0)) return std::nullopt;
+    char text[48];
+    std::snprintf(text, sizeof text, angular ? "%.12g rad" : "%.12g m", *size);
+    return Unit{text, *size, angular};
+}
+
 std::optional<Unit> keyed_linear_unit(PJ_CONTEXT* ctx, const GeoKeys& keys, int unit_key, int size_key) {
-    if (const auto code = keys.code(unit_key); is_code(code)) {
-        if (auto u = epsg_unit(ctx, *code, "linear")) return Unit{u->name, u->si, false};
-        return std::nullopt;
-    }
-    if (const auto size = keys.number(size_key); size && *size > 0) {
-        char text[48];
-        std::snprintf(text, sizeof text, "%.12g m", *size);
-        return Unit{text, *size, false};
-    }
-    return std::nullopt;
+    return keyed_unit(ctx, keys, unit_key, size_key, false);
 }
 
 std::optional<Unit> keyed_angular_unit(PJ_CONTEXT* ctx, const GeoKeys& keys) {
-    if (const auto code = keys.code(kGeogAngularUnits); is_code(code)) {
-        if (auto u = epsg_unit(ctx, *code, "angular")) return Unit{u->name, u->si, true};
-        return std::nullopt;
-    }
-    if (const auto size = keys.number(kGeogAngularUnitSize); size && *size > 0) {
-        char text[48];
-        std::snprintf(text, sizeof text, "%.12g rad", *size);
-        return Unit{text, *size, true};
-    }
-    return std::nullopt;
+    return keyed_unit(ctx, keys, kGeogAngularUnits, kGeogAngularUnitSize, true);
 }
 
 std::optional<Ellipsoid> ellipsoid_from_axes(PJ_CONTEXT* ctx, const GeoKeys& keys) {
@@ -308,7 +298,7 @@ Vertical vertical_of(PJ_CONTEXT* ctx, const GeoKeys& keys, const Declared& d, co
     const PJ* vertical = crs ? crs.get() : from_compound.get();
     if (vertical && proj_get_type(vertical) == PJ_TYPE_VERTICAL_CRS) {
         v.name = name_of(vertical);
-        if (auto u = axis_unit(ctx, vertical)) v.unit = Unit{u->name, u->si, false};
+        v.unit = axis_unit(ctx, vertical);
     }
     if (auto u = keyed_linear_unit(ctx, keys, kVerticalUnits, -1)) v.unit = u;
     return v;
@@ -338,7 +328,7 @@ LocatedCrs by_code(LocatedCrs out, ProjContext ctx, const Georef& g, const GeoKe
     } else if (!geographic && g.linear_unit_m > 0 && g.linear_unit_m != 1.0) {
         file_unit = Unit{std::to_string(g.linear_unit_m) + " m", g.linear_unit_m, false};
     }
-    out.horizontal = file_unit ? *file_unit : Unit{own->name, own->si, geographic};
+    out.horizontal = file_unit ? *file_unit : *own;
     const double scale = out.horizontal->si / own->si;
     const std::string label = out.name + " (" + name_of(crs.get()) + (vertical.name.empty() ? "" : " + " + vertical.name);
     std::string why;
@@ -393,13 +383,13 @@ LocatedCrs by_keys(LocatedCrs out, ProjContext ctx, const Georef& g, const GeoKe
     if (!own) return fail(std::move(out), "PROJ gives no unit for the axes of '" + definition + "'");
     double scale = 1;
     if (projected) {
-        out.horizontal = Unit{own->name, own->si, false};
+        out.horizontal = *own;
     } else {
         // libgeotiff's longlat definition is in degrees; the file's coordinates are in its unit.
         const auto unit = keyed_angular_unit(c, keys);
         if ((keys.has(kGeogAngularUnits) || keys.has(kGeogAngularUnitSize)) && !unit)
             return fail(std::move(out), "unsupported GeogAngularUnits");
-        out.horizontal = unit ? *unit : Unit{own->name, own->si, true};
+        out.horizontal = unit ? *unit : *own;
         scale = out.horizontal->si / own->si;
     }
     const std::string tail = out.name == "user-defined" || out.name == "unknown" ? "" : " ('" + out.name + "')";

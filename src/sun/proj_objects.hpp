@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "sun/crs.hpp"
+
 namespace hillshadow::sun {
 
 struct PjFree {
@@ -36,15 +38,8 @@ private:
     std::unique_ptr<PJ_CONTEXT, ContextFree> ctx_;
 };
 
-/// A CRS's axis unit: its name ("metre", "US survey foot", "degree") and its size in SI units
-/// (metres or radians).
-struct AxisUnit {
-    std::string name;
-    double si = 1.0;
-};
-
-/// The unit of the first axis of a CRS's coordinate system.
-inline std::optional<AxisUnit> axis_unit(PJ_CONTEXT* ctx, const PJ* crs) {
+/// The unit of the first axis of a CRS's coordinate system (angular for a geographic CRS).
+inline std::optional<Unit> axis_unit(PJ_CONTEXT* ctx, const PJ* crs) {
     Pj cs(proj_crs_get_coordinate_system(ctx, crs));
     if (!cs) return std::nullopt;
     double factor = 0;
@@ -52,18 +47,18 @@ inline std::optional<AxisUnit> axis_unit(PJ_CONTEXT* ctx, const PJ* crs) {
     if (!proj_cs_get_axis_info(ctx, cs.get(), 0, nullptr, nullptr, nullptr, &factor, &name, nullptr, nullptr) ||
         !(factor > 0))
         return std::nullopt;
-    return AxisUnit{name ? name : "", factor};
+    return Unit{name ? name : "", factor, proj_cs_get_type(ctx, cs.get()) == PJ_CS_TYPE_ELLIPSOIDAL};
 }
 
-/// An EPSG unit of measure from PROJ's database, when it is of `category` ("linear", "angular").
-inline std::optional<AxisUnit> epsg_unit(PJ_CONTEXT* ctx, int code, const std::string& category) {
+/// An EPSG unit of measure from PROJ's database, when it is linear (or angular).
+inline std::optional<Unit> epsg_unit(PJ_CONTEXT* ctx, int code, bool angular) {
     const char* name = nullptr;
-    const char* found_category = nullptr;
+    const char* category = nullptr;
     double factor = 0;
     const std::string text = std::to_string(code);
-    if (!proj_uom_get_info_from_database(ctx, "EPSG", text.c_str(), &name, &factor, &found_category)) return std::nullopt;
-    if (!found_category || category != found_category || !(factor > 0)) return std::nullopt;
-    return AxisUnit{name ? name : "", factor};
+    if (!proj_uom_get_info_from_database(ctx, "EPSG", text.c_str(), &name, &factor, &category)) return std::nullopt;
+    if (!category || std::string(category) != (angular ? "angular" : "linear") || !(factor > 0)) return std::nullopt;
+    return Unit{name ? name : "", factor, angular};
 }
 
 inline std::string name_of(const PJ* pj) {
