@@ -14,8 +14,9 @@
 //    mosaic (the ray arithmetic is translation-invariant, shadow.hpp). Only the terrain that
 //    can shadow the target is read: toward the light, up to
 //        reach = (highest terrain - lowest target height) / tan(altitude)
-//    with the highest terrain bounded by kHighestTerrainM (no terrain on the Earth is higher)
-//    for rasters in metres on an Earth CRS; for anything else, or when a cell read is
+//    with the highest terrain bounded by kHighestTerrainM (no terrain on the Earth is higher;
+//    converted to feet for heights in feet) for rasters on an Earth CRS; for anything else,
+//    or when a cell read is
 //    higher, by the whole context's own maximum (then read in full).
 //  * Errors: hillshadow::Error (one line naming the file) for unreadable or mismatched
 //    context; UsageError for windows outside the input.

@@ -51,6 +51,7 @@ void add_dem_light(Report& r, const Dem& dem) {
     lp.altitude_deg = r.position.elevation_deg;
     lp.pixel_size_x = geo.pixel.x;
     lp.pixel_size_y = geo.pixel.y;
+    lp.scale = height_units_per_pixel_unit(dem);  // heights in feet: s in feet per step, as mask's
     r.light = canonical_light(lp);
 }
 

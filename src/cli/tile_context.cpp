@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
 
 namespace hillshadow::cli {
 
@@ -99,7 +100,9 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
     }
     const double lowest = lowest_valid(t.dem.heights);
     // The cheap bound first; the context's own maximum when it does not apply or fails.
-    double bound = t.mosaic.earth_bound_applies() ? kHighestTerrainM : t.mosaic.highest_height();
+    // In the heights' own unit (feet for a DEM whose vertical CRS says so).
+    const double earth_bound = kHighestTerrainM * height_units_per_metre(t.mosaic.input().georef);
+    double bound = t.mosaic.earth_bound_applies() ? earth_bound : t.mosaic.highest_height();
     PixelWindow read = window_intersection(window_union(reach_window(t.window, lights, tiles, lowest, bound),
                                                         window_grown(t.window, margin)), extent);
     Dem region = t.mosaic.read(read);
@@ -108,7 +111,7 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
         bound = t.mosaic.highest_height();
         if (verbose)
             std::fprintf(stderr, "hillshadow: context: a height of %.2f exceeds the %.0f bound: bounding by the whole context's maximum %.2f\n",
-                         highest, kHighestTerrainM, bound);
+                         highest, earth_bound, bound);
         read = window_intersection(window_union(reach_window(t.window, lights, tiles, lowest, bound),
                                                 window_grown(t.window, margin)), extent);
         region = t.mosaic.read(read);

@@ -10,9 +10,10 @@ option(HILLSHADOW_FUZZ "Build the libFuzzer targets (Clang only; see scripts/fuz
 
 set(_fuzz_dir ${CMAKE_CURRENT_LIST_DIR})
 set(_fuzz_tiff_sources
-  src/io/channel_choice.cpp src/io/epsg_tables.cpp src/io/gdal_tiff_text.cpp src/io/geotiff_georef.cpp
+  src/io/channel_choice.cpp src/io/gdal_tiff_text.cpp src/io/geotiff_georef.cpp
   src/io/tiff_messages.cpp src/io/tiff_pixels.cpp src/io/tiff_predictor.cpp src/io/tiff_reader.cpp
-  src/io/tiff_sanity.cpp src/io/tiff_tags.cpp)
+  src/io/tiff_sanity.cpp src/io/tiff_tags.cpp
+  src/sun/crs.cpp src/sun/crs_locate.cpp src/sun/geokeys.cpp)  # the GeoKeys' CRS through PROJ
 set(_fuzz_oiio_sources src/io/channel_choice.cpp src/io/oiio_reader.cpp)
 list(TRANSFORM _fuzz_tiff_sources PREPEND "${CMAKE_SOURCE_DIR}/")
 list(TRANSFORM _fuzz_oiio_sources PREPEND "${CMAKE_SOURCE_DIR}/")
@@ -23,7 +24,7 @@ function(hillshadow_fuzz_target name target_source)
   target_include_directories(${name} PRIVATE
     ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR} ${_fuzz_dir})
   if(target_source STREQUAL "fuzz_tiff.cpp")
-    target_link_libraries(${name} PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY})
+    target_link_libraries(${name} PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} PROJ::proj)
   else()
     target_link_libraries(${name} PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
   endif()
