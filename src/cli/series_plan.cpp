@@ -180,12 +180,17 @@ SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptio
     c.temperature_c = sun.temperature_c;
     c.delta_t_s = sun.delta_t_s;
     std::optional<DemGeodesy> geo;
-    if (dem.georef.has_crs() && dem.georef.geotransform) {
+    std::string unlocatable;  // why a declared CRS cannot be located
+    if (dem.georef.geotransform && crs_info(dem.georef).declared) {
         try {
             geo = dem_geodesy(dem);
-        } catch (const Error&) {
+        } catch (const Error& e) {
+            unlocatable = e.what();
         }
     }
+    // As mask --time: a CRS that PROJ cannot locate is an input error; no CRS at all asks for
+    // the place.
+    if (!sun.lat && !geo && !unlocatable.empty()) throw Error(input.path + ": " + unlocatable);
     if (!sun.lat && !geo)
         throw UsageError("cannot locate the centre of '" + input.path + "' on the Earth: give --lat/--lon");
     c.lat = sun.lat ? *sun.lat : geo->center.lat_deg;

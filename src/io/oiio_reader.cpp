@@ -84,6 +84,14 @@ std::string format_of(const std::string& path) {
     return "";
 }
 
+/// A name from a damaged header, fit for a one-line message: printable ASCII only, at most 40
+/// characters (random bytes can hold newlines and control codes).
+std::string printable(const std::string& name) {
+    std::string out;
+    for (char c : name.substr(0, 40)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+    return name.size() > 40 ? out + "..." : out;
+}
+
 // OpenEXR (3.1) believes the sizes in its header: an attribute that claims megabytes past the
 // end of a 500-byte file had it allocate 2 GB before failing. Walks the header (of each part)
 // first: every attribute must lie inside the file. @return "" or what is wrong.
@@ -119,7 +127,7 @@ std::string exr_header_problem(const std::string& path) {
                     std::uint32_t(raw[3]) << 24;
             const std::uint64_t at = std::uint64_t(file.tellg());
             if (bytes > size || at > size - bytes)
-                return "its OpenEXR attribute '" + name + "' claims " + std::to_string(bytes) +
+                return "its OpenEXR attribute '" + printable(name) + "' claims " + std::to_string(bytes) +
                        " bytes, past the end of the file";
             file.seekg(std::streamoff(bytes), std::ios::cur);
             ++attributes;

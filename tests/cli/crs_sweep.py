@@ -305,7 +305,8 @@ def unlocatable(hs, shared, work):
                 r"'Mine grid' on the ellipsoid: give --lat/--lon \(and --convergence\)\n$")
     out = os.path.join(work, "engineering_mask.tif")
     for args in ([hs, "mask", path, out, "--time", EUROPE], [hs, "sun", "--dem", path, "--time", EUROPE],
-                 [hs, "relief", path, out, "--time", EUROPE]):
+                 [hs, "relief", path, out, "--time", EUROPE],
+                 [hs, "series", path, "-o", os.path.join(work, "engineering_day"), "--date", "2026-06-21", "--step", "1h"]):
         r = run(args, check=False)
         name = " ".join(args[1:2])
         if r.returncode != 1 or not re.match(expected, r.stderr) or r.stdout or os.path.exists(out):
