@@ -105,7 +105,7 @@ void add_engine_options(CLI::App* app, EngineOptions& engine) {
         ->check(CLI::IsMember({"smap", "smap-paper", "brute", "vulkan", "auto"}));
     app->add_option("--device", engine.device, "Vulkan device index (see hillshadow devices; default: the best)")
         ->check(CLI::NonNegativeNumber);
-    app->add_option("--threads", engine.threads, "Worker threads (0 = all cores)")
+    app->add_option("--threads", engine.threads, "Worker threads (0 = all cores; at most 4 per core)")
         ->capture_default_str()
         ->check(CLI::Range(0, 4096));
     app->add_flag("-q,--quiet", engine.quiet, "No progress and no warnings on stderr");

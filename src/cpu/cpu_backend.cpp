@@ -59,7 +59,12 @@ std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const Canonic
 
 }  // namespace
 
-int resolve_threads(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
+int resolve_threads(int threads) {
+    // More threads than a few per core only cost memory and start-up, and thousands can fail
+    // to start at all (libgomp then aborts the process): capped at 4 per core.
+    const int cap = 4 * std::max(1, omp_get_num_procs());
+    return threads > 0 ? std::min(threads, cap) : omp_get_max_threads();
+}
 
 CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& o) {
     // The canonical images of two opposite corners span the rectangle.
