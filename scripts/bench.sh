@@ -6,6 +6,8 @@
 #  3. `hillshadow relief` (with and without cast shadows, multidirectional) against gdaldem;
 #  4. a day series at 10-minute steps: per-step cost against a standalone `mask` run;
 #  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU;
+#  7. sun on the ground: beam on top of a day series, and 10 000 points over that day
+#     against the series (both engines of `points`);
 #  6. seamless tiles: per-tile cost of `mask --context` against the same tile alone, over a 3x3
 #     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read.
 # DEMs: a 2048x2048 synthetic fBm and the largest shared DEM (when ../shared is there).
@@ -88,6 +90,32 @@ if [ -n "$largest" ]; then
   echo
   scripts/bench-tiles.sh "$largest"
 fi
+
+echo
+echo "== 7. sun on the ground, $(basename "$fbm"), a day at 10-minute steps (2026-06-21, America/Chicago)"
+python3 - "$fbm" "$work/points.csv" <<'PY'
+import json, random, subprocess, sys
+g = json.loads(subprocess.check_output(["gdalinfo", "-json", sys.argv[1]]))["geoTransform"]
+random.seed(1)
+with open(sys.argv[2], "w") as f:
+    f.write("id,x,y\n")
+    for i in range(10000):
+        c, r = random.uniform(0, 2047), random.uniform(0, 2047)
+        f.write(f"{i},{g[0] + (c + 0.5) * g[1]},{g[3] + (r + 0.5) * g[5]}\n")
+PY
+day=(--date 2026-06-21 --tz America/Chicago --step 10m -q)
+read -r s_hours _ < <(scripts/measure.py 1 $hs series "$fbm" "${day[@]}" --products sunhours -o "$work/d1")
+read -r s_beam _ < <(scripts/measure.py 1 $hs series "$fbm" "${day[@]}" --products sunhours,beam -o "$work/d2")
+read -r p_auto _ < <(scripts/measure.py 1 $hs points "$fbm" "$work/points.csv" "${day[@]}" -o "$work/p_auto.csv")
+read -r p_smap _ < <(scripts/measure.py 1 $hs points "$fbm" "$work/points.csv" "${day[@]}" -o "$work/p_smap.csv" --engine smap)
+cmp -s "$work/p_auto.csv" "$work/p_smap.csv" && same="identical" || same="DIFFERENT"
+python3 - "$s_hours" "$s_beam" "$p_auto" "$p_smap" "$same" <<'PY'
+import sys
+hours, beam, auto, smap = map(float, sys.argv[1:5])
+print(f"   series sunhours {hours:.2f} s, with beam {beam:.2f} s: beam adds {100 * (beam / hours - 1):.1f} % (target <= 15 %)")
+print(f"   points, 10 000 points: {auto:.2f} s (auto engine) = {100 * auto / hours:.1f} % of the series (target <= 10 %);"
+      f" SMap engine {smap:.2f} s; the two tables {sys.argv[5]}")
+PY
 
 if [ -x build/tests/hillshadow_bench_vulkan ]; then
   echo
