@@ -190,25 +190,15 @@ std::vector<CivilDate> dates_of(const PointsOptions& o) {
 }
 
 /// Bounds of a run, as series.
-constexpr double kMinStepSeconds = 1.0;
-constexpr int kMaxSamples = 200000;
 
 std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
-    const auto step = parse_duration(o.step);
-    if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
-    if (*step < kMinStepSeconds) throw UsageError("--step '" + o.step + "': the shortest step is 1 s");
-    const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
-    const auto to = o.to.empty() ? std::nullopt : parse_clock(o.to);
-    if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
-        throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
+    const DayWindow window = parse_day_window(o.step, o.from, o.to);
     std::vector<DayPlan> days;
     std::size_t total = 0;
     for (const CivilDate& d : dates_of(o)) {
-        days.push_back(plan_day(d, from, to, *step, sun));
+        days.push_back(plan_day(d, window.from_minutes, window.to_minutes, window.step_seconds, sun));
         total += days.back().samples.size();
-        if (total > std::size_t(kMaxSamples))
-            throw UsageError("--step " + o.step + ": more than " + std::to_string(kMaxSamples) +
-                             " samples in one run; use a longer step or split the date range");
+        check_sample_count(total, o.step);
     }
     set_dni(days, o.dni, o.linke, o.sun.tz, sun.elevation_m);
     return days;

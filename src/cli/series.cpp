@@ -224,20 +224,9 @@ std::string first_output(const std::string& prefix, const Wanted& w, const std::
     return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
-/// Bounds of a run: a sample a second at most, and at most this many samples in one run (a
-/// year of 10-minute steps is about 26 000).
-constexpr double kMinStepSeconds = 1.0;
-constexpr int kMaxSamples = 200000;
-
 int run_series_command(const SeriesOptions& o) {
     Wanted w = parse_products(o.products);
-    const auto step = parse_duration(o.step);
-    if (!step) throw UsageError("--step '" + o.step + "': expected a duration like 10m, 15min, 1h or 90s");
-    if (*step < kMinStepSeconds) throw UsageError("--step '" + o.step + "': the shortest step is 1 s");
-    const auto from = o.from.empty() ? std::nullopt : parse_clock(o.from);
-    const auto to = o.to.empty() ? std::nullopt : parse_clock(o.to);
-    if ((!o.from.empty() && !from) || (!o.to.empty() && !to))
-        throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
+    const DayWindow window = parse_day_window(o.step, o.from, o.to);
     const std::vector<CivilDate> dates = dates_of(o);
     validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
     const std::string prefix = output_prefix(o);
@@ -247,11 +236,9 @@ int run_series_command(const SeriesOptions& o) {
     std::vector<DayPlan> days;
     int total = 0;
     for (const CivilDate& d : dates) {
-        days.push_back(plan_day(d, from, to, *step, sun));
+        days.push_back(plan_day(d, window.from_minutes, window.to_minutes, window.step_seconds, sun));
         total += int(days.back().samples.size());
-        if (total > kMaxSamples)
-            throw UsageError("--step " + o.step + ": more than " + std::to_string(kMaxSamples) +
-                             " samples in one run; use a longer step or split the date range");
+        check_sample_count(std::size_t(total), o.step);
     }
     const bool beam = w.products.beam || w.products.incidence;
     if (beam) {

@@ -117,6 +117,25 @@ std::optional<int> parse_clock(const std::string& text) {
     return h * 60 + min;
 }
 
+DayWindow parse_day_window(const std::string& step, const std::string& from, const std::string& to) {
+    DayWindow w;
+    const auto seconds = parse_duration(step);
+    if (!seconds) throw UsageError("--step '" + step + "': expected a duration like 10m, 15min, 1h or 90s");
+    if (*seconds < kMinStepSeconds) throw UsageError("--step '" + step + "': the shortest step is 1 s");
+    w.step_seconds = *seconds;
+    w.from_minutes = from.empty() ? std::nullopt : parse_clock(from);
+    w.to_minutes = to.empty() ? std::nullopt : parse_clock(to);
+    if ((!from.empty() && !w.from_minutes) || (!to.empty() && !w.to_minutes))
+        throw UsageError("--from/--to: expected HH:MM between 00:00 and 24:00");
+    return w;
+}
+
+void check_sample_count(std::size_t samples, const std::string& step) {
+    if (samples > std::size_t(kMaxSamples))
+        throw UsageError("--step " + step + ": more than " + std::to_string(kMaxSamples) +
+                         " samples in one run; use a longer step or split the date range");
+}
+
 std::string compact_date(const CivilDate& d) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%04d%02d%02d", d.year, d.month, d.day);

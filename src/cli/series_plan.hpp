@@ -26,6 +26,22 @@ std::vector<CivilDate> parse_date_range(const std::string& text);
 /// "HH:MM" (00:00 .. 24:00) -> minutes after midnight; nullopt when malformed.
 std::optional<int> parse_clock(const std::string& text);
 
+/// Bounds of a run: a sample a second at most, and at most this many samples in one run (a
+/// year of 10-minute steps is about 26 000).
+inline constexpr double kMinStepSeconds = 1.0;
+inline constexpr int kMaxSamples = 200000;
+
+/// --step (at least kMinStepSeconds), --from and --to of a day series.
+struct DayWindow {
+    double step_seconds = 0;
+    std::optional<int> from_minutes, to_minutes;
+};
+/// @exception UsageError  a malformed or too short step, a malformed clock time.
+DayWindow parse_day_window(const std::string& step, const std::string& from, const std::string& to);
+
+/// @exception UsageError  when the days planned so far hold more than kMaxSamples samples.
+void check_sample_count(std::size_t samples, const std::string& step);
+
 std::string compact_date(const CivilDate& d);  ///< "YYYYMMDD"
 std::string iso_date(const CivilDate& d);      ///< "YYYY-MM-DD"
 

@@ -31,6 +31,25 @@ CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
                                         const Octant& octant);
 
+/// The canonical copy of one grid for the octant of the last light, made again only when the
+/// octant changes (many lights over one DEM: a series, multidirectional relief, points).
+class CanonicalCache {
+public:
+    const core::CanonicalGrid& for_octant(const std::vector<float>& heights, int width, int height, const Octant& o) {
+        if (!have_ || o.transpose != octant_.transpose || o.flip_u != octant_.flip_u || o.flip_v != octant_.flip_v) {
+            grid_ = make_canonical_grid(heights, width, height, o);
+            octant_ = o;
+            have_ = true;
+        }
+        return grid_;
+    }
+
+private:
+    bool have_ = false;
+    Octant octant_;
+    core::CanonicalGrid grid_;
+};
+
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
                       core::LinkKind kind, Pass1 pass1, int threads);
 /// The same, reusing smap's buffers (for many lights over one DEM). With a focus, only the

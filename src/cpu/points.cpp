@@ -19,10 +19,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool same_octant(const Octant& a, const Octant& b) {
-    return a.transpose == b.transpose && a.flip_u == b.flip_u && a.flip_v == b.flip_v;
-}
-
 }  // namespace
 
 PointEngine choose_point_engine(std::size_t points, int width, int height, PointEngine requested) {
@@ -39,9 +35,7 @@ struct PointShadowEngine::State {
     std::vector<GroundPoint> points;  ///< clamped into the centres' hull
     std::vector<PointStatus> status;
     std::vector<double> ground, w;  ///< terrain under each point, and the query height
-    bool have_grid = false;
-    Octant octant;
-    core::CanonicalGrid grid;
+    cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;
 };
 
@@ -52,7 +46,7 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("points: the height grid does not match its size");
     auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
-                        points, {}, {}, {}, false, {}, {}, {}};
+                        points, {}, {}, {}, {}, {}};
     state_ = st;
     const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
     for (GroundPoint& p : st->points) {
@@ -110,17 +104,13 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
             if (st.status[std::size_t(i)] == PointStatus::Ok) states[std::size_t(i)] = kMaskShadow;
         return;
     }
-    if (!st.have_grid || !same_octant(st.octant, light.octant)) {
-        st.grid = cpu::make_canonical_grid(st.heights, st.width, st.height, light.octant);
-        st.octant = light.octant;
-        st.have_grid = true;
-    }
+    const core::CanonicalGrid& grid = st.canonical.for_octant(st.heights, st.width, st.height, light.octant);
     const core::RayLight ray{light.Lu, light.s};
     const bool smap = st.engine == PointEngine::SMap;
     if (smap) {
         const core::LinkKind kind =
             st.options.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-        cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, st.options.threads);
+        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, st.options.threads);
     }
     const core::CanonicalSize size = core::canonical_size(st.width, st.height, light.octant);
     const Octant o = light.octant;
@@ -132,8 +122,8 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
         const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
         const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
                                  st.w[std::size_t(i)]};
-        const bool shadow = smap ? core::smap_is_shadowed(st.smap, st.grid, P, /*grid_point=*/false)
-                                 : core::brute_is_shadowed(st.grid, ray, P, /*early_exit=*/true);
+        const bool shadow = smap ? core::smap_is_shadowed(st.smap, grid, P, /*grid_point=*/false)
+                                 : core::brute_is_shadowed(grid, ray, P, /*early_exit=*/true);
         states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;
     }
 }

@@ -14,10 +14,6 @@ namespace hillshadow {
 
 namespace {
 
-bool same_octant(const Octant& a, const Octant& b) {
-    return a.transpose == b.transpose && a.flip_u == b.flip_u && a.flip_v == b.flip_v;
-}
-
 /// Backend::Auto's choice: a real GPU (not a CPU implementation such as lavapipe).
 bool gpu_present() {
     for (const VulkanDeviceInfo& d : vulkan_devices())
@@ -40,16 +36,14 @@ struct ShadowEngine::State {
     const std::vector<float>& heights;
     int width, height;
     ShadowOptions options;
-    bool have_grid = false;
-    Octant octant;
-    core::CanonicalGrid grid;  ///< canonical copy for `octant`
+    cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;           ///< buffers reused from light to light
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
     std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
 };
 
 ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int height, const ShadowOptions& options)
-    : state_(new State{heights, width, height, options, false, {}, {}, {}, nullptr, {}}) {
+    : state_(new State{heights, width, height, options, {}, {}, nullptr, {}}) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height)) {
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
@@ -109,21 +103,17 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         if (o.progress) o.progress(1.0);
         return;
     }
-    if (!st.have_grid || !same_octant(st.octant, light.octant)) {
-        st.grid = cpu::make_canonical_grid(st.heights, st.width, st.height, light.octant);
-        st.octant = light.octant;
-        st.have_grid = true;
-    }
+    const core::CanonicalGrid& grid = st.canonical.for_octant(st.heights, st.width, st.height, light.octant);
     const core::RayLight ray{light.Lu, light.s};
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
     std::vector<std::uint8_t> canonical_mask;
     if (o.backend == Backend::Brute) {
-        canonical_mask = cpu::query_rect_brute(st.grid, ray, rect, o.threads, o.progress, o.above_ground);
+        canonical_mask = cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground);
     } else {
         const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-        cpu::rebuild_smap(st.smap, st.grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
-        canonical_mask = cpu::query_rect_smap(st.smap, st.grid, rect, o.threads, o.progress, o.above_ground);
+        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
+        canonical_mask = cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground);
     }
     mask = core::from_canonical(canonical_mask, target.width, target.height, light.octant);
 }
