@@ -76,6 +76,10 @@ struct SMapGeometry {
     std::vector<int> floor_luv;  ///< floor(Lu * v)
     double delta = 0;            ///< value tolerance of the classification (vertical units)
     std::vector<LinePlan> plans;  ///< per line v (lines 1 .. N-2)
+    /// The sample of a ray from a *grid point* k lines back, for k = 0 .. N-1: cell u - shift[k]
+    /// with weight frac[k] (see smap_query_row).
+    std::vector<std::int64_t> grid_shift;
+    std::vector<double> grid_frac;
 
     std::size_t index(int beam, int v) const {
         return std::size_t(v) * std::size_t(stride) + std::size_t(beam + floor_luv[v] + kColumnOffset);
@@ -158,5 +162,12 @@ inline bool smap_is_shadowed(const SMap& m, const CanonicalGrid& g, const QueryP
         if (sample_height(g.row(line), u) > ray_height(P, geo.light, line)) return true;
     }
 }
+
+/// smap_is_shadowed(grid_point = true) of the grid points (u, v) for u in [u_begin, u_end),
+/// each at its cell's height + above_ground, into out[0 .. u_end - u_begin): kMaskShadow,
+/// kMaskLit or (NaN height) kMaskNodata; samples, when given, counts the samples tested.
+/// The same answers bit for bit, without the per-sample floor/ceil (see smap_query.cpp).
+void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, int u_end, double above_ground,
+                    std::uint8_t* out, std::size_t* samples = nullptr);
 
 }  // namespace hillshadow::core

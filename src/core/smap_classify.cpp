@@ -290,6 +290,14 @@ SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
     geo.delta = 1e-9 * (1.0 + magnitude + light.s * double(g.N));
     geo.plans.resize(g.N);
     for (int v = 1; v + 1 < g.N; ++v) geo.plans[v] = make_line_plan(geo, v);
+    // sample_position's expressions for a grid point k lines back (see smap_query.cpp).
+    geo.grid_shift.resize(g.N);
+    geo.grid_frac.resize(g.N);
+    for (int k = 0; k < g.N; ++k) {
+        const double e = light.Lu * double(k) - 0.0, c = std::ceil(e);
+        geo.grid_shift[k] = std::int64_t(c);
+        geo.grid_frac[k] = c - e;
+    }
     return geo;
 }
 

@@ -4,5 +4,6 @@ list(APPEND HILLSHADOW_SOURCES
   src/core/reach.cpp
   src/core/smap_classify.cpp
   src/core/smap_links.cpp
+  src/core/smap_query.cpp
 )
 list(APPEND HILLSHADOW_SOURCES src/core/hillshade.cpp)

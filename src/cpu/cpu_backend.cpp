@@ -136,21 +136,36 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
     }
 }
 
+namespace {
+
+/// smap_query_row over the rows of rect, in parallel.
+std::vector<std::uint8_t> query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress,
+                                          std::size_t* samples, double above_ground) {
+    std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
+    std::atomic<std::size_t> total{0};
+    for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
+        std::size_t count = 0;
+        core::smap_query_row(smap, g, rect.v0 + r, rect.u0, rect.u0 + rect.W, above_ground,
+                             mask.data() + std::size_t(r) * rect.W, samples ? &count : nullptr);
+        if (samples) total.fetch_add(count, std::memory_order_relaxed);
+    });
+    if (samples) *samples = total.load();
+    return mask;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::CanonicalGrid& g,
                                           int threads, const Progress& progress,
                                           std::size_t* samples) {
-    return query_grid(g, whole(g), threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
-        return core::smap_is_shadowed(smap, g, P, /*grid_point=*/true, n);
-    });
+    return query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0);
 }
 
 std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
                                           const CanonicalRect& rect, int threads, const Progress& progress,
                                           double above_ground) {
-    // grid_point stays valid: the points are at or above their cells' heights.
-    return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
-        return core::smap_is_shadowed(smap, g, P, /*grid_point=*/true, n);
-    }, above_ground);
+    return query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground);
 }
 
 std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
