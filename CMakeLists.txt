@@ -32,7 +32,9 @@ foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 endforeach()
 find_package(OpenEXR REQUIRED CONFIG)
 find_package(TIFF REQUIRED)
-find_package(ZLIB REQUIRED)
+# libdeflate: the DEFLATE strips of the GeoTIFFs written (libtiff decodes with it too).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
@@ -84,7 +86,7 @@ target_include_directories(hillshadow_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR})
 target_link_libraries(hillshadow_lib
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE TIFF::TIFF ZLIB::ZLIB ${GEOTIFF_LIBRARY} PROJ::proj ${CMAKE_DL_LIBS}
+  PRIVATE TIFF::TIFF PkgConfig::LIBDEFLATE ${GEOTIFF_LIBRARY} PROJ::proj ${CMAKE_DL_LIBS}
           ${GeographicLib_LIBRARIES} date::date-tz tinyxml2::tinyxml2)
 
 # OpenImageIO lives in a module that hillshadow_lib loads at run time, not at link time.

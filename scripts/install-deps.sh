@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev
-  libtiff-dev libgeotiff-dev zlib1g-dev
+  libtiff-dev libgeotiff-dev libdeflate-dev
   libproj-dev   # PROJ: every CRS (EPSG database, inverse projections); libgeotiff uses it too
   libgeographiclib-dev geographiclib-tools
   libcli11-dev libgtest-dev

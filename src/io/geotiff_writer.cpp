@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <geotiff/xtiffio.h>
 
@@ -146,8 +146,9 @@ void set_text_tags(TIFF* tif, const OutputRaster& raster, const WriteOptions& op
 }
 
 /// DEFLATE without a predictor (the default output): the strips are compressed in parallel
-/// with zlib (a TIFF DEFLATE strip is one zlib stream) and written raw, in order. Compressing
-/// is the slowest step of writing a mask, and libtiff does it on one thread.
+/// with libdeflate (a TIFF DEFLATE strip is one zlib stream; libdeflate makes the same format
+/// 2-3x faster than zlib at the same level, and ZLEVEL keeps its meaning) and written raw, in
+/// order. Compressing is the slowest step of writing a mask, and libtiff does it on one thread.
 void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int band, int zlevel,
                                    const std::string& target) {
     std::uint32_t rows_per_strip = 0;
@@ -160,14 +161,21 @@ void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int ba
     for (long first = 0; first < strips; first += kBatch) {
         const long count = std::min(kBatch, strips - first);
         bool ok = true;
-#pragma omp parallel for schedule(dynamic, 4) reduction(&& : ok)
-        for (long k = 0; k < count; ++k) {
-            const std::size_t row = std::size_t(first + k) * rows_per_strip;
-            const std::size_t bytes = std::min<std::size_t>(rows_per_strip, raster.height - row) * row_bytes;
-            uLongf size = compressBound(uLong(bytes));
-            packed[k].resize(size);
-            ok = compress2(packed[k].data(), &size, data + row * row_bytes, uLong(bytes), zlevel) == Z_OK && ok;
-            packed[k].resize(size);
+#pragma omp parallel reduction(&& : ok)
+        {
+            libdeflate_compressor* z = libdeflate_alloc_compressor(zlevel);
+            ok = z != nullptr;
+#pragma omp for schedule(dynamic, 4)
+            for (long k = 0; k < count; ++k) {
+                const std::size_t row = std::size_t(first + k) * rows_per_strip;
+                const std::size_t bytes = std::min<std::size_t>(rows_per_strip, raster.height - row) * row_bytes;
+                packed[k].resize(z ? libdeflate_zlib_compress_bound(z, bytes) : 0);
+                const std::size_t size =
+                    z ? libdeflate_zlib_compress(z, data + row * row_bytes, bytes, packed[k].data(), packed[k].size()) : 0;
+                ok = size > 0 && ok;
+                packed[k].resize(size);
+            }
+            if (z) libdeflate_free_compressor(z);
         }
         if (!ok) fail(target, "compressing a strip");
         for (long k = 0; k < count; ++k) {
