@@ -33,10 +33,24 @@ echo
 echo "== 1. engines (threads: all cores; ms and ns are wall-clock)"
 printf "%-34s %6s %5s  %-16s %9s %9s %10s %9s %10s\n" dem az alt engine build_ms query_ms query_ns samples/q mismatches
 alts=5,15,45; [ $quick -eq 1 ] && alts=15
-$bench "$fbm" --alt $alts --az 315
-if [ -n "$largest" ]; then
-  if [ $quick -eq 1 ]; then $bench "$largest" --alt 15 --az 315 --no-brute; else $bench "$largest" --alt 5,15 --az 315; fi
-fi
+{
+  $bench "$fbm" --alt $alts --az 315
+  if [ -n "$largest" ]; then
+    if [ $quick -eq 1 ]; then $bench "$largest" --alt 15 --az 315 --no-brute; else $bench "$largest" --alt 5,15 --az 315; fi
+  fi
+} | tee "$work/engines.txt"
+# (SMap build + query) / early-exit brute force query, per DEM and light.
+python3 - "$work/engines.txt" <<'PY'
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if len(l.split()) == 9]
+brute = {(r[0], r[1], r[2]): float(r[5]) for r in rows if r[3] == "brute-early-exit"}
+for r in rows:
+    key = (r[0], r[1], r[2])
+    if r[3] == "smap-improved" and key in brute:
+        ratio = (float(r[4]) + float(r[5])) / brute[key]
+        target = "  (target <= 0.10 at altitude 15)" if float(r[2]) == 15 else ""
+        print(f"   {r[0]} az {r[1]} alt {r[2]}: SMap build + query / brute force = {ratio:.3f} ({1 / ratio:.1f}x faster){target}")
+PY
 
 echo
 echo "== 2. wall time (best of 3) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
@@ -46,7 +60,7 @@ for dem in "$fbm" $largest; do
   read -r m_s m_rss < <(scripts/measure.py 3 $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
   read -r w h < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
   printf "%-34s %8s %9s %8s %9s %7s %12s\n" "$(basename "$dem")" "$((w * h))" "$g_s" "$g_rss" "$m_s" "$m_rss" \
-    "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')")"
+    "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')") (target <= 1.0x)"
   echo "   peak RSS of mask: $(python3 -c "print(f'{$m_rss * 1048576 / ($w * $h):.1f}')") bytes per DEM pixel"
 done
 
@@ -72,9 +86,9 @@ read -r one_s _ < <(scripts/measure.py 3 $hs mask "$fbm" "$work/m.tif" --time 20
 t0=$(date +%s.%N)
 $hs series "$fbm" --date 2026-06-21 --tz America/Chicago --step 10m --products sunhours,firstlight,lastlight -o "$work/day" -q
 t1=$(date +%s.%N)
-python3 - "$one_s" "$t0" "$t1" "$work/day_sunhours.tif" "$hs" "$fbm" <<'PY'
+python3 - "$one_s" "$t0" "$t1" "$work/day_sunhours.tif" "$hs" "$fbm" "$g_s" <<'PY'
 import json, subprocess, sys
-one, t0, t1 = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
+one, t0, t1, gdaldem = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[7])
 sun = json.loads(subprocess.run([sys.argv[5], "sun", "--dem", sys.argv[6], "--time", "2026-06-21T12:00", "--tz", "America/Chicago", "--json"],
                                 capture_output=True, text=True).stdout)
 from datetime import datetime
@@ -82,8 +96,9 @@ rise, sset = (datetime.fromisoformat(sun[k]) for k in ("sunrise", "sunset"))
 steps = int((sset - rise).total_seconds() // 600) + 1
 total = t1 - t0
 print(f"   {steps} steps in {total:.2f} s: {total / steps:.3f} s per step; standalone mask {one:.3f} s;"
-      f" per-step / mask = {total / steps / one:.2f}x (target <= 0.7x)")
-print(f"   whole day {total:.1f} s vs 221 s for WhiteboxTools TimeInDaylight: {221 / total:.0f}x faster (target >= 10x)")
+      f" per-step / mask = {total / steps / one:.2f}x (target <= 0.5x)")
+print(f"   whole day {total:.1f} s / one gdaldem hillshade ({gdaldem:.3f} s, section 3) = {total / gdaldem:.0f}x (target <= 35x)")
+print(f"   whole day {total:.1f} s vs 221 s for WhiteboxTools TimeInDaylight (measured once, not in this run): {221 / total:.0f}x faster (target >= 10x)")
 PY
 
 if [ -n "$largest" ]; then

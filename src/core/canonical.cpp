@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numbers>
@@ -102,21 +103,25 @@ namespace {
 
 constexpr int kTile = 64;
 
-/// Visits every (canonical index, original index) pair tile by tile, so that both the reads
-/// and the writes stay within a few cache lines even when the grid is transposed.
+/// Visits the grid tile by tile, so that both the reads and the writes stay within a few
+/// cache lines even when the grid is transposed. Within a tile each canonical row segment
+/// u in [u0, u1) of row v is contiguous in the canonical grid and an arithmetic progression in
+/// the original one: visit(canonical index of (u0, v), original index of (u0, v), original
+/// step per u, count).
 template <typename F>
-void for_each_cell_tiled(int width, int height, const Octant& o, F&& visit) {
+void for_each_segment_tiled(int width, int height, const Octant& o, F&& visit) {
     const CanonicalSize c = canonical_size(width, height, o);
+    // The original index of canonical (u + 1, v) minus that of (u, v).
+    const std::ptrdiff_t along_u = (o.transpose ? std::ptrdiff_t(width) : 1) * (o.flip_u ? -1 : 1);
 #pragma omp parallel for schedule(static)
     for (int v0 = 0; v0 < c.N; v0 += kTile) {
         for (int u0 = 0; u0 < c.W; u0 += kTile) {
             const int v1 = std::min(c.N, v0 + kTile), u1 = std::min(c.W, u0 + kTile);
-            for (int v = v0; v < v1; ++v)
-                for (int u = u0; u < u1; ++u) {
-                    int x, y;
-                    canonical_to_original(u, v, width, height, o, x, y);
-                    visit(std::size_t(v) * c.W + u, std::size_t(y) * width + x);
-                }
+            for (int v = v0; v < v1; ++v) {
+                int x, y;
+                canonical_to_original(u0, v, width, height, o, x, y);
+                visit(std::size_t(v) * c.W + u0, std::ptrdiff_t(y) * width + x, along_u, u1 - u0);
+            }
         }
     }
 }
@@ -126,16 +131,18 @@ void for_each_cell_tiled(int width, int height, const Octant& o, F&& visit) {
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
     std::vector<T> dst(src.size());
-    for_each_cell_tiled(width, height, o,
-                        [&](std::size_t ci, std::size_t oi) { dst[ci] = src[oi]; });
+    for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
+        for (int k = 0; k < n; ++k, oi += step) dst[ci + k] = src[std::size_t(oi)];
+    });
     return dst;
 }
 
 template <typename T>
 std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
     std::vector<T> dst(src.size());
-    for_each_cell_tiled(width, height, o,
-                        [&](std::size_t ci, std::size_t oi) { dst[oi] = src[ci]; });
+    for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
+        for (int k = 0; k < n; ++k, oi += step) dst[std::size_t(oi)] = src[ci + k];
+    });
     return dst;
 }
 

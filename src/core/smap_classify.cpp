@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "core/smap.hpp"
+
+#pragma GCC diagnostic ignored "-Wpsabi"  // see V4 below
 
 namespace hillshadow::core {
 
@@ -13,6 +16,28 @@ ElementInfo classify_element_general(const CanonicalGrid& g, const SMapGeometry&
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Four doubles (the GCC/Clang vector extension): SSE2 pairs in the portable build, one AVX
+/// register in classify_block's avx2 clone. The helpers below are always inlined, so no
+/// vector crosses a call (GCC's -Wpsabi note about AVX argument passing, emitted for this
+/// file's portable code, does not apply; it is silenced at the top of the file).
+using V4 = double __attribute__((vector_size(32)));
+using F4 = float __attribute__((vector_size(16)));
+inline V4 load4(const float* p) {
+    F4 f;
+    std::memcpy(&f, p, sizeof f);
+    return __builtin_convertvector(f, V4);
+}
+inline V4 load4(const double* p) {
+    V4 x;
+    std::memcpy(&x, p, sizeof x);
+    return x;
+}
+inline void store4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
+inline V4 splat(double x) { return V4{x, x, x, x}; }
+// The scalar code's selects, lane by lane (NaN handling included).
+inline V4 vmin(V4 a, V4 b) { return a < b ? a : b; }
+inline V4 vmax(V4 a, V4 b) { return a > b ? a : b; }
 
 /// What one line's heights do over a u-interval [lo, hi] (already inside [0, W-1]).
 struct RangeStats {
@@ -193,7 +218,10 @@ void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int be
 // linear between consecutive cut points, so their values at the cuts decide everything:
 // White when A or B stays below -delta at every cut, Black when both are >= -delta at one
 // cut, otherwise the exact piecewise test. Consecutive beams read consecutive cells at the
-// same weights, so the heights at the cuts are computed as contiguous (vectorisable) loops.
+// same weights, so the heights at the cuts are computed four beams at a time. Compiled twice
+// (GCC function multi-versioning, picked at load time by the CPU): for AVX2 and for the
+// portable x86-64 baseline; both give the same bits (no FMA: -ffp-contract=off).
+__attribute__((target_clones("avx2", "default")))
 void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
                     ElementInfo* info) {
     int lo = beam_begin, hi = beam_begin;
@@ -213,23 +241,37 @@ void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int 
         own_max[i] = a_max[i] = b_max[i] = -kInf;
         sums[i] = 0.0;
     }
-    // Written as plain arithmetic and compare-selects so that the compiler vectorises it; a
-    // NaN anywhere (nodata touched) propagates into sums[i].
+    // Four beams at a time in explicit vectors, then one at a time: per lane the very same
+    // IEEE operations (no contraction), so every value equals the scalar formula's. A NaN
+    // anywhere (nodata touched) propagates into sums[i].
+    const int n4 = n - n % 4;
     for (int j = 0; j < plan.cuts; ++j) {
-        const float* __restrict p0 = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
-        const float* __restrict p1 = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
-        const float* __restrict p2 = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
+        const float* p0 = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
+        const float* p1 = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
+        const float* p2 = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
         const double w0 = plan.weight[j][0], w1 = plan.weight[j][1], w2 = plan.weight[j][2];
-        double* __restrict Aj = A[j];
-        double* __restrict Bj = B[j];
-        for (int i = 0; i < n; ++i) {
+        const V4 vw0 = splat(w0), vw1 = splat(w1), vw2 = splat(w2), vs = splat(s);
+        for (int i = 0; i < n4; i += 4) {
+            const V4 x0 = load4(p0 + i), y0 = load4(p0 + i + 1), x1 = load4(p1 + i), y1 = load4(p1 + i + 1);
+            const V4 x2 = load4(p2 + i), y2 = load4(p2 + i + 1);
+            const V4 h0 = x0 + vw0 * (y0 - x0), h1 = x1 + vw1 * (y1 - x1), h2 = x2 + vw2 * (y2 - x2);
+            const V4 a = h1 - h0 + vs, bb = h1 - h2 - vs;
+            store4(A[j] + i, a);
+            store4(B[j] + i, bb);
+            store4(sums + i, load4(sums + i) + (h0 + h1 + h2));
+            store4(own_min + i, vmin(h1, load4(own_min + i)));
+            store4(own_max + i, vmax(h1, load4(own_max + i)));
+            store4(a_max + i, vmax(a, load4(a_max + i)));
+            store4(b_max + i, vmax(bb, load4(b_max + i)));
+        }
+        for (int i = n4; i < n; ++i) {
             const double x0 = p0[i], y0 = p0[i + 1], x1 = p1[i], y1 = p1[i + 1], x2 = p2[i], y2 = p2[i + 1];
             const double h0 = x0 + w0 * (y0 - x0);
             const double h1 = x1 + w1 * (y1 - x1);
             const double h2 = x2 + w2 * (y2 - x2);
             const double a = h1 - h0 + s, bb = h1 - h2 - s;
-            Aj[i] = a;
-            Bj[i] = bb;
+            A[j][i] = a;
+            B[j][i] = bb;
             sums[i] = sums[i] + (h0 + h1 + h2);
             own_min[i] = h1 < own_min[i] ? h1 : own_min[i];
             own_max[i] = h1 > own_max[i] ? h1 : own_max[i];

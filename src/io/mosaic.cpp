@@ -1,6 +1,7 @@
 // DemMosaic: the input DEM and the rasters around it on one pixel grid, read by windows
 // (only the strips or tiles that meet a window are decoded). See include/hillshadow/tiles.hpp.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -147,9 +148,10 @@ Dem DemMosaic::read(const PixelWindow& window) const {
     // A file read whole gets read_dem's checks of its claims (blocks inside the file, a
     // possible expansion) before anything of its size is allocated; the input first.
     const MosaicSource& in = sources_.back();
+    std::optional<io::TiffRaster> input_tiff;  // opened once for the checks and the read
     if (input_pixels_.empty() && window.contains({in.x0, in.y0, input_.width, input_.height})) {
-        const io::TiffRaster t = io::open_tiff_raster(in.path, in.band);
-        io::check_tiff_claims(t.tif.get(), t.layout, t.channel, in.path);
+        input_tiff = io::open_tiff_raster(in.path, in.band);
+        io::check_tiff_claims(input_tiff->tif.get(), input_tiff->layout, input_tiff->channel, in.path);
     }
     io::check_memory_for(input_path_ + " (the window read, with its context; compute it in --srcwin parts)",
                          window.width, window.height);
@@ -168,7 +170,10 @@ Dem DemMosaic::read(const PixelWindow& window) const {
                             out + std::size_t(r) * window.width);
         } else {
             if (!is_input) io::require_regular_file(s.path);  // a VRT's sources are first met here
-            io::TiffRaster t = io::open_tiff_raster(s.path, s.band);
+            std::optional<io::TiffRaster> context_tiff;
+            io::TiffRaster& t = !is_input    ? context_tiff.emplace(io::open_tiff_raster(s.path, s.band))
+                                : input_tiff ? *input_tiff
+                                             : input_tiff.emplace(io::open_tiff_raster(s.path, s.band));
             if (!is_input) check_source(t.header, s);
             if (!is_input && part == placed && s.file_window == PixelWindow{0, 0, t.header.width, t.header.height})
                 io::check_tiff_claims(t.tif.get(), t.layout, t.channel, s.path);

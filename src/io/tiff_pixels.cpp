@@ -1,9 +1,15 @@
 #include "io/tiff_pixels.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <utility>
 
 #include "hillshadow/error.hpp"
+#include "io/geotiff_georef.hpp"
 #include "io/sample_convert.hpp"
 #include "io/tiff_messages.hpp"
 #include "io/tiff_predictor.hpp"
@@ -204,30 +210,72 @@ std::string sample_type_name(const PixelLayout& l) {
     }
 }
 
+namespace {
+
+/// The top-left corners of the blocks that meet the clip.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> blocks_meeting(const PixelLayout& l, const Clip& clip) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> blocks;
+    const std::uint32_t first_row = clip.y0 - clip.y0 % l.block_height, first_col = clip.x0 - clip.x0 % l.block_width;
+    for (std::uint32_t by = first_row; by < clip.y1; by += l.block_height)
+        for (std::uint32_t bx = first_col; bx < clip.x1; bx += l.block_width) blocks.emplace_back(bx, by);
+    return blocks;
+}
+
+/// A second handle on the same file and directory for one decoding thread: libtiff's
+/// decoder state lives in the handle, so handles decode in parallel.
+TiffHandle open_for_thread(TIFF* tif, const std::string& path) {
+    TiffHandle own(TIFFOpen(path.c_str(), "r"));
+    if (!own || !TIFFSetDirectory(own.get(), TIFFCurrentDirectory(tif))) fail(path);
+    return own;
+}
+
+/// Decodes the blocks that meet the clip. Many blocks are decoded in parallel, one handle
+/// per thread (decoding DEFLATE is most of reading a DEM); the first error is rethrown.
+std::size_t read_clip(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata, const Clip& clip,
+                      const std::string& path) {
+    quiet_libtiff();  // only errors from decoding belong in the message
+    const auto blocks = blocks_meeting(l, clip);
+    const long count = long(blocks.size());
+    constexpr long kBlocksPerThread = 8;  // below this, opening more handles does not pay
+    const int threads = int(std::min<long>(omp_get_max_threads(), count / kBlocksPerThread));
+    if (threads <= 1) {
+        BandReader reader(tif, l, channel, nodata, path);
+        std::size_t invalid = 0;
+        for (const auto& [bx, by] : blocks) invalid += reader.read_block(bx, by, clip);
+        return invalid;
+    }
+    std::size_t invalid = 0;
+    std::exception_ptr error;
+    std::mutex error_mutex;
+#pragma omp parallel num_threads(threads) reduction(+ : invalid)
+    {
+        try {
+            // Thread 0 decodes with the caller's handle, the others with their own.
+            TiffHandle own = omp_get_thread_num() == 0 ? TiffHandle() : open_for_thread(tif, path);
+            BandReader reader(own ? own.get() : tif, l, channel, nodata, path);
+#pragma omp for schedule(dynamic, 4) nowait
+            for (long k = 0; k < count; ++k) invalid += reader.read_block(blocks[k].first, blocks[k].second, clip);
+        } catch (...) {
+            std::lock_guard lock(error_mutex);
+            if (!error) error = std::current_exception();
+        }
+    }
+    if (error) std::rethrow_exception(error);
+    return invalid;
+}
+
+}  // namespace
+
 std::size_t read_band(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata,
                       std::vector<float>& out, const std::string& path) {
-    BandReader reader(tif, l, channel, nodata, path);
     out.resize(std::size_t(l.width) * l.height);
-    quiet_libtiff();  // only errors from decoding belong in the message
-    const Clip all{0, 0, l.width, l.height, out.data(), l.width};
-    std::size_t invalid = 0;
-    for (std::uint32_t y0 = 0; y0 < l.height; y0 += l.block_height)
-        for (std::uint32_t x0 = 0; x0 < l.width; x0 += l.block_width) invalid += reader.read_block(x0, y0, all);
-    return invalid;
+    return read_clip(tif, l, channel, nodata, Clip{0, 0, l.width, l.height, out.data(), l.width}, path);
 }
 
 std::size_t read_band_window(TIFF* tif, const PixelLayout& l, int channel, std::optional<double> nodata,
                              std::uint32_t x0, std::uint32_t y0, std::uint32_t width, std::uint32_t height,
                              float* out, std::size_t out_stride, const std::string& path) {
-    BandReader reader(tif, l, channel, nodata, path);
-    quiet_libtiff();
-    const Clip clip{x0, y0, x0 + width, y0 + height, out, out_stride};
-    std::size_t invalid = 0;
-    // Only the blocks that meet the window are decoded.
-    const std::uint32_t first_row = y0 - y0 % l.block_height, first_col = x0 - x0 % l.block_width;
-    for (std::uint32_t by = first_row; by < y0 + height; by += l.block_height)
-        for (std::uint32_t bx = first_col; bx < x0 + width; bx += l.block_width) invalid += reader.read_block(bx, by, clip);
-    return invalid;
+    return read_clip(tif, l, channel, nodata, Clip{x0, y0, x0 + width, y0 + height, out, out_stride}, path);
 }
 
 }  // namespace hillshadow::io

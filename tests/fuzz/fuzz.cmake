@@ -24,7 +24,7 @@ function(hillshadow_fuzz_target name target_source)
   target_include_directories(${name} PRIVATE
     ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/src ${GEOTIFF_INCLUDE_DIR} ${_fuzz_dir})
   if(target_source STREQUAL "fuzz_tiff.cpp")
-    target_link_libraries(${name} PRIVATE TIFF::TIFF ${GEOTIFF_LIBRARY} PROJ::proj)
+    target_link_libraries(${name} PRIVATE TIFF::TIFF ${GEOTIFF_LIBRARY} PROJ::proj OpenMP::OpenMP_CXX)
   else()
     target_link_libraries(${name} PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
   endif()
