@@ -116,6 +116,7 @@ set_tests_properties(cli.readme_examples PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/tiles_tests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/robustness_tests.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/memory_guard_tests.cmake)
 # --above-ground (0 = the ground, bit for bit; never more shadow) and the beam products.
 add_test(NAME cli.above_ground_beam COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/above_ground_beam.sh ${HS} ${SAMPLE} ${OUT})
 # series: one file name per sample (--separate), all products or none, the --step floor.

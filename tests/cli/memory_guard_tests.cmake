@@ -1,0 +1,18 @@
+# The pre-flight memory check on a real DEM (not a header claiming pixels it lacks, as in
+# cli.huge_claims): a 2048^2 Float32 fBm GeoTIFF written at test time, ~84 MB estimated.
+# Included from cli_tests.cmake, with its variables (HS, EXPECT, OUT).
+set(MEMORY_DEM ${OUT}/memory_fbm2048.tif)
+add_test(NAME cli.memory_dem COMMAND $<TARGET_FILE:hillshadow_bench_smap> --write-fbm ${MEMORY_DEM} 2048)
+set_tests_properties(cli.memory_dem PROPERTIES FIXTURES_SETUP memory_dem)
+
+# Less memory than the estimate: exit 1 at once, one line with the need against what is
+# available, no output file (nor temporary) left.
+add_test(NAME cli.memory_guard_refuses COMMAND ${EXPECT} --status 1 --one-line --absent ${OUT}/memory_refused.tif
+         --stderr "memory_fbm2048.tif: 2048 x 2048 pixels need about [0-9]+ MB of memory; only 40 MB is available"
+         -- ${HS} mask ${MEMORY_DEM} ${OUT}/memory_refused.tif -az 315 -alt 15)
+# More than the estimate: the same run goes through (the guard is not a blanket refusal).
+add_test(NAME cli.memory_guard_allows COMMAND ${EXPECT} --status 0 --exists ${OUT}/memory_allowed.tif
+         -- ${HS} mask ${MEMORY_DEM} ${OUT}/memory_allowed.tif -az 315 -alt 15 -q)
+set_tests_properties(cli.memory_guard_refuses PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=40)
+set_tests_properties(cli.memory_guard_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=200)
+set_tests_properties(cli.memory_guard_refuses cli.memory_guard_allows PROPERTIES FIXTURES_REQUIRED memory_dem TIMEOUT 10)
