@@ -46,9 +46,9 @@ echo
 awk -F, 'NR > 1 { n++; size[n] = $1; px[n] = $2; wall[n] = $3; rss[n] = $4; ns[n] = $3 * 1e9 / $2
                   bpp[n] = $4 * 1048576 / $2; if ($1 == 2048) ref = ns[n]; at[$1] = n }
   END {
-    printf "   %6s %11s %9s %8s %9s %10s %8s\n", "size", "pixels", "wall_s", "ns/px", "vs_2048", "rss_MiB", "B/px"
+    printf "   %7s %11s %9s %8s %9s %10s %8s\n", "size", "pixels", "wall_s", "ns/px", "vs_2048", "rss_MiB", "B/px"
     for (i = 1; i <= n; i++)
-      printf "   %6s %11d %9.3f %8.1f %9s %10.1f %8.2f\n", size[i] "^2", px[i], wall[i], ns[i],
+      printf "   %7s %11d %9.3f %8.1f %9s %10.1f %8.2f\n", size[i] "^2", px[i], wall[i], ns[i],
              ref ? sprintf("%.2fx", ns[i] / ref) : "-", rss[i], bpp[i]
     if (ref && (8192 in at)) {
       i = at[8192]; j = at[2048]
