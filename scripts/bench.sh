@@ -9,7 +9,9 @@
 #  7. sun on the ground: beam on top of a day series, and 10 000 points over that day
 #     against the series (both engines of `points`);
 #  6. seamless tiles: per-tile cost of `mask --context` against the same tile alone, over a 3x3
-#     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read.
+#     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read;
+#  8. scale: `mask` time and peak RSS from 1024^2 to 16384^2 fBm (8192^2 with --quick), with
+#     the per-pixel targets and a log-log plot, bench-scale.png (scripts/bench-scale.sh).
 # DEMs: a 2048x2048 synthetic fBm and the largest shared DEM (when ../shared is there).
 # usage: scripts/bench.sh [--quick]   (--quick: fewer lights, no brute force on the large DEM)
 set -euo pipefail
@@ -137,3 +139,7 @@ if [ -x build/tests/hillshadow_bench_vulkan ]; then
   echo "== 5. Vulkan vs CPU (device: $($hs devices | head -1))"
   build/tests/hillshadow_bench_vulkan fbm:2048 || echo "   (no usable Vulkan device)"
 fi
+
+echo
+echo "== 8. scale"
+scripts/bench-scale.sh --max "$([ $quick -eq 1 ] && echo 8192 || echo 16384)" --plot bench-scale.png

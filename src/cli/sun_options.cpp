@@ -179,8 +179,20 @@ ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light)
 }
 
 double center_height(const Dem& dem) {
-    const float h = dem.heights[std::size_t(dem.height / 2) * dem.width + dem.width / 2];
-    return std::isnan(h) ? 0.0 : double(h) / height_units_per_metre(dem.georef);  // metres
+    double h = dem.heights[std::size_t(dem.height / 2) * dem.width + dem.width / 2];
+    if (std::isnan(h)) {
+        // A void at the centre: the mean valid height, not sea level (which would change the
+        // ESRA beam of every pixel by percents on a mountain DEM).
+        double sum = 0.0;
+        std::size_t valid = 0;
+        for (float c : dem.heights)
+            if (!std::isnan(c)) {
+                sum += c;
+                ++valid;
+            }
+        h = valid ? sum / double(valid) : 0.0;
+    }
+    return h / height_units_per_metre(dem.georef);  // metres
 }
 
 SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,

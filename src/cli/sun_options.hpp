@@ -50,7 +50,8 @@ struct ResolvedSun {
 ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
                         const EngineOptions& engine, bool with_default);
 
-/// The DEM centre's height in metres (the observer height for the solar position), 0 when nodata.
+/// The DEM centre's height in metres (the observer height for the solar position and the ESRA
+/// beam's elevation correction); the mean valid height when the centre is nodata, 0 when all is.
 double center_height(const Dem& dem);
 
 /// --above-ground METRES (mask, series, points): query points that far above the terrain.

@@ -33,6 +33,12 @@
 // (or starts on it at the terrain) has P.w + s*P.v >= q_lo(v), so a line with a lower q_hi
 // cannot shadow it. Elements touching nodata get q_lo = -inf (nothing is known of a ray that
 // passed a nodata sample), so their links are plain.
+//
+// Speed without a changed bit. Pass0's cut loop runs four beams at a time in vectors (and in
+// an AVX2 clone where the CPU has it): per lane the same IEEE operations, no fused
+// multiply-add (-ffp-contract=off), so the colours and bounds are those of the scalar formula.
+// The query of grid points (smap_query_row) reads the sample offsets ceil(Lu*k) and weights
+// from per-light tables evaluated by sample_position's own expressions (smap_query.cpp).
 #pragma once
 
 #include <array>

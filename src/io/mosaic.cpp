@@ -153,8 +153,8 @@ Dem DemMosaic::read(const PixelWindow& window) const {
         input_tiff = io::open_tiff_raster(in.path, in.band);
         io::check_tiff_claims(input_tiff->tif.get(), input_tiff->layout, input_tiff->channel, in.path);
     }
-    io::check_memory_for(input_path_ + " (the window read, with its context; compute it in --srcwin parts)",
-                         window.width, window.height);
+    io::check_memory_for(input_path_ + " (the window read, with its context)", window.width, window.height,
+                         io::kSplitWithSrcwin);
     d.heights.assign(window.pixel_count(), kNaN);
     d.georef = georef_of_window(input_.georef, window);
     for (const MosaicSource& s : sources_) {

@@ -188,7 +188,7 @@ void check_claimed_size(const std::string& path, const OIIO::ImageInput& in) {
     // Every channel is stored, whichever is read.
     const double decoded = width * height * double(spec.pixel_bytes(true));
     if (!ec) check_expansion(path, width, height, decoded, stored, ratio, codec);
-    check_memory_for(path, width, height);
+    check_memory_for(path, width, height, kSplitIntoTiles);
 }
 
 // The names used in Dem::sample_type; "" for the types a DEM is not stored in. 8-bit samples

@@ -107,14 +107,22 @@ inline std::string size_text(double width, double height) {
     return text;
 }
 
+/// What a user can do about a DEM too large for the memory (a GeoTIFF is read by windows).
+inline constexpr const char* kSplitWithSrcwin =
+    "compute it in parts with --srcwin XOFF YOFF XSIZE YSIZE (the rest of the DEM stays context; see TILES in "
+    "hillshadow(1))";
+inline constexpr const char* kSplitIntoTiles =
+    "cut it into GeoTIFF tiles (gdal_translate -srcwin) and compute each with --context (see TILES in hillshadow(1))";
+
 /// @exception Error  the estimated peak of a run on width x height pixels exceeds the memory
-///                   available (nothing is checked when that is unknown).
-inline void check_memory_for(const std::string& path, double width, double height) {
+///                   available (nothing is checked when that is unknown); the message ends
+///                   with `advice`.
+inline void check_memory_for(const std::string& path, double width, double height, const char* advice) {
     const double needed = width * height * kPeakBytesPerPixel;
     const double available = available_memory_bytes();
     if (available > 0 && needed > available)
         throw Error(path + ": " + size_text(width, height) + " pixels need about " + gigabytes(needed) +
-                    " of memory; only " + gigabytes(available) + " is available");
+                    " of memory; only " + gigabytes(available) + " is available: " + advice);
 }
 
 /// @exception Error  `decoded` bytes of samples cannot come out of `stored` bytes of data

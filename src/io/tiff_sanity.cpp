@@ -57,7 +57,7 @@ void check_tiff_claims(TIFF* tif, const PixelLayout& l, int channel, const std::
     std::string codec;
     const double ratio = max_ratio(compression, codec);
     check_expansion(path, l.width, l.height, decoded, stored, ratio, codec);
-    check_memory_for(path, l.width, l.height);
+    check_memory_for(path, l.width, l.height, kSplitWithSrcwin);
 }
 
 }  // namespace hillshadow::io

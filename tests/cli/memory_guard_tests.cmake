@@ -8,7 +8,7 @@ set_tests_properties(cli.memory_dem PROPERTIES FIXTURES_SETUP memory_dem)
 # Less memory than the estimate: exit 1 at once, one line with the need against what is
 # available, no output file (nor temporary) left.
 add_test(NAME cli.memory_guard_refuses COMMAND ${EXPECT} --status 1 --one-line --absent ${OUT}/memory_refused.tif
-         --stderr "memory_fbm2048.tif: 2048 x 2048 pixels need about [0-9]+ MB of memory; only 40 MB is available"
+         --stderr "memory_fbm2048.tif: 2048 x 2048 pixels need about [0-9]+ MB of memory; only 40 MB is available: compute it in parts with --srcwin"
          -- ${HS} mask ${MEMORY_DEM} ${OUT}/memory_refused.tif -az 315 -alt 15)
 # More than the estimate: the same run goes through (the guard is not a blanket refusal).
 add_test(NAME cli.memory_guard_allows COMMAND ${EXPECT} --status 0 --exists ${OUT}/memory_allowed.tif
