@@ -21,6 +21,7 @@ packages=(
   man-db        # man -l: the man page renders without groff warnings (cli.man_render)
   parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
   procps        # free: bench.sh names the machine
+  grass-core    # GRASS r.sun: the beam comparison of cli.rsun_compare
   clang libclang-rt-14-dev libomp-14-dev  # scripts/fuzz.sh: libFuzzer and sanitizers
 )
 
