@@ -122,5 +122,6 @@ add_test(NAME cli.above_ground_beam COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/above_
 add_test(NAME cli.series_outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_outputs.sh ${HS} ${SAMPLE} ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/points_tests.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/crs_tests.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/rsun_tests.cmake)
 # --threads far above the cores is capped (4 per core), never a libgomp abort.
 hillshadow_cli_test(threads_capped 0 "" mask ${SAMPLE} ${OUT}/threads_capped.tif ${LIGHT} --threads 4096 -q)
