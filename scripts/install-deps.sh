@@ -22,6 +22,7 @@ packages=(
   parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
   procps        # free: bench.sh names the machine
   python3-matplotlib  # scripts/plot-scale.py: the log-log plot of scripts/bench-scale.sh
+  grass-core    # GRASS r.sun: the beam comparison of cli.rsun_compare
   clang libclang-rt-14-dev libomp-14-dev  # scripts/fuzz.sh: libFuzzer and sanitizers
 )
 
