@@ -35,7 +35,7 @@
 // passed a nodata sample), so their links are plain.
 //
 // Speed without a changed bit. Pass0's cut loop runs four beams at a time in vectors (and in
-// an AVX2 clone where the CPU has it): per lane the same IEEE operations, no fused
+// an AVX2 build where the CPU has it): per lane the same IEEE operations, no fused
 // multiply-add (-ffp-contract=off), so the colours and bounds are those of the scalar formula.
 // The query of grid points (smap_query_row) reads the sample offsets ceil(Lu*k) and weights
 // from per-light tables evaluated by sample_position's own expressions (smap_query.cpp).
@@ -115,6 +115,12 @@ ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, in
 inline constexpr int kMaxBlock = 64;
 void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
                     ElementInfo* info);
+
+/// classify_block's machine code: the AVX2 build where the CPU has AVX2 (Best, the default),
+/// or the portable x86-64 one everywhere (Portable: for the tests that both give the same bits).
+enum class Pass0Kernel { Best, Portable };
+void set_pass0_kernel(Pass0Kernel kernel);
+bool pass0_uses_avx2();
 
 enum class LinkKind { Improved, Plain };
 

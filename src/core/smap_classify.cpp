@@ -2,6 +2,7 @@
 // HasSilhouette), exact and conservative; see core/smap.hpp for the argument.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -18,26 +19,26 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Four doubles (the GCC/Clang vector extension): SSE2 pairs in the portable build, one AVX
-/// register in classify_block's avx2 clone. The helpers below are always inlined, so no
+/// register in classify_block's AVX2 build. The helpers below are always inlined, so no
 /// vector crosses a call (GCC's -Wpsabi note about AVX argument passing, emitted for this
 /// file's portable code, does not apply; it is silenced at the top of the file).
 using V4 = double __attribute__((vector_size(32)));
 using F4 = float __attribute__((vector_size(16)));
-inline V4 load4(const float* p) {
+[[gnu::always_inline]] inline V4 load4(const float* p) {
     F4 f;
     std::memcpy(&f, p, sizeof f);
     return __builtin_convertvector(f, V4);
 }
-inline V4 load4(const double* p) {
+[[gnu::always_inline]] inline V4 load4(const double* p) {
     V4 x;
     std::memcpy(&x, p, sizeof x);
     return x;
 }
-inline void store4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
-inline V4 splat(double x) { return V4{x, x, x, x}; }
+[[gnu::always_inline]] inline void store4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
+[[gnu::always_inline]] inline V4 splat(double x) { return V4{x, x, x, x}; }
 // The scalar code's selects, lane by lane (NaN handling included).
-inline V4 vmin(V4 a, V4 b) { return a < b ? a : b; }
-inline V4 vmax(V4 a, V4 b) { return a > b ? a : b; }
+[[gnu::always_inline]] inline V4 vmin(V4 a, V4 b) { return a < b ? a : b; }
+[[gnu::always_inline]] inline V4 vmax(V4 a, V4 b) { return a > b ? a : b; }
 
 /// What one line's heights do over a u-interval [lo, hi] (already inside [0, W-1]).
 struct RangeStats {
@@ -219,11 +220,12 @@ void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int be
 // White when A or B stays below -delta at every cut, Black when both are >= -delta at one
 // cut, otherwise the exact piecewise test. Consecutive beams read consecutive cells at the
 // same weights, so the heights at the cuts are computed four beams at a time. Compiled twice
-// (GCC function multi-versioning, picked at load time by the CPU): for AVX2 and for the
-// portable x86-64 baseline; both give the same bits (no FMA: -ffp-contract=off).
-__attribute__((target_clones("avx2", "default")))
-void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
-                    ElementInfo* info) {
+// (below): for AVX2 and for the portable x86-64 baseline; both give the same bits (no FMA:
+// -ffp-contract=off), which Pass0Kernels.* checks.
+namespace {
+
+[[gnu::always_inline]] inline void classify_block_body(const CanonicalGrid& g, const SMapGeometry& geo, int v,
+                                                       int beam_begin, int beam_end, ElementInfo* info) {
     int lo = beam_begin, hi = beam_begin;
     if (v >= 1 && v <= geo.N - 2) interior_beams(geo, geo.plans[v], v, beam_begin, beam_end, lo, hi);
     for (int b = beam_begin; b < beam_end; ++b)
@@ -297,6 +299,41 @@ void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int 
         for (int j = 0; j < plan.cuts && !both; ++j) both = A[j][i] >= -delta && B[j][i] >= -delta;
         e.black = both || pieces_have_silhouette(&A[0][i], &B[0][i], plan.cuts, M, delta);
     }
+}
+
+void classify_block_portable(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                             ElementInfo* info) {
+    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("avx2")]] void classify_block_avx2(const CanonicalGrid& g, const SMapGeometry& geo, int v,
+                                                 int beam_begin, int beam_end, ElementInfo* info) {
+    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+}
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+#else
+void classify_block_avx2(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                         ElementInfo* info) {
+    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+}
+bool cpu_has_avx2() { return false; }
+#endif
+
+std::atomic<bool> g_force_portable{false};
+
+}  // namespace
+
+void set_pass0_kernel(Pass0Kernel kernel) { g_force_portable.store(kernel == Pass0Kernel::Portable); }
+
+bool pass0_uses_avx2() {
+    static const bool has_avx2 = cpu_has_avx2();
+    return has_avx2 && !g_force_portable.load(std::memory_order_relaxed);
+}
+
+void classify_block(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                    ElementInfo* info) {
+    (pass0_uses_avx2() ? classify_block_avx2 : classify_block_portable)(g, geo, v, beam_begin, beam_end, info);
 }
 
 ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, int beam, int v) {

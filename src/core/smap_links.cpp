@@ -42,6 +42,8 @@ private:
 void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end) {
     const SMapGeometry& geo = smap.geo;
     const double slack = 2.0 * geo.delta;
+    const bool improved = smap.kind == LinkKind::Improved;
+    constexpr double kNoBound = -std::numeric_limits<double>::infinity();  // plain links
     std::vector<BlackLineStack> stacks(std::size_t(beam_end - beam_begin));
     ElementInfo infos[kMaxBlock];
     // Lines in increasing v: every line's links point to lines already swept.
@@ -52,14 +54,15 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
         const int last = std::min(beam_end, geo.stride - geo.floor_luv[v] - kColumnOffset);
         for (int begin = first; begin < last; begin += kMaxBlock)
             classify_block(g, geo, v, begin, std::min(last, begin + kMaxBlock), infos + (begin - first));
-        for (int beam = first; beam < last; ++beam) {
-            const ElementInfo& info = infos[beam - first];
-            BlackLineStack& stack = stacks[std::size_t(beam - beam_begin)];
-            const double threshold = smap.kind == LinkKind::Improved
-                                         ? info.q_lo - slack
-                                         : -std::numeric_limits<double>::infinity();
-            smap.next[geo.index(beam, v)] = stack.nearest_above(threshold);
-            if (info.black) stack.push({v, info.q_hi});
+        if (first >= last) continue;
+        // This line's links of the block are contiguous: written through one pointer (which
+        // also tells the compiler that the stores cannot change geo's tables).
+        std::int32_t* const out = smap.next.data() + geo.index(first, v);
+        BlackLineStack* const line_stacks = stacks.data() + (first - beam_begin);
+        for (int i = 0; i < last - first; ++i) {
+            const ElementInfo& info = infos[i];
+            out[i] = line_stacks[i].nearest_above(improved ? info.q_lo - slack : kNoBound);
+            if (info.black) line_stacks[i].push({v, info.q_hi});
         }
     }
 }

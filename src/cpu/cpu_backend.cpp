@@ -82,10 +82,16 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     g.N = size.N;
     g.h = core::to_canonical(heights, width, height, octant);
     // The height range, once per grid and octant instead of once per light (make_geometry).
-    for (float h : g.h) {
-        if (h > g.max_height) g.max_height = h;  // NaN compares false
-        if (h < g.min_height) g.min_height = h;
+    float lo = g.min_height, hi = g.max_height;
+    const std::ptrdiff_t n = std::ptrdiff_t(g.h.size());
+    const float* h = g.h.data();
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (h[i] > hi) hi = h[i];  // NaN compares false
+        if (h[i] < lo) lo = h[i];
     }
+    g.min_height = lo;
+    g.max_height = hi;
     return g;
 }
 

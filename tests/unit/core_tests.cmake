@@ -1,6 +1,7 @@
 # Core algorithm tests: exactness of every CPU backend against the reference ray cast.
 hillshadow_add_unit_test(hillshadow_core_tests
   tests/unit/test_core_exactness.cpp
+  tests/unit/test_core_kernels.cpp
   tests/unit/test_core_octant.cpp
   tests/unit/test_core_real_dems.cpp
   tests/unit/test_core_windows.cpp
