@@ -199,6 +199,16 @@ bool pieces_have_silhouette(const double* A, const double* B, int cuts, std::siz
     return false;
 }
 
+/// Whether every cell that element's own-line segment can touch is nodata (row = its cell
+/// ib'): then classify_element_general finds no valid sample and gives ElementInfo{} (White,
+/// no bounds), which a void's interior gets here without its scalar scans. The plan's cells
+/// include every cell range_stats reads (floor(lo) .. ceil(hi)).
+bool own_cells_all_nodata(const float* row, const LinePlan& plan) {
+    for (int c = plan.first_cell[1]; c <= plan.last_cell[1]; ++c)
+        if (!std::isnan(row[c])) return false;
+    return true;
+}
+
 /// Beams of [begin, end) whose three segments on lines v-1, v, v+1 lie inside the map (with
 /// the +1 cell the interpolation reads), as a sub-range [lo, hi).
 void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int begin, int end, int& lo, int& hi) {
@@ -281,11 +291,12 @@ namespace {
             b_max[i] = bb > b_max[i] ? bb : b_max[i];
         }
     }
+    const float* const own_row = g.row(v) + (lo + geo.floor_luv[v]);  // cell ib' of beam lo
     for (int i = 0; i < n; ++i) {
         const int b = lo + i;
         ElementInfo& e = info[b - beam_begin];
         if (std::isnan(sums[i])) {  // nodata touched: the conservative rules
-            e = classify_element_general(g, geo, b, v);
+            e = own_cells_all_nodata(own_row + i, plan) ? ElementInfo{} : classify_element_general(g, geo, b, v);
             continue;
         }
         // The own line's kinks are all cuts, so its extremes over the segment are at cuts.

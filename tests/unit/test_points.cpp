@@ -62,6 +62,19 @@ TEST(Points, OffGridPointsEngineAgreementAndStatus) {
     PointShadowEngine smap(t.h, t.width, t.height, points, {}, PointEngine::SMap);
     EXPECT_EQ(ray.status()[400], PointStatus::Outside);
     EXPECT_EQ(ray.status()[401], PointStatus::Outside);
+    EXPECT_EQ(ray.status(), smap.status());
+    // The status of a point is its nearest pixel's (points.hpp): outside the DEM, a void
+    // (nodata: reported, not dropped or guessed), or ok.
+    std::size_t on_nodata = 0;
+    for (std::size_t i = 0; i < 400; ++i) {
+        const long col = std::lround(points[i].col), row = std::lround(points[i].row);
+        PointStatus expected = PointStatus::Ok;
+        if (col < 0 || row < 0 || col >= t.width || row >= t.height) expected = PointStatus::Outside;
+        else if (std::isnan(t.h[std::size_t(row) * t.width + std::size_t(col)])) expected = PointStatus::Nodata;
+        EXPECT_EQ(ray.status()[i], expected) << i;
+        on_nodata += expected == PointStatus::Nodata;
+    }
+    EXPECT_GT(on_nodata, 0u);
     std::size_t shadowed = 0;
     for (const SeriesSample& s : day_samples()) {
         std::vector<std::uint8_t> a, b;
