@@ -209,6 +209,13 @@ bool own_cells_all_nodata(const float* row, const LinePlan& plan) {
     return true;
 }
 
+/// own_cells_all_nodata for each of n consecutive beams from row's cell on.
+bool run_all_nodata(const float* row, int n, const LinePlan& plan) {
+    for (int c = plan.first_cell[1]; c <= plan.last_cell[1] + n - 1; ++c)
+        if (!std::isnan(row[c])) return false;
+    return true;
+}
+
 /// Beams of [begin, end) whose three segments on lines v-1, v, v+1 lie inside the map (with
 /// the +1 cell the interpolation reads), as a sub-range [lo, hi).
 void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int begin, int end, int& lo, int& hi) {
@@ -244,6 +251,12 @@ namespace {
     if (n <= 0) return;
 
     const LinePlan& plan = geo.plans[v];
+    // Inside a void (every own-line cell of the run nodata): White, no bounds, at once.
+    const float* const own_row = g.row(v) + (lo + geo.floor_luv[v]);  // cell ib' of beam lo
+    if (run_all_nodata(own_row, n, plan)) {
+        std::fill(info + (lo - beam_begin), info + (hi - beam_begin), ElementInfo{});
+        return;
+    }
     const double s = geo.light.s, delta = geo.delta, sv = s * double(v);
     constexpr std::size_t M = kMaxBlock;
     double A[LinePlan::kMaxCuts][M], B[LinePlan::kMaxCuts][M];
@@ -291,7 +304,6 @@ namespace {
             b_max[i] = bb > b_max[i] ? bb : b_max[i];
         }
     }
-    const float* const own_row = g.row(v) + (lo + geo.floor_luv[v]);  // cell ib' of beam lo
     for (int i = 0; i < n; ++i) {
         const int b = lo + i;
         ElementInfo& e = info[b - beam_begin];
