@@ -32,9 +32,20 @@ inline std::int64_t floor_of(double x) {
 void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, int u_end, double above_ground,
                     std::uint8_t* out, std::size_t* samples) {
     const SMapGeometry& geo = m.geo;
-    const float* row = g.row(v);
+    // Everything the loop reads, in locals: the mask's byte stores may alias any memory, so
+    // through geo the compiler would reload every table pointer after each store.
+    const std::int32_t* const next = m.next.data();
+    const int* const floor_luv = geo.floor_luv.data();
+    const std::int64_t* const shift = geo.grid_shift.data();
+    const double* const frac = geo.grid_frac.data();
+    const float* const heights = g.h.data();
+    const std::size_t stride = std::size_t(geo.stride), W = std::size_t(g.W);
+    const float* const row = heights + std::size_t(v) * W;
     const double luv = geo.light.Lu * double(v), s = geo.light.s;
-    const std::int64_t last_cell = std::int64_t(geo.W) - 1;
+    const std::int64_t last_cell = std::int64_t(W) - 1;
+    // geo.index(beam, v) = own_links + beam, and the same for any line.
+    const auto links_of = [&](int line) { return std::ptrdiff_t(line) * std::ptrdiff_t(stride) + floor_luv[line] + kColumnOffset; };
+    const std::ptrdiff_t own_links = links_of(v);
     std::size_t tested = 0;
     for (int u = u_begin; u < u_end; ++u) {
         const float h = row[u];
@@ -45,15 +56,13 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
         const double w = double(h) + above_ground;
         const int beam = int(floor_of(double(u) - luv));
         std::uint8_t state = kMaskLit;
-        for (int line = v;;) {
-            line = m.next[geo.index(beam, line)];
-            if (line == kNoLink) break;
+        for (std::int32_t line = next[own_links + beam]; line != kNoLink; line = next[links_of(line) + beam]) {
             const int k = v - line;
-            const SamplePos pos{std::int64_t(u) - geo.grid_shift[std::size_t(k)], geo.grid_frac[std::size_t(k)]};
+            const SamplePos pos{std::int64_t(u) - shift[k], frac[k]};
             // inside_row, spelled out: 0 <= u' <= W - 1.
             if (pos.cell < 0 || pos.cell > last_cell || (pos.cell == last_cell && pos.frac != 0.0)) break;
             ++tested;
-            if (sample_height(g.row(line), pos) > w + s * double(k)) {
+            if (sample_height(heights + std::size_t(line) * W, pos) > w + s * double(k)) {
                 state = kMaskShadow;
                 break;
             }

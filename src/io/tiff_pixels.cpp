@@ -3,9 +3,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 #include "hillshadow/error.hpp"
@@ -244,20 +246,36 @@ std::size_t read_clip(TIFF* tif, const PixelLayout& l, int channel, std::optiona
         for (const auto& [bx, by] : blocks) invalid += reader.read_block(bx, by, clip);
         return invalid;
     }
+    // An exception must not leave an OpenMP construct (that terminates the process): each is
+    // caught where it is thrown, the first kept, and the remaining blocks skipped.
     std::size_t invalid = 0;
     std::exception_ptr error;
     std::mutex error_mutex;
+    std::atomic<bool> failed{false};
+    const auto keep_first = [&] {
+        std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+    };
 #pragma omp parallel num_threads(threads) reduction(+ : invalid)
     {
+        // Thread 0 decodes with the caller's handle, the others with their own.
+        TiffHandle own;
+        std::optional<BandReader> reader;
         try {
-            // Thread 0 decodes with the caller's handle, the others with their own.
-            TiffHandle own = omp_get_thread_num() == 0 ? TiffHandle() : open_for_thread(tif, path);
-            BandReader reader(own ? own.get() : tif, l, channel, nodata, path);
-#pragma omp for schedule(dynamic, 4) nowait
-            for (long k = 0; k < count; ++k) invalid += reader.read_block(blocks[k].first, blocks[k].second, clip);
+            if (omp_get_thread_num() != 0) own = open_for_thread(tif, path);
+            reader.emplace(own ? own.get() : tif, l, channel, nodata, path);
         } catch (...) {
-            std::lock_guard lock(error_mutex);
-            if (!error) error = std::current_exception();
+            keep_first();
+        }
+#pragma omp for schedule(dynamic, 4)
+        for (long k = 0; k < count; ++k) {
+            if (failed || !reader) continue;
+            try {
+                invalid += reader->read_block(blocks[k].first, blocks[k].second, clip);
+            } catch (...) {
+                keep_first();
+            }
         }
     }
     if (error) std::rethrow_exception(error);

@@ -6,6 +6,15 @@ sample=$1 dir=$2
 mkdir -p "$dir"
 echo "this is not a raster" >"$dir/text.tif"
 head -c 50000 "$sample" >"$dir/truncated.tif"
+# One DEFLATE strip per row (many blocks: decoded in parallel) with 64 bytes in the middle
+# of the strip data overwritten: the zlib checksum fails in one strip.
+gdal_translate -q -co COMPRESS=DEFLATE -co BLOCKYSIZE=1 "$sample" "$dir/corrupt_strip.tif"
+python3 - "$dir/corrupt_strip.tif" <<'PY'
+import os, sys
+with open(sys.argv[1], "r+b") as f:
+    f.seek(os.path.getsize(sys.argv[1]) // 2)
+    f.write(b"\xff" * 64)
+PY
 gdal_translate -q -b 1 -b 1 "$sample" "$dir/two_bands.tif"
 gdal_translate -q -a_ullr 10 20 10 20 "$sample" "$dir/zero_pixel.tif"
 cat >"$dir/rotated.vrt" <<VRT

@@ -186,7 +186,9 @@ TEST(ReachSteps, SmallestSafeCount) {
         const double lowest = -500 + 3000 * uni(rng), highest = lowest + 9000 * uni(rng);
         const int k = shadow_reach_steps(light, lowest, highest, 1 << 30);
         EXPECT_GE(lowest + light.s * double(k), highest);
-        if (k > 0) EXPECT_LT(lowest + light.s * double(k - 1), highest);
+        if (k > 0) {
+            EXPECT_LT(lowest + light.s * double(k - 1), highest);
+        }
     }
     CanonicalLight down;
     down.below_horizon = true;
