@@ -261,48 +261,65 @@ namespace {
     constexpr std::size_t M = kMaxBlock;
     double A[LinePlan::kMaxCuts][M], B[LinePlan::kMaxCuts][M];
     double own_min[M], own_max[M], a_max[M], b_max[M], sums[M];
-    for (int i = 0; i < n; ++i) {
-        own_min[i] = kInf;
-        own_max[i] = a_max[i] = b_max[i] = -kInf;
-        sums[i] = 0.0;
-    }
-    // Four beams at a time in explicit vectors, then one at a time: per lane the very same
-    // IEEE operations (no contraction), so every value equals the scalar formula's. A NaN
-    // anywhere (nodata touched) propagates into sums[i].
-    const int n4 = n - n % 4;
+    // Where each cut reads: the cells of beam lo on the three lines, and the weights.
+    const float* p0[LinePlan::kMaxCuts];
+    const float* p1[LinePlan::kMaxCuts];
+    const float* p2[LinePlan::kMaxCuts];
     for (int j = 0; j < plan.cuts; ++j) {
-        const float* p0 = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
-        const float* p1 = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
-        const float* p2 = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
-        const double w0 = plan.weight[j][0], w1 = plan.weight[j][1], w2 = plan.weight[j][2];
-        const V4 vw0 = splat(w0), vw1 = splat(w1), vw2 = splat(w2), vs = splat(s);
-        for (int i = 0; i < n4; i += 4) {
-            const V4 x0 = load4(p0 + i), y0 = load4(p0 + i + 1), x1 = load4(p1 + i), y1 = load4(p1 + i + 1);
-            const V4 x2 = load4(p2 + i), y2 = load4(p2 + i + 1);
-            const V4 h0 = x0 + vw0 * (y0 - x0), h1 = x1 + vw1 * (y1 - x1), h2 = x2 + vw2 * (y2 - x2);
+        p0[j] = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
+        p1[j] = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
+        p2[j] = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
+    }
+    // Four beams at a time in explicit vectors, then one at a time, the cuts innermost so that
+    // the running extremes stay in registers: per lane the very same IEEE operations in the
+    // same order (no contraction), so every value equals the scalar formula's. A NaN anywhere
+    // (nodata touched) propagates into sums[i].
+    const int n4 = n - n % 4;
+    const V4 vs = splat(s);
+    for (int i = 0; i < n4; i += 4) {
+        V4 omin = splat(kInf), omax = splat(-kInf), amax = splat(-kInf), bmax = splat(-kInf), sum = splat(0.0);
+        for (int j = 0; j < plan.cuts; ++j) {
+            const V4 x0 = load4(p0[j] + i), y0 = load4(p0[j] + i + 1), x1 = load4(p1[j] + i), y1 = load4(p1[j] + i + 1);
+            const V4 x2 = load4(p2[j] + i), y2 = load4(p2[j] + i + 1);
+            const V4 h0 = x0 + splat(plan.weight[j][0]) * (y0 - x0), h1 = x1 + splat(plan.weight[j][1]) * (y1 - x1),
+                     h2 = x2 + splat(plan.weight[j][2]) * (y2 - x2);
             const V4 a = h1 - h0 + vs, bb = h1 - h2 - vs;
             store4(A[j] + i, a);
             store4(B[j] + i, bb);
-            store4(sums + i, load4(sums + i) + (h0 + h1 + h2));
-            store4(own_min + i, vmin(h1, load4(own_min + i)));
-            store4(own_max + i, vmax(h1, load4(own_max + i)));
-            store4(a_max + i, vmax(a, load4(a_max + i)));
-            store4(b_max + i, vmax(bb, load4(b_max + i)));
+            sum = sum + (h0 + h1 + h2);
+            omin = vmin(h1, omin);
+            omax = vmax(h1, omax);
+            amax = vmax(a, amax);
+            bmax = vmax(bb, bmax);
         }
-        for (int i = n4; i < n; ++i) {
-            const double x0 = p0[i], y0 = p0[i + 1], x1 = p1[i], y1 = p1[i + 1], x2 = p2[i], y2 = p2[i + 1];
-            const double h0 = x0 + w0 * (y0 - x0);
-            const double h1 = x1 + w1 * (y1 - x1);
-            const double h2 = x2 + w2 * (y2 - x2);
+        store4(sums + i, sum);
+        store4(own_min + i, omin);
+        store4(own_max + i, omax);
+        store4(a_max + i, amax);
+        store4(b_max + i, bmax);
+    }
+    for (int i = n4; i < n; ++i) {
+        double omin = kInf, omax = -kInf, amax = -kInf, bmax = -kInf, sum = 0.0;
+        for (int j = 0; j < plan.cuts; ++j) {
+            const double x0 = p0[j][i], y0 = p0[j][i + 1], x1 = p1[j][i], y1 = p1[j][i + 1], x2 = p2[j][i],
+                         y2 = p2[j][i + 1];
+            const double h0 = x0 + plan.weight[j][0] * (y0 - x0);
+            const double h1 = x1 + plan.weight[j][1] * (y1 - x1);
+            const double h2 = x2 + plan.weight[j][2] * (y2 - x2);
             const double a = h1 - h0 + s, bb = h1 - h2 - s;
             A[j][i] = a;
             B[j][i] = bb;
-            sums[i] = sums[i] + (h0 + h1 + h2);
-            own_min[i] = h1 < own_min[i] ? h1 : own_min[i];
-            own_max[i] = h1 > own_max[i] ? h1 : own_max[i];
-            a_max[i] = a > a_max[i] ? a : a_max[i];
-            b_max[i] = bb > b_max[i] ? bb : b_max[i];
+            sum = sum + (h0 + h1 + h2);
+            omin = h1 < omin ? h1 : omin;
+            omax = h1 > omax ? h1 : omax;
+            amax = a > amax ? a : amax;
+            bmax = bb > bmax ? bb : bmax;
         }
+        sums[i] = sum;
+        own_min[i] = omin;
+        own_max[i] = omax;
+        a_max[i] = amax;
+        b_max[i] = bmax;
     }
     for (int i = 0; i < n; ++i) {
         const int b = lo + i;
