@@ -176,11 +176,10 @@ inline bool smap_is_shadowed(const SMap& m, const CanonicalGrid& g, const QueryP
 }
 
 /// smap_is_shadowed(grid_point = true) of the grid points (u, v) for u in [u_begin, u_end),
-/// each at its cell's height + above_ground, into out[(u - u_begin) * out_step]: kMaskShadow,
+/// each at its cell's height + above_ground, into out[0 .. u_end - u_begin): kMaskShadow,
 /// kMaskLit or (NaN height) kMaskNodata; samples, when given, counts the samples tested.
 /// The same answers bit for bit, without the per-sample floor/ceil (see smap_query.cpp).
-/// out_step lets the caller store straight into the original layout (a column, or reversed).
 void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, int u_end, double above_ground,
-                    std::uint8_t* out, std::size_t* samples = nullptr, std::ptrdiff_t out_step = 1);
+                    std::uint8_t* out, std::size_t* samples = nullptr);
 
 }  // namespace hillshadow::core

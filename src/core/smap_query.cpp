@@ -30,7 +30,7 @@ inline std::int64_t floor_of(double x) {
 }  // namespace
 
 void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, int u_end, double above_ground,
-                    std::uint8_t* out, std::size_t* samples, std::ptrdiff_t out_step) {
+                    std::uint8_t* out, std::size_t* samples) {
     const SMapGeometry& geo = m.geo;
     // Everything the loop reads, in locals: the mask's byte stores may alias any memory, so
     // through geo the compiler would reload every table pointer after each store.
@@ -50,7 +50,7 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
     for (int u = u_begin; u < u_end; ++u) {
         const float h = row[u];
         if (std::isnan(h)) {
-            out[std::ptrdiff_t(u - u_begin) * out_step] = kMaskNodata;
+            out[u - u_begin] = kMaskNodata;
             continue;
         }
         const double w = double(h) + above_ground;
@@ -67,7 +67,7 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
                 break;
             }
         }
-        out[std::ptrdiff_t(u - u_begin) * out_step] = state;
+        out[u - u_begin] = state;
     }
     if (samples) *samples += tested;
 }

@@ -20,9 +20,9 @@ constexpr int kRowsPerChunk = 8;
 
 /// Runs row(v) for every canonical row in parallel, reporting progress from thread 0.
 template <typename RowFn>
-void for_each_row(int N, int threads, const Progress& progress, RowFn&& row, int chunk = kRowsPerChunk) {
+void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
     std::atomic<int> done{0};
-#pragma omp parallel for num_threads(threads) schedule(dynamic, chunk)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, kRowsPerChunk)
     for (int v = 0; v < N; ++v) {
         row(v);
         const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
@@ -168,21 +168,10 @@ std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::Ca
     return query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0);
 }
 
-void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect,
-                     const Octant& octant, int width, int height, int threads, const Progress& progress,
-                     double above_ground, std::vector<std::uint8_t>& mask) {
-    mask.resize(std::size_t(width) * std::size_t(height));  // every element is written below
-    // Original index of the rect's canonical (u + 1, r) minus that of (u, r).
-    const std::ptrdiff_t along_u = (octant.transpose ? std::ptrdiff_t(width) : 1) * (octant.flip_u ? -1 : 1);
-    // 64 canonical rows per task: in a transposed layout they are 64 adjacent bytes of each
-    // original row, so one thread owns each cache line it writes.
-    constexpr int kRowsPerTask = 64;
-    for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
-        int x, y;
-        core::canonical_to_original(0, r, width, height, octant, x, y);
-        core::smap_query_row(smap, g, rect.v0 + r, rect.u0, rect.u0 + rect.W, above_ground,
-                             mask.data() + std::size_t(y) * std::size_t(width) + std::size_t(x), nullptr, along_u);
-    }, kRowsPerTask);
+std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress,
+                                          double above_ground) {
+    return query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground);
 }
 
 std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,

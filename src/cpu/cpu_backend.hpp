@@ -68,15 +68,11 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
                                            int threads, const Progress& progress = {},
                                            std::size_t* samples = nullptr);
 
-/// The SMap query of the points of rect only, each at its height + above_ground (>= 0),
-/// stored straight into the original layout of the window rect came from: mask becomes that
-/// width x height window (octant: the light's). The canonical-to-original copy is fused into
-/// the query's stores.
-void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect,
-                     const Octant& octant, int width, int height, int threads, const Progress& progress,
-                     double above_ground, std::vector<std::uint8_t>& mask);
-/// The brute force for the points of rect: a rect.W x rect.N mask in canonical layout (the
+/// The same for the points of rect only, each at its height + above_ground (>= 0): a rect.W x rect.N mask in canonical layout (the
 /// canonical layout of the original window the rect came from).
+std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress = {},
+                                          double above_ground = 0.0);
 std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
                                            const CanonicalRect& rect, int threads, const Progress& progress = {},
                                           double above_ground = 0.0);

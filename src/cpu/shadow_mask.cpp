@@ -107,16 +107,15 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
     const core::RayLight ray{light.Lu, light.s};
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
+    std::vector<std::uint8_t> canonical_mask;
     if (o.backend == Backend::Brute) {
-        const std::vector<std::uint8_t> canonical_mask =
-            cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground);
-        mask = core::from_canonical(canonical_mask, target.width, target.height, light.octant);
-        return;
+        canonical_mask = cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground);
+    } else {
+        const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
+        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
+        canonical_mask = cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground);
     }
-    const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-    cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
-    cpu::query_rect_smap(st.smap, grid, rect, light.octant, target.width, target.height, o.threads, o.progress,
-                         o.above_ground, mask);
+    mask = core::from_canonical(canonical_mask, target.width, target.height, light.octant);
 }
 
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,
