@@ -55,11 +55,11 @@ for r in rows:
 PY
 
 echo
-echo "== 2. wall time (best of 3) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
+echo "== 2. wall time (best of 5, runs interleaved) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
 printf "%-34s %8s %9s %8s %9s %7s %12s\n" dem pixels gdaldem_s RSS_MiB mask_s RSS_MiB mask/gdaldem
 for dem in "$fbm" $largest; do
-  read -r g_s g_rss < <(scripts/measure.py 3 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q)
-  read -r m_s m_rss < <(scripts/measure.py 3 $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
+  { read -r g_s g_rss; read -r m_s m_rss; } < <(scripts/measure.py 5 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q \
+    :: $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
   read -r w h < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
   printf "%-34s %8s %9s %8s %9s %7s %12s\n" "$(basename "$dem")" "$((w * h))" "$g_s" "$g_rss" "$m_s" "$m_rss" \
     "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')") (target <= 1.0x)"
@@ -68,11 +68,12 @@ done
 
 fbm_pixels=$((2048 * 2048))
 echo
-echo "== 3. relief on $(basename "$fbm") (best of 3): ratio to gdaldem hillshade with the same light"
-read -r g_s _ < <(scripts/measure.py 3 gdaldem hillshade "$fbm" "$work/hs.tif" -az 315 -alt 15 -q)
-read -r r_local _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 --no-cast-shadows -q)
-read -r r_cast _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 -q)
-read -r r_multi _ < <(scripts/measure.py 3 $hs relief "$fbm" "$work/r.tif" -alt 15 -multidirectional -q)
+echo "== 3. relief on $(basename "$fbm") (best of 5, runs interleaved): ratio to gdaldem hillshade with the same light"
+{ read -r g_s _; read -r r_local _; read -r r_cast _; read -r r_multi _; } < <(scripts/measure.py 5 \
+  gdaldem hillshade "$fbm" "$work/hs.tif" -az 315 -alt 15 -q \
+  :: $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 --no-cast-shadows -q \
+  :: $hs relief "$fbm" "$work/r.tif" -az 315 -alt 15 -q \
+  :: $hs relief "$fbm" "$work/r.tif" -alt 15 -multidirectional -q)
 python3 - "$g_s" "$r_local" "$r_cast" "$r_multi" <<'PY'
 import sys
 g, local, cast, multi = map(float, sys.argv[1:])
