@@ -10,14 +10,20 @@
 #include "core/canonical.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
 
 #include "hillshadow/error.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace hillshadow {
 
@@ -146,9 +152,80 @@ std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, 
     return dst;
 }
 
+namespace {
+
+/// out[c][r] = block[r * stride + c] for an 8 x 8 block of bytes: SSE2 unpacks where there is
+/// SSE2 (every x86-64), one byte at a time elsewhere.
+void transpose_8x8(const std::uint8_t* block, std::size_t stride, std::uint8_t out[8][8]) {
+#if defined(__SSE2__)
+    __m128i r[8];
+    for (int i = 0; i < 8; ++i) r[i] = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(block + i * stride));
+    // Rows interleaved by bytes, then 16-bit pairs, then 32-bit quads: each 64-bit half of c[k]
+    // is one column, rows 0..7.
+    const __m128i a0 = _mm_unpacklo_epi8(r[0], r[1]), a1 = _mm_unpacklo_epi8(r[2], r[3]);
+    const __m128i a2 = _mm_unpacklo_epi8(r[4], r[5]), a3 = _mm_unpacklo_epi8(r[6], r[7]);
+    const __m128i b0 = _mm_unpacklo_epi16(a0, a1), b1 = _mm_unpackhi_epi16(a0, a1);
+    const __m128i b2 = _mm_unpacklo_epi16(a2, a3), b3 = _mm_unpackhi_epi16(a2, a3);
+    const __m128i c[4] = {_mm_unpacklo_epi32(b0, b2), _mm_unpackhi_epi32(b0, b2), _mm_unpacklo_epi32(b1, b3),
+                          _mm_unpackhi_epi32(b1, b3)};
+    for (int k = 0; k < 4; ++k) _mm_storeu_si128(reinterpret_cast<__m128i*>(out[2 * k]), c[k]);
+#else
+    for (int r = 0; r < 8; ++r)
+        for (int c = 0; c < 8; ++c) out[c][r] = block[std::size_t(r) * stride + c];
+#endif
+}
+
+/// from_canonical of a transposed octant, in 8 x 8 blocks: canonical rows are original
+/// columns, so each block's 8 canonical rows become 8-byte runs of 8 original rows (reversed
+/// for flip_v). Bands of 64 canonical rows per thread: one thread writes each 64-byte run.
+/// The blocks off the 8-grid at the right and bottom go cell by cell.
+void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int width, int height, const Octant& o) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    const int W = c.W, N = c.N, full_u = W - W % 8, full_v = N - N % 8;
+    const auto cell = [&](int u, int v) {
+        int x, y;
+        canonical_to_original(u, v, width, height, o, x, y);
+        dst[std::size_t(y) * width + x] = src[std::size_t(v) * W + u];
+    };
+#pragma omp parallel for schedule(static)
+    for (int band = 0; band < N; band += 64) {
+        const int band_end = std::min(N, band + 64);
+        for (int u0 = 0; u0 < full_u; u0 += 8)
+            for (int v0 = band; v0 + 8 <= std::min(band_end, full_v); v0 += 8) {
+                std::uint8_t t[8][8];
+                transpose_8x8(src + std::size_t(v0) * W + u0, std::size_t(W), t);
+                for (int k = 0; k < 8; ++k) {
+                    const int y = o.flip_u ? W - 1 - (u0 + k) : u0 + k;
+                    std::uint64_t run;
+                    std::memcpy(&run, t[k], 8);
+                    if (o.flip_v) run = __builtin_bswap64(run);  // little-endian: byte r -> 7 - r
+                    const int x = o.flip_v ? N - 8 - v0 : v0;
+                    std::memcpy(dst + std::size_t(y) * width + x, &run, 8);
+                }
+            }
+        for (int v = band; v < band_end; ++v)
+            for (int u = (v < full_v ? full_u : 0); u < W; ++u) cell(u, v);
+    }
+}
+
+}  // namespace
+
+/// Masks (one byte per cell): the transposed octants by 8 x 8 block transposes.
+template <>
+std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o) {
+    if (!o.transpose || std::endian::native != std::endian::little) {
+        std::vector<std::uint8_t> dst(src.size());
+        for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
+            for (int k = 0; k < n; ++k, oi += step) dst[std::size_t(oi)] = src[ci + k];
+        });
+        return dst;
+    }
+    std::vector<std::uint8_t> dst(src.size());
+    from_canonical_transposed(src.data(), dst.data(), width, height, o);
+    return dst;
+}
+
 template std::vector<float> to_canonical(const std::vector<float>&, int, int, const Octant&);
-template std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>&, int, int,
-                                                  const Octant&);
 template std::vector<std::uint8_t> to_canonical(const std::vector<std::uint8_t>&, int, int,
                                                 const Octant&);
 

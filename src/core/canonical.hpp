@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "hillshadow/light.hpp"
@@ -46,5 +47,8 @@ std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, co
 /// Copies a canonical-layout grid back into the original layout (cache-blocked).
 template <typename T>
 std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
+/// Masks: transposed octants by 8 x 8 block transposes (canonical.cpp).
+template <>
+std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o);
 
 }  // namespace hillshadow::core

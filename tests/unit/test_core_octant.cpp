@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <utility>
+#include <vector>
 
+#include "core/canonical.hpp"
 #include "exactness.hpp"
 #include "terrains.hpp"
 
@@ -98,6 +102,33 @@ TEST(Octant, RejectsBadParameters) {
     EXPECT_THROW(canonical_light({0.0, 10.0, 0.0, 1.0, 1.0, 1.0}), UsageError);
     EXPECT_THROW(canonical_light({0.0, 10.0, 1.0, 1.0, -1.0, 1.0}), UsageError);
     EXPECT_TRUE(canonical_light({0.0, -5.0, 1.0, 1.0, 1.0, 1.0}).below_horizon);
+}
+
+}  // namespace
+}  // namespace hillshadow::test
+
+namespace hillshadow::test {
+namespace {
+
+// Every octant, sizes on and off the 8 x 8 blocks of the byte path: from_canonical puts each
+// canonical cell where canonical_to_original says, and undoes to_canonical.
+TEST(Octant, ByteCopiesMatchTheCellMapping) {
+    std::uint32_t state = 12345;
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {8, 8}, {9, 8}, {8, 9}, {37, 53}, {64, 64}, {130, 17}, {200, 131}})
+        for (int bits = 0; bits < 8; ++bits) {
+            const Octant o{bool(bits & 1), bool(bits & 2), bool(bits & 4)};
+            std::vector<std::uint8_t> original(std::size_t(w) * h);
+            for (auto& b : original) b = std::uint8_t((state = state * 1664525u + 1013904223u) >> 24);
+            const std::vector<std::uint8_t> canonical = core::to_canonical(original, w, h, o);
+            ASSERT_EQ(core::from_canonical(canonical, w, h, o), original) << w << "x" << h << " octant " << bits;
+            const core::CanonicalSize c = core::canonical_size(w, h, o);
+            for (int v = 0; v < c.N; ++v)
+                for (int u = 0; u < c.W; ++u) {
+                    int x, y;
+                    core::canonical_to_original(u, v, w, h, o, x, y);
+                    ASSERT_EQ(canonical[std::size_t(v) * c.W + u], original[std::size_t(y) * w + x]);
+                }
+        }
 }
 
 }  // namespace
