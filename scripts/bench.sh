@@ -85,22 +85,21 @@ PY
 
 echo
 echo "== 4. a day at 10-minute steps on $(basename "$fbm") (2026-06-21 in America/Chicago, UTM 16N, the place from the CRS)"
-read -r one_s _ < <(scripts/measure.py 3 $hs mask "$fbm" "$work/m.tif" --time 2026-06-21T12:00Z -q)
-t0=$(date +%s.%N)
-$hs series "$fbm" --date 2026-06-21 --tz America/Chicago --step 10m --products sunhours,firstlight,lastlight -o "$work/day" -q
-t1=$(date +%s.%N)
-python3 - "$one_s" "$t0" "$t1" "$work/day_sunhours.tif" "$hs" "$fbm" "$g_s" <<'PY'
+# The day, a standalone mask and gdaldem, interleaved (best of 2 each).
+{ read -r total _; read -r one_s _; read -r g_day _; } < <(scripts/measure.py 2 \
+  $hs series "$fbm" --date 2026-06-21 --tz America/Chicago --step 10m --products sunhours,firstlight,lastlight -o "$work/day" -q \
+  :: $hs mask "$fbm" "$work/m.tif" --time 2026-06-21T12:00Z -q :: gdaldem hillshade "$fbm" "$work/hs.tif" -az 315 -alt 15 -q)
+python3 - "$one_s" "$total" "$work/day_sunhours.tif" "$hs" "$fbm" "$g_day" <<'PY'
 import json, subprocess, sys
-one, t0, t1, gdaldem = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[7])
-sun = json.loads(subprocess.run([sys.argv[5], "sun", "--dem", sys.argv[6], "--time", "2026-06-21T12:00", "--tz", "America/Chicago", "--json"],
+one, total, gdaldem = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[6])
+sun = json.loads(subprocess.run([sys.argv[4], "sun", "--dem", sys.argv[5], "--time", "2026-06-21T12:00", "--tz", "America/Chicago", "--json"],
                                 capture_output=True, text=True).stdout)
 from datetime import datetime
 rise, sset = (datetime.fromisoformat(sun[k]) for k in ("sunrise", "sunset"))
 steps = int((sset - rise).total_seconds() // 600) + 1
-total = t1 - t0
 print(f"   {steps} steps in {total:.2f} s: {total / steps:.3f} s per step; standalone mask {one:.3f} s;"
       f" per-step / mask = {total / steps / one:.2f}x (target <= 0.5x)")
-print(f"   whole day {total:.1f} s / one gdaldem hillshade ({gdaldem:.3f} s, section 3) = {total / gdaldem:.0f}x (target <= 35x)")
+print(f"   whole day {total:.1f} s / one gdaldem hillshade ({gdaldem:.3f} s) = {total / gdaldem:.0f}x (target <= 35x)")
 print(f"   whole day {total:.1f} s vs 221 s for WhiteboxTools TimeInDaylight (measured once, not in this run): {221 / total:.0f}x faster (target >= 10x)")
 PY
 
@@ -122,9 +121,10 @@ with open(sys.argv[2], "w") as f:
         f.write(f"{i},{g[0] + (c + 0.5) * g[1]},{g[3] + (r + 0.5) * g[5]}\n")
 PY
 day=(--date 2026-06-21 --tz America/Chicago --step 10m -q)
-read -r s_hours _ < <(scripts/measure.py 1 $hs series "$fbm" "${day[@]}" --products sunhours -o "$work/d1")
-read -r s_beam _ < <(scripts/measure.py 1 $hs series "$fbm" "${day[@]}" --products sunhours,beam -o "$work/d2")
-read -r p_auto _ < <(scripts/measure.py 1 $hs points "$fbm" "$work/points.csv" "${day[@]}" -o "$work/p_auto.csv")
+# Best of 2, interleaved.
+{ read -r s_hours _; read -r s_beam _; read -r p_auto _; } < <(scripts/measure.py 2 \
+  $hs series "$fbm" "${day[@]}" --products sunhours -o "$work/d1" :: $hs series "$fbm" "${day[@]}" --products sunhours,beam -o "$work/d2" \
+  :: $hs points "$fbm" "$work/points.csv" "${day[@]}" -o "$work/p_auto.csv")
 read -r p_smap _ < <(scripts/measure.py 1 $hs points "$fbm" "$work/points.csv" "${day[@]}" -o "$work/p_smap.csv" --engine smap)
 cmp -s "$work/p_auto.csv" "$work/p_smap.csv" && same="identical" || same="DIFFERENT"
 python3 - "$s_hours" "$s_beam" "$p_auto" "$p_smap" "$same" <<'PY'
