@@ -16,6 +16,7 @@
 namespace hillshadow {
 namespace {
 
+using test::error_of;
 using test::fmt;
 using test::KeyBuilder;
 using test::MaxError;
@@ -216,15 +217,6 @@ TEST(GeodesyAzimuth, GridNorthAndEastOfAUtmPoint) {
 }
 
 // ---- Errors ---------------------------------------------------------------------------------
-
-std::string error_of(const Dem& dem) {
-    try {
-        dem_geodesy(dem);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
 
 TEST(GeodesyErrors, UnknownCrsIsNamedAndPixelSizeFallsBack) {
     // EPSG:3999 is no CRS in PROJ's database.

@@ -20,6 +20,7 @@
 namespace hillshadow {
 namespace {
 
+using test::error_of;
 using test::KeyBuilder;
 using test::MaxError;
 using namespace hillshadow::sun;
@@ -220,15 +221,6 @@ TEST(GeodesyProj, EquivalentCrsIsProjsEquivalence) {
     EXPECT_EQ(equivalent_crs(nad83, test::dem_around(feet, 390000, 3817500, 30, 30).georef), false);
     // Not located: no answer.
     EXPECT_FALSE(equivalent_crs(nad83, test::dem_around(GeoTiffTags{}, 0, 0, 1, 1).georef).has_value());
-}
-
-std::string error_of(const Dem& dem) {
-    try {
-        dem_geodesy(dem);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 TEST(GeodesyProj, WhatPROJCannotLocateIsNamed) {

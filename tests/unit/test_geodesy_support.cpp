@@ -1,5 +1,8 @@
 #include "unit/test_geodesy_support.hpp"
 
+#include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -90,5 +93,14 @@ double lon_diff(double a, double b) { return std::remainder(a - b, 360.0); }
 void MaxError::add(double error) { max_ = std::max(max_, std::abs(error)); }
 
 MaxError::~MaxError() { std::cout << "[ max error ] " << what_ << ": " << max_ << "\n"; }
+
+std::string error_of(const Dem& dem) {
+    try {
+        dem_geodesy(dem);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
 
 }  // namespace hillshadow::test

@@ -56,6 +56,9 @@ std::vector<double> geodsolve_inverse(double lat1, double lon1, double lat2, dou
 /// Difference of two longitudes, reduced to [-180, 180].
 double lon_diff(double a, double b);
 
+/// dem_geodesy's error message for dem, or "(no error)".
+std::string error_of(const Dem& dem);
+
 /// Running maximum of an error, printed at the end of a test for the record.
 class MaxError {
 public:
