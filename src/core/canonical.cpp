@@ -143,12 +143,22 @@ std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, co
     return dst;
 }
 
+namespace {
+
+/// from_canonical's general copy, by row segments.
 template <typename T>
-std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
-    std::vector<T> dst(src.size());
+void copy_from_canonical(const std::vector<T>& src, std::vector<T>& dst, int width, int height, const Octant& o) {
     for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
         for (int k = 0; k < n; ++k, oi += step) dst[std::size_t(oi)] = src[ci + k];
     });
+}
+
+}  // namespace
+
+template <typename T>
+std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
+    std::vector<T> dst(src.size());
+    copy_from_canonical(src, dst, width, height, o);
     return dst;
 }
 
@@ -213,15 +223,11 @@ void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int w
 /// Masks (one byte per cell): the transposed octants by 8 x 8 block transposes.
 template <>
 std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o) {
-    if (!o.transpose || std::endian::native != std::endian::little) {
-        std::vector<std::uint8_t> dst(src.size());
-        for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
-            for (int k = 0; k < n; ++k, oi += step) dst[std::size_t(oi)] = src[ci + k];
-        });
-        return dst;
-    }
     std::vector<std::uint8_t> dst(src.size());
-    from_canonical_transposed(src.data(), dst.data(), width, height, o);
+    if (o.transpose && std::endian::native == std::endian::little)
+        from_canonical_transposed(src.data(), dst.data(), width, height, o);
+    else
+        copy_from_canonical(src, dst, width, height, o);
     return dst;
 }
 

@@ -199,17 +199,10 @@ bool pieces_have_silhouette(const double* A, const double* B, int cuts, std::siz
     return false;
 }
 
-/// Whether every cell that element's own-line segment can touch is nodata (row = its cell
-/// ib'): then classify_element_general finds no valid sample and gives ElementInfo{} (White,
-/// no bounds), which a void's interior gets here without its scalar scans. The plan's cells
-/// include every cell range_stats reads (floor(lo) .. ceil(hi)).
-bool own_cells_all_nodata(const float* row, const LinePlan& plan) {
-    for (int c = plan.first_cell[1]; c <= plan.last_cell[1]; ++c)
-        if (!std::isnan(row[c])) return false;
-    return true;
-}
-
-/// own_cells_all_nodata for each of n consecutive beams from row's cell on.
+/// Whether every cell that the own-line segments of n consecutive beams can touch is nodata
+/// (row = the first beam's cell ib'): then classify_element_general finds no valid sample
+/// and gives ElementInfo{} (White, no bounds), which a void's interior gets here without its
+/// scalar scans. The plan's cells include every cell range_stats reads (floor(lo) .. ceil(hi)).
 bool run_all_nodata(const float* row, int n, const LinePlan& plan) {
     for (int c = plan.first_cell[1]; c <= plan.last_cell[1] + n - 1; ++c)
         if (!std::isnan(row[c])) return false;
@@ -325,7 +318,7 @@ namespace {
         const int b = lo + i;
         ElementInfo& e = info[b - beam_begin];
         if (std::isnan(sums[i])) {  // nodata touched: the conservative rules
-            e = own_cells_all_nodata(own_row + i, plan) ? ElementInfo{} : classify_element_general(g, geo, b, v);
+            e = run_all_nodata(own_row + i, 1, plan) ? ElementInfo{} : classify_element_general(g, geo, b, v);
             continue;
         }
         // The own line's kinks are all cuts, so its extremes over the segment are at cuts.

@@ -31,17 +31,30 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
     if (progress) progress(1.0);
 }
 
-template <typename PixelFn>
-std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
-                                     const Progress& progress, std::size_t* samples,
-                                     PixelFn&& shadowed, double above_ground = 0.0) {
+/// The canonical-layout mask of rect, one row at a time in parallel: row(v, out, count)
+/// writes canonical row v's rect.W states to out and adds the samples it tested to *count
+/// (count is null when samples are not wanted).
+template <typename RowFn>
+std::vector<std::uint8_t> query_rows(const CanonicalRect& rect, int threads, const Progress& progress,
+                                     std::size_t* samples, RowFn&& row) {
     std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
     std::atomic<std::size_t> total{0};
     for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
         std::size_t count = 0;
-        const int v = rect.v0 + r;
+        row(rect.v0 + r, mask.data() + std::size_t(r) * rect.W, samples ? &count : nullptr);
+        if (samples) total.fetch_add(count, std::memory_order_relaxed);
+    });
+    if (samples) *samples = total.load();
+    return mask;
+}
+
+/// query_rows with a per-pixel test shadowed(P, count) of the grid points at their heights.
+template <typename PixelFn>
+std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
+                                     const Progress& progress, std::size_t* samples,
+                                     PixelFn&& shadowed, double above_ground = 0.0) {
+    return query_rows(rect, threads, progress, samples, [&](int v, std::uint8_t* out, std::size_t* count) {
         const float* row = g.row(v);
-        std::uint8_t* out = mask.data() + std::size_t(r) * rect.W;
         for (int i = 0; i < rect.W; ++i) {
             const int u = rect.u0 + i;
             if (std::isnan(row[u])) {
@@ -49,12 +62,18 @@ std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const Canonic
                 continue;
             }
             const core::QueryPoint P{double(u), double(v), double(row[u]) + above_ground};
-            out[i] = shadowed(P, samples ? &count : nullptr) ? kMaskShadow : kMaskLit;
+            out[i] = shadowed(P, count) ? kMaskShadow : kMaskLit;
         }
-        if (samples) total.fetch_add(count, std::memory_order_relaxed);
     });
-    if (samples) *samples = total.load();
-    return mask;
+}
+
+/// query_rows with the SMap's row kernel.
+std::vector<std::uint8_t> query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g,
+                                          const CanonicalRect& rect, int threads, const Progress& progress,
+                                          std::size_t* samples, double above_ground) {
+    return query_rows(rect, threads, progress, samples, [&](int v, std::uint8_t* out, std::size_t* count) {
+        core::smap_query_row(smap, g, v, rect.u0, rect.u0 + rect.W, above_ground, out, count);
+    });
 }
 
 }  // namespace
@@ -141,26 +160,6 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
         for (int v = 0; v < geo.N; ++v) core::doubling_step_line(geo, colour.data(), dist, v, smap.next.data());
     }
 }
-
-namespace {
-
-/// smap_query_row over the rows of rect, in parallel.
-std::vector<std::uint8_t> query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g,
-                                          const CanonicalRect& rect, int threads, const Progress& progress,
-                                          std::size_t* samples, double above_ground) {
-    std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
-    std::atomic<std::size_t> total{0};
-    for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
-        std::size_t count = 0;
-        core::smap_query_row(smap, g, rect.v0 + r, rect.u0, rect.u0 + rect.W, above_ground,
-                             mask.data() + std::size_t(r) * rect.W, samples ? &count : nullptr);
-        if (samples) total.fetch_add(count, std::memory_order_relaxed);
-    });
-    if (samples) *samples = total.load();
-    return mask;
-}
-
-}  // namespace
 
 std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::CanonicalGrid& g,
                                           int threads, const Progress& progress,
