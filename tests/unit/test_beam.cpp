@@ -100,36 +100,54 @@ TEST(Beam, PlanesOfSeveralSlopesAndAspectsEqualTheClosedForm) {
     }
 }
 
+// 19 samples: run_series accumulates its masks in batches, so this crosses two batch
+// boundaries and ends in a partial one; a sample without DNI and one below the horizon.
+// The sums are compared bit for bit: they are added in the same order as here.
 TEST(Beam, CastShadowsAndNodata) {
     Terrain t = with_voids(fbm(60, 50, 3, 80.0), 1);
     std::vector<SeriesSample> samples;
-    for (int k = 0; k < 6; ++k) {
-        SeriesSample s{1e9 + 1800.0 * k, 0.5, 8.0 + 0.5 * k, canonical_light({90.0 + 20 * k, 10.0 + 5 * k, 1.0, 1.0, 1.0, 1.0})};
-        s.grid_azimuth_deg = 90.0 + 20 * k;
-        s.altitude_deg = 10.0 + 5 * k;
-        s.dni_wm2 = 700.0;
+    for (int k = 0; k < 19; ++k) {
+        const double az = 60.0 + 12 * k, alt = k == 18 ? -2.0 : 5.0 + 4 * k;
+        SeriesSample s{1e9 + 1800.0 * k, 0.5, 8.0 + 0.5 * k, canonical_light({az, alt, 1.0, 1.0, 1.0, 1.0})};
+        s.grid_azimuth_deg = az;
+        s.altitude_deg = alt;
+        s.dni_wm2 = k == 7 || k == 18 ? 0.0 : 700.0 + 10 * k;
         samples.push_back(s);
     }
     SeriesProducts products;
-    products.beam = true;
+    products.beam = products.incidence = true;
     const SeriesResult r = run_series(t.h, t.width, t.height, {0, 0, t.width, t.height}, samples, products, {}, {}, {});
     const std::vector<double> normals = surface_normals(t.h, t.width, t.height, {0, 0, t.width, t.height}, products.ground);
-    std::vector<double> expected(t.h.size(), 0.0);
+    std::vector<double> expected(t.h.size(), 0.0), weight(t.h.size(), 0.0);
+    std::vector<float> hours(t.h.size(), 0.0f);
+    std::size_t shadowed = 0;
     for (const SeriesSample& s : samples) {
         const auto m = shadow_mask(t.h, t.width, t.height, s.light, {});
         double sun[3];
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
+        const double energy = s.dni_wm2 * s.weight_hours;
         for (std::size_t i = 0; i < m.size(); ++i) {
+            if (m[i] != kMaskLit) {
+                shadowed += m[i] == kMaskShadow;
+                continue;
+            }
+            hours[i] += float(s.weight_hours);
+            if (!(energy > 0)) continue;
             const double c = normals[3 * i] * sun[0] + normals[3 * i + 1] * sun[1] + normals[3 * i + 2] * sun[2];
-            if (m[i] == kMaskLit && c > 0) expected[i] += s.dni_wm2 * c * s.weight_hours;
+            if (c > 0) expected[i] += energy * c;
+            weight[i] += energy;
         }
     }
+    EXPECT_GT(shadowed, t.h.size());  // cast shadows matter here
     for (std::size_t i = 0; i < t.h.size(); ++i) {
         if (std::isnan(t.h[i])) {
             EXPECT_TRUE(std::isnan(r.beam[i]));
             continue;
         }
-        EXPECT_NEAR(r.beam[i], expected[i], 1e-6 * (1 + expected[i])) << i;
+        EXPECT_EQ(r.beam_sum[i], expected[i]) << i;
+        EXPECT_EQ(r.normal_sum[i], weight[i]) << i;
+        EXPECT_EQ(r.sunhours[i], hours[i]) << i;
+        EXPECT_EQ(r.beam[i], float(expected[i])) << i;
     }
 }
 
