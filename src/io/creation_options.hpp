@@ -11,7 +11,11 @@ enum class BigTiffMode { Yes, No, IfNeeded, IfSafer };
 
 struct GTiffOptions {
     Compression compression = Compression::Deflate;
-    int zlevel = 6;       ///< DEFLATE level, 1..9
+    /// DEFLATE level, 1..9. Default 1, not GDAL's 6: measured with libdeflate on 8 KB strips,
+    /// a 2048^2 mask compresses 3.3x faster at level 1 for a file 22% larger (383 vs 313 KB,
+    /// against 4.2 MB uncompressed), a Float32 product 3.7x faster for 26% larger; at level 6
+    /// compressing was a sixth of a mask run's time.
+    int zlevel = 1;
     int predictor = 1;    ///< 1 none, 2 horizontal, 3 floating point
     bool tiled = false;
     int block_x = 256;    ///< tile width (tiled only)
