@@ -1,6 +1,7 @@
 # Command line: main.cpp dispatches, one file per subcommand.
 set(HILLSHADOW_CLI_SOURCES
   src/cli/main.cpp
+  src/cli/huge_pages.cpp
   src/cli/invocation.cpp
   src/cli/legacy_spellings.cpp
   src/cli/common_options.cpp
