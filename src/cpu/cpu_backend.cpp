@@ -104,7 +104,7 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     float lo = g.min_height, hi = g.max_height;
     const std::ptrdiff_t n = std::ptrdiff_t(g.h.size());
     const float* h = g.h.data();
-#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
+#pragma omp parallel for simd schedule(static) reduction(min : lo) reduction(max : hi)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (h[i] > hi) hi = h[i];  // NaN compares false
         if (h[i] < lo) lo = h[i];
