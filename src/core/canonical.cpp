@@ -132,13 +132,30 @@ void for_each_segment_tiled(int width, int height, const Octant& o, F&& visit) {
     }
 }
 
+/// to[k * to_step] = from[k * from_step] for k < n, one of the steps 1. The steps of the
+/// untransposed octants, +1 and -1 on both sides, get loops with a constant step, which the
+/// compiler vectorises (a reversed row of a flipped octant included); a transposed octant's
+/// step is a row of the grid.
+template <typename T>
+void copy_segment(const T* from, std::ptrdiff_t from_step, T* to, std::ptrdiff_t to_step, int n) {
+    if (from_step == 1 && to_step == 1) {
+        std::memcpy(to, from, std::size_t(n) * sizeof(T));
+    } else if (from_step == -1 || to_step == -1) {  // the other step is 1
+        const T* last = from_step == -1 ? from - (n - 1) : from;
+        T* out = to_step == -1 ? to - (n - 1) : to;
+        for (int k = 0; k < n; ++k) out[k] = last[n - 1 - k];
+    } else {
+        for (int k = 0; k < n; ++k) to[k * to_step] = from[k * from_step];
+    }
+}
+
 }  // namespace
 
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
     std::vector<T> dst(src.size());
     for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
-        for (int k = 0; k < n; ++k, oi += step) dst[ci + k] = src[std::size_t(oi)];
+        copy_segment(src.data() + oi, step, dst.data() + ci, 1, n);
     });
     return dst;
 }
@@ -149,7 +166,7 @@ namespace {
 template <typename T>
 void copy_from_canonical(const std::vector<T>& src, std::vector<T>& dst, int width, int height, const Octant& o) {
     for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
-        for (int k = 0; k < n; ++k, oi += step) dst[std::size_t(oi)] = src[ci + k];
+        copy_segment(src.data() + ci, 1, dst.data() + oi, step, n);
     });
 }
 

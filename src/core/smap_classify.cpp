@@ -166,11 +166,12 @@ LinePlan make_line_plan(const SMapGeometry& geo, int v) {
         }
     for (int i = 1; i < n; ++i)  // insertion sort of at most 8 cuts (at most 2 per line)
         for (int j = i; j > 0 && cuts[j].t < cuts[j - 1].t; --j) std::swap(cuts[j], cuts[j - 1]);
-    plan.cuts = n;
+    plan.cuts = 0;
     plan.first_cell.fill(1 << 30);
     plan.last_cell.fill(-(1 << 30));
     for (int j = 0; j < n; ++j) {
-        plan.t[j] = cuts[j].t;
+        const int at = plan.cuts;
+        plan.t[at] = cuts[j].t;
         for (int k = 0; k < 3; ++k) {
             const double pos = frac[k] + cuts[j].t;
             int cell = int(std::floor(pos));
@@ -179,11 +180,17 @@ LinePlan make_line_plan(const SMapGeometry& geo, int v) {
                 cell = cuts[j].integer;
                 w = 0.0;
             }
-            plan.cell[j][k] = cell;
-            plan.weight[j][k] = w;
+            plan.cell[at][k] = cell;
+            plan.weight[at][k] = w;
             plan.first_cell[k] = std::min(plan.first_cell[k], cell);
             plan.last_cell[k] = std::max(plan.last_cell[k], cell + 1);
         }
+        // A cut that reads the very cells at the very weights of the one before it gives the
+        // same heights, so the same A and B, on every beam: a zero-length piece whose only
+        // point is already a cut, which changes no decision and no extreme (the sums only
+        // detect NaN). Such twins appear where several lines cross an integer at the same t:
+        // every line at Lu = 0 (a light along a grid axis), which made 8 cuts of 4.
+        if (at == 0 || plan.cell[at] != plan.cell[at - 1] || plan.weight[at] != plan.weight[at - 1]) ++plan.cuts;
     }
     return plan;
 }
