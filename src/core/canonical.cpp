@@ -152,11 +152,16 @@ void copy_segment(const T* from, std::ptrdiff_t from_step, T* to, std::ptrdiff_t
 }  // namespace
 
 template <typename T>
+void to_canonical(const T* src, int width, int height, const Octant& o, T* dst) {
+    for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
+        copy_segment(src + oi, step, dst + ci, 1, n);
+    });
+}
+
+template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
     std::vector<T> dst(src.size());
-    for_each_segment_tiled(width, height, o, [&](std::size_t ci, std::ptrdiff_t oi, std::ptrdiff_t step, int n) {
-        copy_segment(src.data() + oi, step, dst.data() + ci, 1, n);
-    });
+    to_canonical(src.data(), width, height, o, dst.data());
     return dst;
 }
 
@@ -248,6 +253,7 @@ std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, i
     return dst;
 }
 
+template void to_canonical(const float*, int, int, const Octant&, float*);
 template std::vector<float> to_canonical(const std::vector<float>&, int, int, const Octant&);
 template std::vector<std::uint8_t> to_canonical(const std::vector<std::uint8_t>&, int, int,
                                                 const Octant&);

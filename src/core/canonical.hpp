@@ -40,7 +40,10 @@ inline void original_to_canonical(int x, int y, int width, int height, const Oct
     v = o.flip_v ? c.N - 1 - vv : vv;
 }
 
-/// Copies an original-layout grid into canonical layout (cache-blocked).
+/// Copies an original-layout grid into canonical layout (cache-blocked): into dst, which
+/// holds width * height elements (every one is written, on every thread), or a new vector.
+template <typename T>
+void to_canonical(const T* src, int width, int height, const Octant& o, T* dst);
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
 

@@ -12,13 +12,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/buffer.hpp"
+
 namespace hillshadow::core {
 
 /// A heightmap in the canonical frame: W x N, row v = h[v*W ... v*W + W-1], nodata as NaN.
 struct CanonicalGrid {
     int W = 0;
     int N = 0;
-    std::vector<float> h;
+    Buffer<float> h;  ///< written whole by its maker (core/buffer.hpp)
     float max_height = -INFINITY;  ///< highest valid cell (for the brute force's early exit)
     /// Lowest valid cell, when the grid's maker knows it (make_canonical_grid); +inf otherwise,
     /// and then make_geometry scans the grid for it.

@@ -127,7 +127,7 @@ enum class LinkKind { Improved, Plain };
 struct SMap {
     SMapGeometry geo;
     LinkKind kind = LinkKind::Improved;
-    std::vector<std::int32_t> next;  ///< stride * N links
+    Buffer<std::int32_t> next;  ///< stride * N links, written whole by the pass that builds them
 };
 
 /// Pass0 + Pass1 for the beams [beam_begin, beam_end) in one sweep of v upward (toward P),

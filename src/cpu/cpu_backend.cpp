@@ -99,7 +99,8 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     const core::CanonicalSize size = core::canonical_size(width, height, octant);
     g.W = size.W;
     g.N = size.N;
-    g.h = core::to_canonical(heights, width, height, octant);
+    g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
+    core::to_canonical(heights.data(), width, height, octant, g.h.data());
     // The height range, once per grid and octant instead of once per light (make_geometry).
     float lo = g.min_height, hi = g.max_height;
     const std::ptrdiff_t n = std::ptrdiff_t(g.h.size());

@@ -57,7 +57,7 @@ CanonicalGrid make_grid(int W, int N, std::vector<float> h) {
     CanonicalGrid g;
     g.W = W;
     g.N = N;
-    g.h = std::move(h);
+    g.h.assign(h.begin(), h.end());
     for (float x : g.h)
         if (x > g.max_height) g.max_height = x;  // NaN compares false
     return g;
