@@ -1,6 +1,7 @@
 // Pass1 of the SMap (Sakalauskas, "Hybrid Terrain Shadow Ray Casting", section 6 "Finding
 // black V" and section 9 "Choosing better NextV values"); see core/smap.hpp.
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/smap.hpp"
@@ -45,6 +46,11 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
     const bool improved = smap.kind == LinkKind::Improved;
     constexpr double kNoBound = -std::numeric_limits<double>::infinity();  // plain links
     std::vector<BlackLineStack> stacks(std::size_t(beam_end - beam_begin));
+    // The highest q_hi of each stack (its bottom's: q_hi decreases up the stack), -inf when
+    // empty. nearest_above finds no line exactly when this is <= the threshold, which is
+    // what ~90% of the elements of a fBm DEM get (the stacks hold ~1 line): that answer comes
+    // from this flat array, without reading the stack.
+    std::vector<double> highest(stacks.size(), -std::numeric_limits<double>::infinity());
     ElementInfo infos[kMaxBlock];
     // Lines in increasing v: every line's links point to lines already swept.
     const int lines = line_end < 0 ? geo.N : std::min(line_end, geo.N);
@@ -59,10 +65,15 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
         // also tells the compiler that the stores cannot change geo's tables).
         std::int32_t* const out = smap.next.data() + geo.index(first, v);
         BlackLineStack* const line_stacks = stacks.data() + (first - beam_begin);
+        double* const line_highest = highest.data() + (first - beam_begin);
         for (int i = 0; i < last - first; ++i) {
             const ElementInfo& info = infos[i];
-            out[i] = line_stacks[i].nearest_above(improved ? info.q_lo - slack : kNoBound);
-            if (info.black) line_stacks[i].push({v, info.q_hi});
+            const double threshold = improved ? info.q_lo - slack : kNoBound;
+            out[i] = line_highest[i] > threshold ? line_stacks[i].nearest_above(threshold) : kNoLink;
+            if (info.black) {
+                line_stacks[i].push({v, info.q_hi});
+                line_highest[i] = std::max(line_highest[i], info.q_hi);
+            }
         }
     }
 }
