@@ -12,7 +12,8 @@
 #     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read;
 #  8. scale: `mask` time and peak RSS from 1024^2 to 16384^2 fBm (8192^2 with --quick), with
 #     the per-pixel targets and a log-log plot, bench-scale.png (scripts/bench-scale.sh).
-# DEMs: a 2048x2048 synthetic fBm and the largest shared DEM (when ../shared is there).
+# DEMs: a 2048x2048 synthetic fBm (Float32, and an Int16 copy for section 2) and the largest
+# shared DEM (when ../shared is there).
 # usage: scripts/bench.sh [--quick]   (--quick: fewer lights, no brute force on the large DEM)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +27,10 @@ echo "== hillshadow $($hs --version | cut -d' ' -f2), $(gdalinfo --version)"
 
 fbm=$work/fbm2048.tif
 $bench --write-fbm "$fbm" 2048
+# The same terrain as Int16 metres from 500 to 4000 m: high mountains stored as most DEMs are
+# (reading Int16 halves gdaldem's decoding, so its ratio is the harder one).
+fbm16=$work/fbm2048_int16.tif
+gdal_translate -q -ot Int16 -scale -480 480 500 4000 -co COMPRESS=DEFLATE "$fbm" "$fbm16"
 # The largest shared DEM by pixel count (not file size: most are compressed).
 largest=$(for f in ../shared/data/dem/*.tif; do [ -e "$f" ] || continue
   gdalinfo -json "$f" | python3 -c 'import json,sys; w,h=json.load(sys.stdin)["size"]; print(w*h, sys.argv[1])' "$f"
@@ -57,7 +62,7 @@ PY
 echo
 echo "== 2. wall time (best of 5, runs interleaved) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
 printf "%-34s %8s %9s %8s %9s %7s %12s\n" dem pixels gdaldem_s RSS_MiB mask_s RSS_MiB mask/gdaldem
-for dem in "$fbm" $largest; do
+for dem in "$fbm" "$fbm16" $largest; do
   { read -r g_s g_rss; read -r m_s m_rss; } < <(scripts/measure.py 5 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q \
     :: $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
   read -r w h < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
