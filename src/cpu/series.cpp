@@ -28,24 +28,37 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// Masks accumulated together: each pixel's sums are then read and written once per batch
-/// instead of once per sample, and its normal read once per batch. On 2048^2 the per-sample
-/// pass read 24 bytes of normal and 16 of sums per pixel, ~170 MB a sample, and was
-/// memory-bound. The sums are still added sample by sample in time order, so every product
-/// is bit-identical to accumulating each mask on its own. Only beam and incidence pay for
-/// the batch's masks (kBeamBatch bytes per pixel, less than the 24 of the normals).
+/// Hours, first and last light of one mask.
+void accumulate_hours(const std::vector<std::uint8_t>& mask, const SeriesSample& s, SeriesResult& r) {
+    const std::size_t n = mask.size();
+    const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
+    const bool hours = !r.sunhours.empty(), first = !r.firstlight.empty(), last = !r.lastlight.empty();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (mask[i] != kMaskLit) continue;
+        if (hours) r.sunhours[i] += w;
+        if (first && std::isnan(r.firstlight[i])) r.firstlight[i] = clock;
+        if (last) r.lastlight[i] = clock;
+    }
+}
+
+/// Beam and incidence add up masks in batches: each pixel's sums are then read and written
+/// once per batch instead of once per sample, and its normal read once per batch. On 2048^2
+/// the per-sample pass read 24 bytes of normal and 16 of sums per pixel, ~170 MB a sample,
+/// and was memory-bound. The sums are still added sample by sample in time order, so the
+/// products are bit-identical to adding each mask on its own. The batch's masks cost
+/// kBeamBatch bytes per pixel, less than the 24 of the normals.
 constexpr int kBeamBatch = 8;
 
 /// The per-sample constants of one mask of a batch.
 struct BatchedSample {
     const std::uint8_t* mask;
-    float weight, clock;
-    double sun[3];   // unit vector toward the sun (x east, y north, z up), for beam
-    double energy;   // dni_wm2 * weight_hours; 0 when the sample brings no beam
+    double sun[3];  // unit vector toward the sun (x east, y north, z up)
+    double energy;  // dni_wm2 * weight_hours; 0 when the sample brings no beam
 };
 
 BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample& s) {
-    BatchedSample b{mask.data(), float(s.weight_hours), float(s.local_clock_hours), {}, 0.0};
+    BatchedSample b{mask.data(), {}, 0.0};
     if (s.dni_wm2 > 0) {
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, b.sun);
         b.energy = s.dni_wm2 * s.weight_hours;
@@ -53,34 +66,27 @@ BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample&
     return b;
 }
 
-/// Adds a batch of masks, in time order, to the products. Only lit pixels count; beam only
-/// where the surface faces the sun, incidence's weight wherever the sample has DNI.
-void accumulate(const std::vector<BatchedSample>& batch, std::size_t pixels, const std::vector<double>& normals,
-                SeriesResult& r) {
+/// Adds a batch of masks, in time order, to beam_sum and normal_sum: lit pixels only, beam
+/// only where the surface faces the sun, incidence's weight wherever the sample has DNI.
+void accumulate_beam(const std::vector<BatchedSample>& batch, std::size_t pixels, const std::vector<double>& normals,
+                     SeriesResult& r) {
     const std::ptrdiff_t n = std::ptrdiff_t(pixels);
-    const bool hours = !r.sunhours.empty(), first = !r.firstlight.empty(), last = !r.lastlight.empty();
-    const bool beam = !r.beam_sum.empty(), incidence = !r.normal_sum.empty();
+    const bool incidence = !r.normal_sum.empty();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t p = std::size_t(i);
-        const double* nv = beam ? normals.data() + 3 * p : nullptr;
-        float hours_sum = hours ? r.sunhours[p] : 0, first_clock = first ? r.firstlight[p] : 0,
-              last_clock = last ? r.lastlight[p] : 0;
-        double beam_sum = beam ? r.beam_sum[p] : 0, normal_sum = incidence ? r.normal_sum[p] : 0;
+        bool lit = false;
+        for (const BatchedSample& s : batch) lit |= s.mask[p] == kMaskLit && s.energy > 0;
+        if (!lit) continue;  // no sample of the batch brings it beam: its sums stay as they are
+        const double* nv = normals.data() + 3 * p;
+        double beam_sum = r.beam_sum[p], normal_sum = incidence ? r.normal_sum[p] : 0;
         for (const BatchedSample& s : batch) {
-            if (s.mask[p] != kMaskLit) continue;
-            hours_sum += s.weight;
-            if (std::isnan(first_clock)) first_clock = s.clock;
-            last_clock = s.clock;
-            if (!beam || !(s.energy > 0)) continue;
+            if (s.mask[p] != kMaskLit || !(s.energy > 0)) continue;
             const double c = nv[0] * s.sun[0] + nv[1] * s.sun[1] + nv[2] * s.sun[2];
             if (c > 0) beam_sum += s.energy * c;
             normal_sum += s.energy;
         }
-        if (hours) r.sunhours[p] = hours_sum;
-        if (first) r.firstlight[p] = first_clock;
-        if (last) r.lastlight[p] = last_clock;
-        if (beam) r.beam_sum[p] = beam_sum;
+        r.beam_sum[p] = beam_sum;
         if (incidence) r.normal_sum[p] = normal_sum;
     }
 }
@@ -127,9 +133,10 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         std::vector<std::uint8_t>& mask = masks[batch.size()];
         engine.compute(samples[k].light, target, mask);
         if (on_mask) on_mask(k, mask);
-        batch.push_back(batched(mask, samples[k]));
-        if (batch.size() == masks.size() || k + 1 == total) {
-            accumulate(batch, n, normals, r);
+        accumulate_hours(mask, samples[k], r);
+        if (beam) batch.push_back(batched(mask, samples[k]));
+        if (beam && (batch.size() == masks.size() || k + 1 == total)) {
+            accumulate_beam(batch, n, normals, r);
             batch.clear();
         }
         if (progress) progress(k + 1, total);
