@@ -1,6 +1,7 @@
 // run_series: one ShadowEngine for the whole day, products accumulated in one pass per sample.
 #include "hillshadow/series.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,17 +29,30 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// Hours, first and last light of one mask.
+/// Hours, first and last light of one mask. Selects instead of branches, so that the loops
+/// vectorise (the lit pattern mispredicted): an unlit pixel adds +0.0 hours, which leaves the
+/// sum (>= +0.0) bit for bit unchanged, and keeps its clock times.
 void accumulate_hours(const std::vector<std::uint8_t>& mask, const SeriesSample& s, SeriesResult& r) {
-    const std::size_t n = mask.size();
+    const std::ptrdiff_t n = std::ptrdiff_t(mask.size());
     const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
-    const bool hours = !r.sunhours.empty(), first = !r.firstlight.empty(), last = !r.lastlight.empty();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (mask[i] != kMaskLit) continue;
-        if (hours) r.sunhours[i] += w;
-        if (first && std::isnan(r.firstlight[i])) r.firstlight[i] = clock;
-        if (last) r.lastlight[i] = clock;
+    const std::uint8_t* const m = mask.data();
+    float* const hours = r.sunhours.empty() ? nullptr : r.sunhours.data();
+    float* const first = r.firstlight.empty() ? nullptr : r.firstlight.data();
+    float* const last = r.lastlight.empty() ? nullptr : r.lastlight.data();
+#pragma omp parallel
+    {
+        if (hours) {
+#pragma omp for schedule(static) nowait
+            for (std::ptrdiff_t i = 0; i < n; ++i) hours[i] += w * float(m[i] == kMaskLit);
+        }
+        if (first) {
+#pragma omp for schedule(static) nowait
+            for (std::ptrdiff_t i = 0; i < n; ++i) first[i] = m[i] == kMaskLit && first[i] != first[i] ? clock : first[i];
+        }
+        if (last) {
+#pragma omp for schedule(static) nowait
+            for (std::ptrdiff_t i = 0; i < n; ++i) last[i] = m[i] == kMaskLit ? clock : last[i];
+        }
     }
 }
 
@@ -68,26 +82,36 @@ BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample&
 
 /// Adds a batch of masks, in time order, to beam_sum and normal_sum: lit pixels only, beam
 /// only where the surface faces the sun, incidence's weight wherever the sample has DNI.
+/// By chunks of pixels that stay in L1 (their normals and sums), samples outside and pixels
+/// inside, so that the compiler vectorises across pixels: each pixel's sums still get the
+/// same additions in the same order. Without branches (which the lit pattern mispredicts): an
+/// unlit sample, or a surface facing away, adds +0.0, which leaves a sum >= +0.0 unchanged.
 void accumulate_beam(const std::vector<BatchedSample>& batch, std::size_t pixels, const std::vector<double>& normals,
                      SeriesResult& r) {
+    constexpr std::ptrdiff_t kChunk = 256;
     const std::ptrdiff_t n = std::ptrdiff_t(pixels);
     const bool incidence = !r.normal_sum.empty();
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const std::size_t p = std::size_t(i);
-        bool lit = false;
-        for (const BatchedSample& s : batch) lit |= s.mask[p] == kMaskLit && s.energy > 0;
-        if (!lit) continue;  // no sample of the batch brings it beam: its sums stay as they are
-        const double* nv = normals.data() + 3 * p;
-        double beam_sum = r.beam_sum[p], normal_sum = incidence ? r.normal_sum[p] : 0;
+    for (std::ptrdiff_t first = 0; first < n; first += kChunk) {
+        const std::ptrdiff_t count = std::min(kChunk, n - first);
+        double beam_sum[kChunk], normal_sum[kChunk];
+        std::copy_n(r.beam_sum.data() + first, count, beam_sum);
+        if (incidence) std::copy_n(r.normal_sum.data() + first, count, normal_sum);
+        const double* const nv = normals.data() + 3 * first;
         for (const BatchedSample& s : batch) {
-            if (s.mask[p] != kMaskLit || !(s.energy > 0)) continue;
-            const double c = nv[0] * s.sun[0] + nv[1] * s.sun[1] + nv[2] * s.sun[2];
-            if (c > 0) beam_sum += s.energy * c;
-            normal_sum += s.energy;
+            if (!(s.energy > 0)) continue;  // it would add +0.0 everywhere
+            const std::uint8_t* const mask = s.mask + first;
+            const double sx = s.sun[0], sy = s.sun[1], sz = s.sun[2], e = s.energy;
+            for (std::ptrdiff_t i = 0; i < count; ++i) {
+                const double energy = e * double(mask[i] == kMaskLit);  // e or +0.0
+                const double c = nv[3 * i] * sx + nv[3 * i + 1] * sy + nv[3 * i + 2] * sz;
+                const double facing = c > 0 ? c : 0.0;  // a select of values, no arithmetic in it
+                beam_sum[i] += energy * facing;
+                normal_sum[i] += energy;
+            }
         }
-        r.beam_sum[p] = beam_sum;
-        if (incidence) r.normal_sum[p] = normal_sum;
+        std::copy_n(beam_sum, count, r.beam_sum.data() + first);
+        if (incidence) std::copy_n(normal_sum, count, r.normal_sum.data() + first);
     }
 }
 

@@ -5,3 +5,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/cpu/series.cpp
   src/cpu/points.cpp
 )
+# The beam sums select between computed values (c > 0 ? c : 0): under -ftrapping-math (the
+# default) GCC does not if-convert a comparison that could trap, so the loop stayed scalar.
+# Nothing here enables floating-point traps; results are unchanged (no reassociation).
+set_source_files_properties(src/cpu/series.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
