@@ -109,6 +109,11 @@ public:
     /// The highest valid height of every source, reading them all (the fallback bound).
     double highest_height() const;
 
+    /// What a run holds in memory per pixel of the windows it reads, for read()'s check
+    /// against the memory available: by default a mask's (about 20 bytes); a series holds
+    /// its products and masks as well.
+    void set_peak_bytes_per_pixel(double bytes) { peak_bytes_per_pixel_ = bytes; }
+
 private:
     void add_tiff(const std::string& path, const std::string& band);
     void add_vrt(const std::string& path, const std::string& band);
@@ -121,6 +126,7 @@ private:
     std::vector<MosaicSource> sources_;  ///< context first, the input last
     PixelWindow extent_;
     bool earth_bound_ = false;
+    double peak_bytes_per_pixel_;  ///< set by the constructor
 };
 
 /// The input's georeferencing moved to a window's origin (geotransform and model tags), as

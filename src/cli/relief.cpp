@@ -15,6 +15,7 @@
 #include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
 #include "hillshadow/tiles.hpp"
+#include "io/raster_budget.hpp"
 
 namespace hillshadow::cli {
 
@@ -127,7 +128,10 @@ OutputRaster relief_raster(const ContextGrid& g, const ReliefOptions& o, const H
 }
 
 int run_relief(const ReliefOptions& o) {
-    ShadingInput in = prepare_shading(o, /*default_light=*/true);
+    // The four lights' masks of --multidirectional stay in hand until they are shaded together:
+    // 8 bytes per pixel more than a mask's (peak RSS on 2048^2: 25.8 bytes, one light 19.0).
+    const double peak = io::kPeakBytesPerPixel + (o.multidirectional ? 8.0 : 0.0);
+    ShadingInput in = prepare_shading(o, /*default_light=*/true, peak);
     const HillshadeParams params = shading_params(in.target.dem, o, in.sun, in.light);
     const std::vector<LightParams> lights = lights_of(o, params, in.light);
     const ContextGrid g = context_grid(in.target, lights, o.tiles, /*margin=*/1, o.sun.verbose);

@@ -26,6 +26,7 @@
 #include "hillshadow/irradiance.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/series.hpp"
+#include "io/raster_budget.hpp"
 
 namespace hillshadow::cli {
 
@@ -224,6 +225,28 @@ std::string first_output(const std::string& prefix, const Wanted& w, const std::
     return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
+/// What a series holds per pixel read, for the memory check: the shadow engine's (a mask's,
+/// and 8 more: the canonical grid of a second octant and the mask in hand); 4 bytes per float
+/// product; for beam or incidence the surface normals (24), the batched masks (8) and the
+/// sums (8 each, twice over a date range); a day's masks in one file, 1 byte per sample, at
+/// most one a step over 24 hours or the --from..--to window. Peak RSS measured on 2048^2 at
+/// 10-minute steps, against this estimate: masks --separate 25.1 (28), sunhours 29.3 (32),
+/// the default products 37.3 (40), sunhours,beam 72.4 (76), beam,incidence 76.4 (84) bytes.
+double series_bytes_per_pixel(const Wanted& w, const DayWindow& window, bool separate, bool date_range) {
+    const SeriesProducts& p = w.products;
+    double bytes = io::kPeakBytesPerPixel + 8.0 + 4.0 * (int(p.sunhours) + int(p.firstlight) + int(p.lastlight));
+    if (p.beam || p.incidence) {
+        const int sums = 1 + int(p.incidence);
+        bytes += 24.0 + 8.0 + 8.0 * sums * (date_range ? 2 : 1) + 4.0 * (int(p.beam) + int(p.incidence));
+    }
+    if (w.masks && !separate) {
+        const double minutes = window.from_minutes && window.to_minutes ? double(*window.to_minutes - *window.from_minutes)
+                                                                        : 24.0 * 60.0;
+        bytes += std::floor(std::max(0.0, minutes) * 60.0 / window.step_seconds) + 1.0;
+    }
+    return bytes;
+}
+
 int run_series_command(const SeriesOptions& o) {
     Wanted w = parse_products(o.products);
     const DayWindow window = parse_day_window(o.step, o.from, o.to);
@@ -231,7 +254,8 @@ int run_series_command(const SeriesOptions& o) {
     validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
     const std::string prefix = output_prefix(o);
     prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
-    Target target = open_target(o.input, o.tiles);
+    Target target =
+        open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, dates.size() > 1));
     const SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
     std::vector<DayPlan> days;
     int total = 0;

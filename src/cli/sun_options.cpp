@@ -169,9 +169,10 @@ void add_shading_command_options(CLI::App* app, ShadingCommandOptions& o) {
     add_tile_options(app, o.tiles);
 }
 
-ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light) {
+ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light,
+                             std::optional<double> peak_bytes_per_pixel) {
     check_output(o.output);
-    ShadingInput in{open_target(o.input, o.tiles), {}, {}};
+    ShadingInput in{open_target(o.input, o.tiles, peak_bytes_per_pixel), {}, {}};
     const Dem& dem = in.target.dem;
     in.sun = resolve_sun(dem, o.input.path, o.sun, o.engine, default_light);
     in.light = resolve_light(dem, o.input, o.light, o.engine, in.sun.grid_azimuth_deg, in.sun.altitude_deg);

@@ -77,7 +77,9 @@ struct ShadingInput {
     ResolvedSun sun;
     LightParams light;  ///< grid azimuth, altitude, ground pixel sizes, -z, -s
 };
-ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light);
+/// peak_bytes_per_pixel: as open_target's (default a mask's).
+ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light,
+                             std::optional<double> peak_bytes_per_pixel = std::nullopt);
 
 /// How much the sun's azimuth and elevation differ between the DEM's corners and its centre at
 /// an instant (the model uses one sun vector for the whole DEM). Needs a locatable CRS.

@@ -80,8 +80,9 @@ void add_tile_options(CLI::App* app, TileOptions& t) {
         ->check(positive_number());
 }
 
-Target open_target(const InputOptions& in, const TileOptions& tiles) {
+Target open_target(const InputOptions& in, const TileOptions& tiles, std::optional<double> peak_bytes_per_pixel) {
     DemMosaic mosaic(in.path, in.band, tiles.context);
+    if (peak_bytes_per_pixel) mosaic.set_peak_bytes_per_pixel(*peak_bytes_per_pixel);
     const PixelWindow window = requested_window(mosaic.input(), in.path, tiles);
     Dem dem = mosaic.read(window);
     return {std::move(mosaic), window, std::move(dem)};

@@ -30,8 +30,12 @@ struct Target {
     PixelWindow window;  ///< in the input's grid
     Dem dem;             ///< the target's heights; its georef is the target's (written to outputs)
 };
-/// @exception Error  unreadable or mismatched rasters, a window not inside the input.
-Target open_target(const InputOptions& in, const TileOptions& tiles);
+/// peak_bytes_per_pixel: what the run holds per pixel read, for the memory check of every
+/// read (DemMosaic::set_peak_bytes_per_pixel; default a mask's).
+/// @exception Error  unreadable or mismatched rasters, a window not inside the input, a window
+///                   too large for the memory available.
+Target open_target(const InputOptions& in, const TileOptions& tiles,
+                   std::optional<double> peak_bytes_per_pixel = std::nullopt);
 
 /// What the engine works on: the heights of a window around the target, and where the target
 /// lies in it.

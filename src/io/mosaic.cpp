@@ -103,7 +103,7 @@ void replace_value_by_nan(float* row, int count, double value) {
 }  // namespace
 
 DemMosaic::DemMosaic(const std::string& input, const std::string& band, const std::vector<std::string>& context)
-    : input_path_(input) {
+    : input_path_(input), peak_bytes_per_pixel_(io::kPeakBytesPerPixel) {
     io::require_regular_file(input);
     const bool tiff = io::has_tiff_signature(input);
     input_ = tiff ? io::open_tiff_raster(input, band).header : read_dem(input, band);
@@ -164,7 +164,7 @@ Dem DemMosaic::read(const PixelWindow& window) const {
         io::check_tiff_claims(input_tiff->tif.get(), input_tiff->layout, input_tiff->channel, in.path);
     }
     io::check_memory_for(input_path_ + " (the window read, with its context)", window.width, window.height,
-                         io::kSplitWithSrcwin);
+                         io::kSplitWithSrcwin, peak_bytes_per_pixel_);
     d.heights.assign(window.pixel_count(), kNaN);
     d.georef = georef_of_window(input_.georef, window);
     for (const MosaicSource& s : sources_) {

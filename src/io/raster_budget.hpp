@@ -114,11 +114,12 @@ inline constexpr const char* kSplitWithSrcwin =
 inline constexpr const char* kSplitIntoTiles =
     "cut it into GeoTIFF tiles (gdal_translate -srcwin) and compute each with --context (see TILES in hillshadow(1))";
 
-/// @exception Error  the estimated peak of a run on width x height pixels exceeds the memory
-///                   available (nothing is checked when that is unknown); the message ends
-///                   with `advice`.
-inline void check_memory_for(const std::string& path, double width, double height, const char* advice) {
-    const double needed = width * height * kPeakBytesPerPixel;
+/// @exception Error  the estimated peak of a run on width x height pixels, bytes_per_pixel
+///                   each, exceeds the memory available (nothing is checked when that is
+///                   unknown); the message ends with `advice`.
+inline void check_memory_for(const std::string& path, double width, double height, const char* advice,
+                             double bytes_per_pixel = kPeakBytesPerPixel) {
+    const double needed = width * height * bytes_per_pixel;
     const double available = available_memory_bytes();
     if (available > 0 && needed > available)
         throw Error(path + ": " + size_text(width, height) + " pixels need about " + gigabytes(needed) +

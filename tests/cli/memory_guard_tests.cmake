@@ -16,3 +16,17 @@ add_test(NAME cli.memory_guard_allows COMMAND ${EXPECT} --status 0 --exists ${OU
 set_tests_properties(cli.memory_guard_refuses PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=40)
 set_tests_properties(cli.memory_guard_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=200)
 set_tests_properties(cli.memory_guard_refuses cli.memory_guard_allows PROPERTIES FIXTURES_REQUIRED memory_dem TIMEOUT 10)
+# A series holds its products as well: with beam, 76 bytes per pixel by the estimate (72 measured),
+# so 200 MB, which a mask of the same DEM gets through with, is refused before any work; 330 MB
+# (more than the 297 MB measured) is enough. Three hourly samples keep the allowed run short.
+add_test(NAME cli.memory_guard_series_refuses COMMAND ${EXPECT} --status 1 --one-line --absent ${OUT}/memory_series_beam.tif
+         --stderr "memory_fbm2048.tif \\(the window read, with its context\\): 2048 x 2048 pixels need about 3[0-9][0-9] MB of memory; only 200 MB"
+         -- ${HS} series ${MEMORY_DEM} --date 2026-06-21 --from 11:00 --to 13:00 --step 1h --products sunhours,beam
+            -o ${OUT}/memory_series)
+add_test(NAME cli.memory_guard_series_allows COMMAND ${EXPECT} --status 0 --exists ${OUT}/memory_series_ok_beam.tif
+         -- ${HS} series ${MEMORY_DEM} --date 2026-06-21 --from 11:00 --to 13:00 --step 1h --products sunhours,beam -q
+            -o ${OUT}/memory_series_ok)
+set_tests_properties(cli.memory_guard_series_refuses PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=200)
+set_tests_properties(cli.memory_guard_series_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=330)
+set_tests_properties(cli.memory_guard_series_refuses cli.memory_guard_series_allows PROPERTIES
+                     FIXTURES_REQUIRED memory_dem TIMEOUT 30)
