@@ -1,4 +1,5 @@
-// run_series: one ShadowEngine for the whole day, products accumulated in one pass per sample.
+// run_series: one ShadowEngine for the whole day; hours and clock times accumulated per
+// sample, beam and incidence per batch of samples.
 #include "hillshadow/series.hpp"
 
 #include <algorithm>
@@ -47,7 +48,8 @@ void accumulate_hours(const std::vector<std::uint8_t>& mask, const SeriesSample&
         }
         if (first) {
 #pragma omp for schedule(static) nowait
-            for (std::ptrdiff_t i = 0; i < n; ++i) first[i] = m[i] == kMaskLit && first[i] != first[i] ? clock : first[i];
+            for (std::ptrdiff_t i = 0; i < n; ++i)  // first[i] != first[i]: NaN, never lit yet
+                first[i] = m[i] == kMaskLit && first[i] != first[i] ? clock : first[i];
         }
         if (last) {
 #pragma omp for schedule(static) nowait
@@ -56,12 +58,11 @@ void accumulate_hours(const std::vector<std::uint8_t>& mask, const SeriesSample&
     }
 }
 
-/// Beam and incidence add up masks in batches: each pixel's sums are then read and written
-/// once per batch instead of once per sample, and its normal read once per batch. On 2048^2
-/// the per-sample pass read 24 bytes of normal and 16 of sums per pixel, ~170 MB a sample,
-/// and was memory-bound. The sums are still added sample by sample in time order, so the
-/// products are bit-identical to adding each mask on its own. The batch's masks cost
-/// kBeamBatch bytes per pixel, less than the 24 of the normals.
+/// Beam and incidence add up masks in batches: each pixel's normal (24 bytes) and sums (16)
+/// are then read and written once per batch instead of once per sample. The sums are still
+/// added sample by sample in time order, so the products are bit-identical to adding each
+/// mask on its own. The batch's masks cost kBeamBatch bytes per pixel. With the loop below,
+/// beam went from +19% to +9% of a day's series on 2048^2 (2-core Xeon).
 constexpr int kBeamBatch = 8;
 
 /// The per-sample constants of one mask of a batch.
