@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Benchmark, not a test: how `hillshadow mask DEM OUT -az 315 -alt 15 -q` grows with the DEM.
 # For synthetic fBm DEMs of 1024^2, 2048^2, 4096^2, 8192^2 and 16384^2 pixels (up to --max):
-# wall time (best of 3 runs up to 4096^2, one run above) and peak RSS, per pixel and against
-# 2048^2, with the scale targets checked (ns/px at 8192^2 <= 1.1x that at 2048^2; peak RSS
+# wall time (best of 3 runs up to 4096^2, of 2 at 8192^2, one run above) and peak RSS, per
+# pixel and against 2048^2, with the scale targets checked (ns/px at 8192^2 <= 1.1x that at 2048^2; peak RSS
 # <= 20 bytes per DEM pixel at 2048^2 and 8192^2), and a log-log plot (scripts/plot-scale.py).
 # Each DEM is written by the bench program into a temporary folder and deleted after its run.
 # usage: scripts/bench-scale.sh [--max SIZE] [--plot FILE.png]   (after scripts/build.sh)
@@ -26,7 +26,9 @@ echo "== machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores, $(fre
 echo "== hillshadow $($hs --version | cut -d' ' -f2); mask -az 315 -alt 15 on fBm DEMs (Float32 GeoTIFF, 10 m pixels)"
 for n in 1024 2048 4096 8192 16384; do
   [ "$n" -le "$max" ] || break
-  runs=3; [ "$n" -gt 4096 ] && runs=1
+  # The target compares 8192^2 with a best of 3 at 2048^2: one run would carry all the
+  # noise of a shared machine (1.16-1.26x single runs against 1.02-1.08x interleaved).
+  runs=3; [ "$n" -gt 4096 ] && runs=2; [ "$n" -gt 8192 ] && runs=1
   dem=$work/fbm$n.tif
   need=$((n * n * 5))  # the Float32 DEM and the 8-bit mask, uncompressed
   if [ "$(df --output=avail -B1 "$work" | tail -1)" -lt "$need" ]; then
