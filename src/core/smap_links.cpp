@@ -51,7 +51,7 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
     // what ~90% of the elements of a fBm DEM get (the stacks hold ~1 line): that answer comes
     // from this flat array, without reading the stack.
     std::vector<double> highest(stacks.size(), -std::numeric_limits<double>::infinity());
-    ElementInfo infos[kMaxBlock];
+    std::vector<ElementInfo> infos(stacks.size());  // one line of the beams, kMaxBlock at a time
     // Lines in increasing v: every line's links point to lines already swept.
     const int lines = line_end < 0 ? geo.N : std::min(line_end, geo.N);
     for (int v = 0; v < lines; ++v) {
@@ -59,7 +59,7 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
         const int first = std::max(beam_begin, -geo.floor_luv[v] - kColumnOffset);
         const int last = std::min(beam_end, geo.stride - geo.floor_luv[v] - kColumnOffset);
         for (int begin = first; begin < last; begin += kMaxBlock)
-            classify_block(g, geo, v, begin, std::min(last, begin + kMaxBlock), infos + (begin - first));
+            classify_block(g, geo, v, begin, std::min(last, begin + kMaxBlock), infos.data() + (begin - first));
         if (first >= last) continue;
         // This line's links of the block are contiguous: written through one pointer (which
         // also tells the compiler that the stores cannot change geo's tables).

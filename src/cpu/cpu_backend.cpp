@@ -14,8 +14,15 @@ namespace hillshadow::cpu {
 namespace {
 
 /// Beams per task of the fused Pass0/Pass1 sweep: their segments on one line are contiguous,
-/// so one task reads three short runs of each row instead of walking diagonals.
-constexpr int kBeamsPerTask = core::kMaxBlock;
+/// so one task reads three runs of each row instead of walking diagonals. Each line brings a
+/// row the task has not read yet (8 KB away in a 2048-wide grid, so no hardware prefetcher
+/// follows), and a wider task reads more of it at once: 512 beams built a 2048^2 SMap in 45 ms
+/// where 64 took 50 (2 threads). Narrower when that would leave fewer than 4 tasks a thread.
+int beams_per_task(int beams, int threads) {
+    constexpr int kWidest = 512;
+    const int fair = beams / (4 * std::max(1, threads));
+    return std::clamp(fair - fair % core::kMaxBlock, core::kMaxBlock, kWidest);
+}
 constexpr int kRowsPerChunk = 8;
 
 /// Runs row(v) for every canonical row in parallel, reporting progress from thread 0.
@@ -144,11 +151,12 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
             last = std::min(last, beam_at(focus->u0 + focus->W - 1, focus->v0) + 1);
             line_end = focus->v0 + focus->N;
         }
-        const int tasks = (last - first + kBeamsPerTask) / kBeamsPerTask;
+        const int width = beams_per_task(last - first + 1, nthreads);
+        const int tasks = (last - first + width) / width;
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
         for (int task = 0; task < tasks; ++task) {
-            const int begin = first + task * kBeamsPerTask;
-            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + kBeamsPerTask), line_end);
+            const int begin = first + task * width;
+            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + width), line_end);
         }
         return;
     }
