@@ -178,9 +178,15 @@ void copy_from_canonical(const std::vector<T>& src, std::vector<T>& dst, int wid
 }  // namespace
 
 template <typename T>
-std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
-    std::vector<T> dst(src.size());
+void from_canonical(const std::vector<T>& src, int width, int height, const Octant& o, std::vector<T>& dst) {
+    dst.resize(src.size());
     copy_from_canonical(src, dst, width, height, o);
+}
+
+template <typename T>
+std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o) {
+    std::vector<T> dst;
+    from_canonical(src, width, height, o, dst);
     return dst;
 }
 
@@ -244,19 +250,20 @@ void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int w
 
 /// Masks (one byte per cell): the transposed octants by 8 x 8 block transposes.
 template <>
-std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o) {
-    std::vector<std::uint8_t> dst(src.size());
+void from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o,
+                    std::vector<std::uint8_t>& dst) {
+    dst.resize(src.size());
     if (o.transpose && std::endian::native == std::endian::little)
         from_canonical_transposed(src.data(), dst.data(), width, height, o);
     else
         copy_from_canonical(src, dst, width, height, o);
-    return dst;
 }
 
 template void to_canonical(const float*, int, int, const Octant&, float*);
 template std::vector<float> to_canonical(const std::vector<float>&, int, int, const Octant&);
 template std::vector<std::uint8_t> to_canonical(const std::vector<std::uint8_t>&, int, int,
                                                 const Octant&);
+template std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>&, int, int, const Octant&);
 
 }  // namespace core
 }  // namespace hillshadow

@@ -47,11 +47,16 @@ void to_canonical(const T* src, int width, int height, const Octant& o, T* dst);
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
 
-/// Copies a canonical-layout grid back into the original layout (cache-blocked).
+/// Copies a canonical-layout grid back into the original layout (cache-blocked): into dst
+/// (resized; every element is written, so a buffer kept from the last light is reused as it
+/// is), or a new vector.
+template <typename T>
+void from_canonical(const std::vector<T>& src, int width, int height, const Octant& o, std::vector<T>& dst);
 template <typename T>
 std::vector<T> from_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
 /// Masks: transposed octants by 8 x 8 block transposes (canonical.cpp).
 template <>
-std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o);
+void from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o,
+                    std::vector<std::uint8_t>& dst);
 
 }  // namespace hillshadow::core

@@ -40,11 +40,12 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
 
 /// The canonical-layout mask of rect, one row at a time in parallel: row(v, out, count)
 /// writes canonical row v's rect.W states to out and adds the samples it tested to *count
-/// (count is null when samples are not wanted).
+/// (count is null when samples are not wanted), into mask (resized; every element is written,
+/// so a buffer kept from the last light is reused as it is).
 template <typename RowFn>
-std::vector<std::uint8_t> query_rows(const CanonicalRect& rect, int threads, const Progress& progress,
-                                     std::size_t* samples, RowFn&& row) {
-    std::vector<std::uint8_t> mask(std::size_t(rect.W) * std::size_t(rect.N));  // every element is written below
+void query_rows(const CanonicalRect& rect, int threads, const Progress& progress, std::size_t* samples,
+                std::vector<std::uint8_t>& mask, RowFn&& row) {
+    mask.resize(std::size_t(rect.W) * std::size_t(rect.N));
     std::atomic<std::size_t> total{0};
     for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
         std::size_t count = 0;
@@ -52,15 +53,13 @@ std::vector<std::uint8_t> query_rows(const CanonicalRect& rect, int threads, con
         if (samples) total.fetch_add(count, std::memory_order_relaxed);
     });
     if (samples) *samples = total.load();
-    return mask;
 }
 
 /// query_rows with a per-pixel test shadowed(P, count) of the grid points at their heights.
 template <typename PixelFn>
-std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
-                                     const Progress& progress, std::size_t* samples,
-                                     PixelFn&& shadowed, double above_ground = 0.0) {
-    return query_rows(rect, threads, progress, samples, [&](int v, std::uint8_t* out, std::size_t* count) {
+void query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads, const Progress& progress,
+                std::size_t* samples, double above_ground, std::vector<std::uint8_t>& mask, PixelFn&& shadowed) {
+    query_rows(rect, threads, progress, samples, mask, [&](int v, std::uint8_t* out, std::size_t* count) {
         const float* row = g.row(v);
         for (int i = 0; i < rect.W; ++i) {
             const int u = rect.u0 + i;
@@ -75,10 +74,10 @@ std::vector<std::uint8_t> query_grid(const core::CanonicalGrid& g, const Canonic
 }
 
 /// query_rows with the SMap's row kernel.
-std::vector<std::uint8_t> query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g,
-                                          const CanonicalRect& rect, int threads, const Progress& progress,
-                                          std::size_t* samples, double above_ground) {
-    return query_rows(rect, threads, progress, samples, [&](int v, std::uint8_t* out, std::size_t* count) {
+void query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
+                     const Progress& progress, std::size_t* samples, double above_ground,
+                     std::vector<std::uint8_t>& mask) {
+    query_rows(rect, threads, progress, samples, mask, [&](int v, std::uint8_t* out, std::size_t* count) {
         core::smap_query_row(smap, g, v, rect.u0, rect.u0 + rect.W, above_ground, out, count);
     });
 }
@@ -173,29 +172,38 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
 std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::CanonicalGrid& g,
                                           int threads, const Progress& progress,
                                           std::size_t* samples) {
-    return query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0);
+    std::vector<std::uint8_t> mask;
+    query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0, mask);
+    return mask;
 }
 
-std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
-                                          const CanonicalRect& rect, int threads, const Progress& progress,
-                                          double above_ground) {
-    return query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground);
+void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
+                     const Progress& progress, double above_ground, std::vector<std::uint8_t>& out) {
+    query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground, out);
 }
 
-std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
-                                           const CanonicalRect& rect, int threads, const Progress& progress,
-                                           double above_ground) {
-    return query_grid(g, rect, threads, progress, nullptr, [&](const core::QueryPoint& P, std::size_t* n) {
-        return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, n);
-    }, above_ground);
+namespace {
+
+bool brute_shadowed(const core::CanonicalGrid& g, const core::RayLight& light, const core::QueryPoint& P,
+                    std::size_t* samples) {
+    return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, samples);
+}
+
+}  // namespace
+
+void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
+                      int threads, const Progress& progress, double above_ground, std::vector<std::uint8_t>& out) {
+    query_grid(g, rect, threads, progress, nullptr, above_ground, out,
+               [&](const core::QueryPoint& P, std::size_t* n) { return brute_shadowed(g, light, P, n); });
 }
 
 std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const core::RayLight& light,
                                            int threads, const Progress& progress,
                                            std::size_t* samples) {
-    return query_grid(g, whole(g), threads, progress, samples, [&](const core::QueryPoint& P, std::size_t* n) {
-        return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, n);
-    });
+    std::vector<std::uint8_t> mask;
+    query_grid(g, whole(g), threads, progress, samples, 0.0, mask,
+               [&](const core::QueryPoint& P, std::size_t* n) { return brute_shadowed(g, light, P, n); });
+    return mask;
 }
 
 }  // namespace hillshadow::cpu

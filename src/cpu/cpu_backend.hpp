@@ -68,13 +68,12 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
                                            int threads, const Progress& progress = {},
                                            std::size_t* samples = nullptr);
 
-/// The same for the points of rect only, each at its height + above_ground (>= 0): a rect.W x rect.N mask in canonical layout (the
-/// canonical layout of the original window the rect came from).
-std::vector<std::uint8_t> query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g,
-                                          const CanonicalRect& rect, int threads, const Progress& progress = {},
-                                          double above_ground = 0.0);
-std::vector<std::uint8_t> query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light,
-                                           const CanonicalRect& rect, int threads, const Progress& progress = {},
-                                          double above_ground = 0.0);
+/// The same for the points of rect only, each at its height + above_ground (>= 0): a
+/// rect.W x rect.N mask in canonical layout (the canonical layout of the original window the
+/// rect came from), into out (resized; a buffer kept from the last light is reused as it is).
+void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
+                     const Progress& progress, double above_ground, std::vector<std::uint8_t>& out);
+void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
+                      int threads, const Progress& progress, double above_ground, std::vector<std::uint8_t>& out);
 
 }  // namespace hillshadow::cpu
