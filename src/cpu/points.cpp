@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/canonical.hpp"
 #include "core/ray.hpp"
@@ -18,6 +19,37 @@ namespace hillshadow {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// highest[v]: the highest valid cell of lines 0 .. v (-inf where they have none): every line
+/// a ray cast from line v or above still has to cross once it has reached line v.
+std::vector<float> highest_up_to(const core::CanonicalGrid& g) {
+    std::vector<float> highest(std::size_t(g.N));
+    float running = -std::numeric_limits<float>::infinity();
+    for (int v = 0; v < g.N; ++v) {
+        const float* row = g.row(v);
+        for (int u = 0; u < g.W; ++u) running = row[u] > running ? row[u] : running;  // NaN compares false
+        highest[std::size_t(v)] = running;
+    }
+    return highest;
+}
+
+/// core::brute_is_shadowed(early_exit = true) with a tighter exit: the ray stops once it is at
+/// or above the highest cell of every line left toward the light, not of the whole map. An
+/// interpolated height never exceeds the larger of its two cells (core/ray.hpp), so no sample
+/// after that can be higher: the same answer, from the same samples up to there.
+bool ray_is_shadowed(const core::CanonicalGrid& g, const core::RayLight& L, const core::QueryPoint& P,
+                     const std::vector<float>& highest) {
+    const double v0 = std::floor(P.v);
+    if (!(v0 <= double(g.N - 1))) return false;  // the first sample is already off the map
+    for (int vs = int(v0); vs >= 0; --vs) {
+        const core::SamplePos u = core::sample_position(P, L, vs);
+        if (!core::inside_row(u, g.W)) return false;
+        const double w = core::ray_height(P, L, vs);
+        if (w >= double(highest[std::size_t(vs)])) return false;
+        if (core::sample_height(g.row(vs), u) > w) return true;
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -37,6 +69,8 @@ struct PointShadowEngine::State {
     std::vector<double> ground, w;  ///< terrain under each point, and the query height
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;
+    std::vector<float> highest;     ///< highest_up_to of that copy (ray cast engine)
+    std::optional<Octant> highest_octant;
 };
 
 PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int width, int height,
@@ -46,7 +80,7 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("points: the height grid does not match its size");
     auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
-                        points, {}, {}, {}, {}, {}};
+                        points, {}, {}, {}, {}, {}, {}, std::nullopt};
     state_ = st;
     const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
     for (GroundPoint& p : st->points) {
@@ -107,13 +141,18 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
     const core::CanonicalGrid& grid = st.canonical.for_octant(st.heights, st.width, st.height, light.octant);
     const core::RayLight ray{light.Lu, light.s};
     const bool smap = st.engine == PointEngine::SMap;
+    const Octant& o = light.octant;
+    if (!smap && !(st.highest_octant && st.highest_octant->transpose == o.transpose &&
+                   st.highest_octant->flip_u == o.flip_u && st.highest_octant->flip_v == o.flip_v)) {
+        st.highest = highest_up_to(grid);
+        st.highest_octant = o;
+    }
     if (smap) {
         const core::LinkKind kind =
             st.options.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
         cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, st.options.threads);
     }
     const core::CanonicalSize size = core::canonical_size(st.width, st.height, light.octant);
-    const Octant o = light.octant;
 #pragma omp parallel for num_threads(cpu::resolve_threads(st.options.threads)) schedule(dynamic, 64)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (st.status[std::size_t(i)] != PointStatus::Ok) continue;
@@ -123,7 +162,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
         const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
                                  st.w[std::size_t(i)]};
         const bool shadow = smap ? core::smap_is_shadowed(st.smap, grid, P, /*grid_point=*/false)
-                                 : core::brute_is_shadowed(grid, ray, P, /*early_exit=*/true);
+                                 : ray_is_shadowed(grid, ray, P, st.highest);
         states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;
     }
 }
