@@ -33,19 +33,70 @@ std::vector<float> highest_up_to(const core::CanonicalGrid& g) {
     return highest;
 }
 
-/// core::brute_is_shadowed(early_exit = true) with a tighter exit: the ray stops once it is at
-/// or above the highest cell of every line left toward the light, not of the whole map. An
-/// interpolated height never exceeds the larger of its two cells (core/ray.hpp), so no sample
-/// after that can be higher: the same answer, from the same samples up to there.
+/// The highest valid cell of each block of kLines lines x kColumns columns, and of the column
+/// after it (which an interpolation from the block's last column reads); -inf where none.
+struct BlockHighest {
+    static constexpr int kLines = 32, kColumns = 32;
+    int columns = 0;  ///< blocks per block line
+    std::vector<float> highest;
+    float at(int block_line, int block_column) const {
+        return highest[std::size_t(block_line) * std::size_t(columns) + std::size_t(block_column)];
+    }
+};
+
+BlockHighest block_highest(const core::CanonicalGrid& g) {
+    BlockHighest b;
+    b.columns = (g.W + BlockHighest::kColumns - 1) / BlockHighest::kColumns;
+    const int lines = (g.N + BlockHighest::kLines - 1) / BlockHighest::kLines;
+    b.highest.assign(std::size_t(lines) * std::size_t(b.columns), -std::numeric_limits<float>::infinity());
+    for (int v = 0; v < g.N; ++v) {
+        const float* row = g.row(v);
+        float* out = b.highest.data() + std::size_t(v / BlockHighest::kLines) * std::size_t(b.columns);
+        for (int u = 0; u < g.W; ++u) {
+            float& m = out[u / BlockHighest::kColumns];
+            m = row[u] > m ? row[u] : m;  // NaN compares false
+            if (u % BlockHighest::kColumns == 0 && u > 0) {
+                float& before = out[u / BlockHighest::kColumns - 1];
+                before = row[u] > before ? row[u] : before;
+            }
+        }
+    }
+    return b;
+}
+
+/// core::brute_is_shadowed(early_exit = true) with tighter exits, the same answer from the
+/// same samples up to where it stops. An interpolated height never exceeds the larger of its
+/// two cells (core/ray.hpp), and the ray only rises toward the light, so:
+///  * once the ray is at or above the highest cell of every line left toward the light, no
+///    later sample can be higher: lit;
+///  * while it is at or above the highest cell of the blocks that its samples on the lines
+///    left in the current block of lines read (their cells only decrease toward the light, from
+///    this line's to the block's last line's), none of those samples can be higher: they are
+///    skipped. Leaving the map inside the skipped lines ends the cast at the next line, as it
+///    would have at the first sample outside.
 bool ray_is_shadowed(const core::CanonicalGrid& g, const core::RayLight& L, const core::QueryPoint& P,
-                     const std::vector<float>& highest) {
+                     const std::vector<float>& highest, const BlockHighest& blocks) {
     const double v0 = std::floor(P.v);
     if (!(v0 <= double(g.N - 1))) return false;  // the first sample is already off the map
+    const std::int64_t last_cell = std::int64_t(g.W) - 1;
     for (int vs = int(v0); vs >= 0; --vs) {
         const core::SamplePos u = core::sample_position(P, L, vs);
         if (!core::inside_row(u, g.W)) return false;
         const double w = core::ray_height(P, L, vs);
         if (w >= double(highest[std::size_t(vs)])) return false;
+        const int block_first = vs - vs % BlockHighest::kLines;
+        if (vs > block_first) {
+            const core::SamplePos end = core::sample_position(P, L, block_first);
+            const std::int64_t lo = std::clamp<std::int64_t>(end.cell, 0, last_cell);
+            const std::int64_t hi = std::clamp<std::int64_t>(u.cell + 1, 0, last_cell);
+            float top = -std::numeric_limits<float>::infinity();
+            for (std::int64_t c = lo / BlockHighest::kColumns; c <= hi / BlockHighest::kColumns; ++c)
+                top = std::max(top, blocks.at(vs / BlockHighest::kLines, int(c)));
+            if (w >= double(top)) {
+                vs = block_first;  // lines vs .. block_first cannot shadow; the loop goes on below
+                continue;
+            }
+        }
         if (core::sample_height(g.row(vs), u) > w) return true;
     }
     return false;
@@ -70,6 +121,7 @@ struct PointShadowEngine::State {
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;
     std::vector<float> highest;     ///< highest_up_to of that copy (ray cast engine)
+    BlockHighest blocks;            ///< block_highest of that copy (ray cast engine)
     std::optional<Octant> highest_octant;
 };
 
@@ -80,7 +132,7 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("points: the height grid does not match its size");
     auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
-                        points, {}, {}, {}, {}, {}, {}, std::nullopt};
+                        points, {}, {}, {}, {}, {}, {}, {}, std::nullopt};
     state_ = st;
     const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
     for (GroundPoint& p : st->points) {
@@ -145,6 +197,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
     if (!smap && !(st.highest_octant && st.highest_octant->transpose == o.transpose &&
                    st.highest_octant->flip_u == o.flip_u && st.highest_octant->flip_v == o.flip_v)) {
         st.highest = highest_up_to(grid);
+        st.blocks = block_highest(grid);
         st.highest_octant = o;
     }
     if (smap) {
@@ -162,7 +215,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
         const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
                                  st.w[std::size_t(i)]};
         const bool shadow = smap ? core::smap_is_shadowed(st.smap, grid, P, /*grid_point=*/false)
-                                 : ray_is_shadowed(grid, ray, P, st.highest);
+                                 : ray_is_shadowed(grid, ray, P, st.highest, st.blocks);
         states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;
     }
 }
