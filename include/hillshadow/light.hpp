@@ -32,6 +32,7 @@ struct Octant {
     bool transpose = false;
     bool flip_u = false;
     bool flip_v = false;
+    friend bool operator==(const Octant&, const Octant&) = default;
 };
 
 struct CanonicalLight {

@@ -184,25 +184,25 @@ void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const
 
 namespace {
 
-bool brute_shadowed(const core::CanonicalGrid& g, const core::RayLight& light, const core::QueryPoint& P,
-                    std::size_t* samples) {
-    return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, samples);
+/// query_grid's per-pixel test for the reference ray cast.
+auto brute_test(const core::CanonicalGrid& g, const core::RayLight& light) {
+    return [&g, &light](const core::QueryPoint& P, std::size_t* samples) {
+        return core::brute_is_shadowed(g, light, P, /*early_exit=*/true, samples);
+    };
 }
 
 }  // namespace
 
 void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
                       int threads, const Progress& progress, double above_ground, std::vector<std::uint8_t>& out) {
-    query_grid(g, rect, threads, progress, nullptr, above_ground, out,
-               [&](const core::QueryPoint& P, std::size_t* n) { return brute_shadowed(g, light, P, n); });
+    query_grid(g, rect, threads, progress, nullptr, above_ground, out, brute_test(g, light));
 }
 
 std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const core::RayLight& light,
                                            int threads, const Progress& progress,
                                            std::size_t* samples) {
     std::vector<std::uint8_t> mask;
-    query_grid(g, whole(g), threads, progress, samples, 0.0, mask,
-               [&](const core::QueryPoint& P, std::size_t* n) { return brute_shadowed(g, light, P, n); });
+    query_grid(g, whole(g), threads, progress, samples, 0.0, mask, brute_test(g, light));
     return mask;
 }
 

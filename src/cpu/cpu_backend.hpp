@@ -36,7 +36,7 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
 class CanonicalCache {
 public:
     const core::CanonicalGrid& for_octant(const std::vector<float>& heights, int width, int height, const Octant& o) {
-        if (!have_ || o.transpose != octant_.transpose || o.flip_u != octant_.flip_u || o.flip_v != octant_.flip_v) {
+        if (!have_ || o != octant_) {
             grid_ = make_canonical_grid(heights, width, height, o);
             octant_ = o;
             have_ = true;

@@ -20,46 +20,41 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// highest[v]: the highest valid cell of lines 0 .. v (-inf where they have none): every line
-/// a ray cast from line v or above still has to cross once it has reached line v.
-std::vector<float> highest_up_to(const core::CanonicalGrid& g) {
-    std::vector<float> highest(std::size_t(g.N));
-    float running = -std::numeric_limits<float>::infinity();
-    for (int v = 0; v < g.N; ++v) {
-        const float* row = g.row(v);
-        for (int u = 0; u < g.W; ++u) running = row[u] > running ? row[u] : running;  // NaN compares false
-        highest[std::size_t(v)] = running;
-    }
-    return highest;
-}
-
-/// The highest valid cell of each block of kLines lines x kColumns columns, and of the column
-/// after it (which an interpolation from the block's last column reads); -inf where none.
-struct BlockHighest {
+/// What ray_is_shadowed's exits read, from one pass over a canonical grid: per line v the
+/// highest valid cell of lines 0 .. v (every line a ray cast from line v or above still has to
+/// cross once it has reached line v), and per block of kLines lines x kColumns columns the
+/// highest valid cell of the block and of the column after it (which an interpolation from the
+/// block's last column reads); -inf where there is none.
+struct RayBounds {
     static constexpr int kLines = 32, kColumns = 32;
-    int columns = 0;  ///< blocks per block line
-    std::vector<float> highest;
-    float at(int block_line, int block_column) const {
-        return highest[std::size_t(block_line) * std::size_t(columns) + std::size_t(block_column)];
+    Octant octant;                ///< of the grid they were made from
+    std::vector<float> up_to;     ///< per line
+    int columns = 0;              ///< blocks per block line
+    std::vector<float> blocks;
+    float block(int block_line, int block_column) const {
+        return blocks[std::size_t(block_line) * std::size_t(columns) + std::size_t(block_column)];
     }
 };
 
-BlockHighest block_highest(const core::CanonicalGrid& g) {
-    BlockHighest b;
-    b.columns = (g.W + BlockHighest::kColumns - 1) / BlockHighest::kColumns;
-    const int lines = (g.N + BlockHighest::kLines - 1) / BlockHighest::kLines;
-    b.highest.assign(std::size_t(lines) * std::size_t(b.columns), -std::numeric_limits<float>::infinity());
+RayBounds ray_bounds(const core::CanonicalGrid& g, const Octant& octant) {
+    constexpr float kNone = -std::numeric_limits<float>::infinity();
+    const auto raise = [](float& m, float h) { m = h > m ? h : m; };  // NaN compares false
+    RayBounds b;
+    b.octant = octant;
+    b.up_to.resize(std::size_t(g.N));
+    b.columns = (g.W + RayBounds::kColumns - 1) / RayBounds::kColumns;
+    const int lines = (g.N + RayBounds::kLines - 1) / RayBounds::kLines;
+    b.blocks.assign(std::size_t(lines) * std::size_t(b.columns), kNone);
+    float running = kNone;
     for (int v = 0; v < g.N; ++v) {
         const float* row = g.row(v);
-        float* out = b.highest.data() + std::size_t(v / BlockHighest::kLines) * std::size_t(b.columns);
+        float* out = b.blocks.data() + std::size_t(v / RayBounds::kLines) * std::size_t(b.columns);
         for (int u = 0; u < g.W; ++u) {
-            float& m = out[u / BlockHighest::kColumns];
-            m = row[u] > m ? row[u] : m;  // NaN compares false
-            if (u % BlockHighest::kColumns == 0 && u > 0) {
-                float& before = out[u / BlockHighest::kColumns - 1];
-                before = row[u] > before ? row[u] : before;
-            }
+            raise(running, row[u]);
+            raise(out[u / RayBounds::kColumns], row[u]);
+            if (u % RayBounds::kColumns == 0 && u > 0) raise(out[u / RayBounds::kColumns - 1], row[u]);
         }
+        b.up_to[std::size_t(v)] = running;
     }
     return b;
 }
@@ -75,7 +70,7 @@ BlockHighest block_highest(const core::CanonicalGrid& g) {
 ///    skipped. Leaving the map inside the skipped lines ends the cast at the next line, as it
 ///    would have at the first sample outside.
 bool ray_is_shadowed(const core::CanonicalGrid& g, const core::RayLight& L, const core::QueryPoint& P,
-                     const std::vector<float>& highest, const BlockHighest& blocks) {
+                     const RayBounds& bounds) {
     const double v0 = std::floor(P.v);
     if (!(v0 <= double(g.N - 1))) return false;  // the first sample is already off the map
     const std::int64_t last_cell = std::int64_t(g.W) - 1;
@@ -83,15 +78,15 @@ bool ray_is_shadowed(const core::CanonicalGrid& g, const core::RayLight& L, cons
         const core::SamplePos u = core::sample_position(P, L, vs);
         if (!core::inside_row(u, g.W)) return false;
         const double w = core::ray_height(P, L, vs);
-        if (w >= double(highest[std::size_t(vs)])) return false;
-        const int block_first = vs - vs % BlockHighest::kLines;
+        if (w >= double(bounds.up_to[std::size_t(vs)])) return false;
+        const int block_first = vs - vs % RayBounds::kLines;
         if (vs > block_first) {
             const core::SamplePos end = core::sample_position(P, L, block_first);
             const std::int64_t lo = std::clamp<std::int64_t>(end.cell, 0, last_cell);
             const std::int64_t hi = std::clamp<std::int64_t>(u.cell + 1, 0, last_cell);
             float top = -std::numeric_limits<float>::infinity();
-            for (std::int64_t c = lo / BlockHighest::kColumns; c <= hi / BlockHighest::kColumns; ++c)
-                top = std::max(top, blocks.at(vs / BlockHighest::kLines, int(c)));
+            for (std::int64_t c = lo / RayBounds::kColumns; c <= hi / RayBounds::kColumns; ++c)
+                top = std::max(top, bounds.block(vs / RayBounds::kLines, int(c)));
             if (w >= double(top)) {
                 vs = block_first;  // lines vs .. block_first cannot shadow; the loop goes on below
                 continue;
@@ -120,9 +115,7 @@ struct PointShadowEngine::State {
     std::vector<double> ground, w;  ///< terrain under each point, and the query height
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;
-    std::vector<float> highest;     ///< highest_up_to of that copy (ray cast engine)
-    BlockHighest blocks;            ///< block_highest of that copy (ray cast engine)
-    std::optional<Octant> highest_octant;
+    std::optional<RayBounds> bounds;  ///< of that copy (ray cast engine)
 };
 
 PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int width, int height,
@@ -132,7 +125,7 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("points: the height grid does not match its size");
     auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
-                        points, {}, {}, {}, {}, {}, {}, {}, std::nullopt};
+                        points, {}, {}, {}, {}, {}, std::nullopt};
     state_ = st;
     const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
     for (GroundPoint& p : st->points) {
@@ -194,12 +187,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
     const core::RayLight ray{light.Lu, light.s};
     const bool smap = st.engine == PointEngine::SMap;
     const Octant& o = light.octant;
-    if (!smap && !(st.highest_octant && st.highest_octant->transpose == o.transpose &&
-                   st.highest_octant->flip_u == o.flip_u && st.highest_octant->flip_v == o.flip_v)) {
-        st.highest = highest_up_to(grid);
-        st.blocks = block_highest(grid);
-        st.highest_octant = o;
-    }
+    if (!smap && !(st.bounds && st.bounds->octant == o)) st.bounds = ray_bounds(grid, o);
     if (smap) {
         const core::LinkKind kind =
             st.options.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
@@ -215,7 +203,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
         const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
                                  st.w[std::size_t(i)]};
         const bool shadow = smap ? core::smap_is_shadowed(st.smap, grid, P, /*grid_point=*/false)
-                                 : ray_is_shadowed(grid, ray, P, st.highest, st.blocks);
+                                 : ray_is_shadowed(grid, ray, P, *st.bounds);
         states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;
     }
 }

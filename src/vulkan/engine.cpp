@@ -29,10 +29,6 @@ constexpr std::uint64_t kStackEntryBytes = sizeof(double) + sizeof(std::int32_t)
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-bool same_octant(const Octant& a, const Octant& b) {
-    return a.transpose == b.transpose && a.flip_u == b.flip_u && a.flip_v == b.flip_v;
-}
-
 /// The shaders index every buffer with 32-bit unsigned integers.
 void require_32bit_indices(std::uint64_t elements) {
     if (elements >= std::numeric_limits<std::uint32_t>::max())
@@ -83,7 +79,7 @@ void Engine::compute(const std::vector<float>& heights, int width, int height, c
         return;
     }
     load_dem(heights, width, height);
-    if (!have_grid_ || !same_octant(octant_, light.octant)) make_canonical(light.octant);
+    if (!have_grid_ || octant_ != light.octant) make_canonical(light.octant);
     timings_.prepare_ms = ms_since(t0);
 
     const Clock::time_point t1 = Clock::now();
