@@ -153,13 +153,22 @@ std::vector<std::string> separate_names(const DayPlan& day) {
 }
 
 /// Sums of beam and incidence over the days of a --date-range.
-struct BeamTotals {
+class BeamTotals {
+public:
     std::vector<double> beam_sum, normal_sum;
-    void add(const SeriesResult& r) {
-        if (beam_sum.empty()) beam_sum.assign(r.beam_sum.size(), 0.0);
-        if (normal_sum.empty()) normal_sum.assign(r.normal_sum.size(), 0.0);
-        for (std::size_t i = 0; i < r.beam_sum.size(); ++i) beam_sum[i] += r.beam_sum[i];
-        for (std::size_t i = 0; i < r.normal_sum.size(); ++i) normal_sum[i] += r.normal_sum[i];
+    /// The first day's sums are taken over (+0.0 + x is x), so a single day costs no copy.
+    void add(SeriesResult&& r) {
+        add(beam_sum, std::move(r.beam_sum));
+        add(normal_sum, std::move(r.normal_sum));
+    }
+
+private:
+    static void add(std::vector<double>& total, std::vector<double>&& day) {
+        if (total.empty()) {
+            total = std::move(day);
+            return;
+        }
+        for (std::size_t i = 0; i < day.size(); ++i) total[i] += day[i];
     }
 };
 
@@ -185,18 +194,22 @@ void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o,
         masks.bands_u8.push_back(mask);
         masks.band_descriptions.push_back(day.sample_iso[k]);
     };
-    const SeriesResult r = run_series(g.grid.heights, g.grid.width, g.grid.height, g.target, day.samples, w.products,
-                                      so, on_mask, [&](int, int) { progress.step(++done); });
+    SeriesResult r = run_series(g.grid.heights, g.grid.width, g.grid.height, g.target, day.samples, w.products, so,
+                                on_mask, [&](int, int) { progress.step(++done); });
     if (w.masks && !o.separate) {
         if (masks.bands_u8.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + "): no masks written");
         else write_raster(prefix + "_masks" + ext, masks, georef, writer(o));
     }
-    if (w.products.sunhours) write_raster(prefix + "_sunhours" + ext, OutputRaster::floats(width, height, r.sunhours), georef, writer(o));
-    if (w.products.firstlight) write_raster(prefix + "_firstlight" + ext, OutputRaster::floats(width, height, r.firstlight), georef, writer(o));
-    if (w.products.lastlight) write_raster(prefix + "_lastlight" + ext, OutputRaster::floats(width, height, r.lastlight), georef, writer(o));
-    if (w.products.beam) write_raster(prefix + "_beam" + ext, OutputRaster::floats(width, height, r.beam), georef, writer(o));
-    if (w.products.incidence) write_raster(prefix + "_incidence" + ext, OutputRaster::floats(width, height, r.incidence), georef, writer(o));
-    totals.add(r);
+    // The products are handed over to the writer, not copied: 4 bytes a pixel each.
+    const auto write_product = [&](bool wanted, const std::string& name, std::vector<float>& values) {
+        if (wanted) write_raster(prefix + "_" + name + ext, OutputRaster::floats(width, height, std::move(values)), georef, writer(o));
+    };
+    write_product(w.products.sunhours, "sunhours", r.sunhours);
+    write_product(w.products.firstlight, "firstlight", r.firstlight);
+    write_product(w.products.lastlight, "lastlight", r.lastlight);
+    write_product(w.products.beam, "beam", r.beam);
+    write_product(w.products.incidence, "incidence", r.incidence);
+    totals.add(std::move(r));
 }
 
 /// Every light of the run with the sun above the horizon: the context must hold what any of

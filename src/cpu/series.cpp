@@ -5,9 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/irradiance.hpp"
+#include "core/buffer.hpp"
+#include "core/smap.hpp"
+#include "sun/surface_normal.hpp"
 
 namespace hillshadow {
 
@@ -61,9 +65,48 @@ void accumulate_hours(const std::vector<std::uint8_t>& mask, const SeriesSample&
 /// Beam and incidence add up masks in batches: each pixel's normal (24 bytes) and sums (16)
 /// are then read and written once per batch instead of once per sample. The sums are still
 /// added sample by sample in time order, so the products are bit-identical to adding each
-/// mask on its own. The batch's masks cost kBeamBatch bytes per pixel. With the loop below,
-/// beam went from +19% to +9% of a day's series on 2048^2 (2-core Xeon).
+/// mask on its own. The batch's masks cost kBeamBatch bytes per pixel; 16 instead of 8 was
+/// within noise (+7.0% against +8.2% of a day's series on 2048^2, 2-core Xeon) for 8 more
+/// bytes per pixel.
 constexpr int kBeamBatch = 8;
+
+/// The pixels are worked by chunks that stay in L1 with their normals and sums.
+constexpr std::ptrdiff_t kChunk = 256;
+
+/// The target's surface normals (sun/surface_normal.hpp) laid out for the beam loop: by chunks
+/// of kChunk pixels, each chunk its pixels' east, then north, then up components. The loop
+/// then reads three contiguous runs, which vectorise, where three doubles per pixel took
+/// shuffles. Written whole before it is read, by the threads that later read the same chunks
+/// (the same static schedule over the same chunks).
+class ChunkedNormals {
+public:
+    ChunkedNormals(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
+                   const LightParams& ground)
+        : pixels_(std::ptrdiff_t(target.pixel_count())), chunks_((pixels_ + kChunk - 1) / kChunk) {
+        const sun::SurfaceNormal normal(heights, width, height, ground);
+        v_.resize(std::size_t(3 * kChunk * chunks_));
+        const std::ptrdiff_t tw = target.width;
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t chunk = 0; chunk < chunks_; ++chunk) {
+            double* const x = v_.data() + 3 * kChunk * chunk;
+            for (std::ptrdiff_t i = 0; i < count(chunk); ++i) {
+                const std::ptrdiff_t p = chunk * kChunk + i;
+                double n[3];
+                normal.at(target.y0 + int(p / tw), target.x0 + int(p % tw), n);
+                x[i] = n[0];
+                x[kChunk + i] = n[1];
+                x[2 * kChunk + i] = n[2];
+            }
+        }
+    }
+    std::ptrdiff_t chunks() const { return chunks_; }
+    std::ptrdiff_t count(std::ptrdiff_t chunk) const { return std::min(kChunk, pixels_ - chunk * kChunk); }
+    const double* chunk(std::ptrdiff_t c) const { return v_.data() + 3 * kChunk * c; }
+
+private:
+    std::ptrdiff_t pixels_, chunks_;
+    core::Buffer<double> v_;
+};
 
 /// The per-sample constants of one mask of a batch.
 struct BatchedSample {
@@ -81,38 +124,66 @@ BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample&
     return b;
 }
 
-/// Adds a batch of masks, in time order, to beam_sum and normal_sum: lit pixels only, beam
-/// only where the surface faces the sun, incidence's weight wherever the sample has DNI.
-/// By chunks of pixels that stay in L1 (their normals and sums), samples outside and pixels
-/// inside, so that the compiler vectorises across pixels: each pixel's sums still get the
-/// same additions in the same order. Without branches (which the lit pattern mispredicts): an
-/// unlit sample, or a surface facing away, adds +0.0, which leaves a sum >= +0.0 unchanged.
-void accumulate_beam(const std::vector<BatchedSample>& batch, std::size_t pixels, const std::vector<double>& normals,
-                     SeriesResult& r) {
-    constexpr std::ptrdiff_t kChunk = 256;
-    const std::ptrdiff_t n = std::ptrdiff_t(pixels);
-    const bool incidence = !r.normal_sum.empty();
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t first = 0; first < n; first += kChunk) {
-        const std::ptrdiff_t count = std::min(kChunk, n - first);
-        double beam_sum[kChunk], normal_sum[kChunk];
-        std::copy_n(r.beam_sum.data() + first, count, beam_sum);
-        if (incidence) std::copy_n(r.normal_sum.data() + first, count, normal_sum);
-        const double* const nv = normals.data() + 3 * first;
-        for (const BatchedSample& s : batch) {
-            if (!(s.energy > 0)) continue;  // it would add +0.0 everywhere
-            const std::uint8_t* const mask = s.mask + first;
-            const double sx = s.sun[0], sy = s.sun[1], sz = s.sun[2], e = s.energy;
-            for (std::ptrdiff_t i = 0; i < count; ++i) {
-                const double energy = e * double(mask[i] == kMaskLit);  // e or +0.0
-                const double c = nv[3 * i] * sx + nv[3 * i + 1] * sy + nv[3 * i + 2] * sz;
-                const double facing = c > 0 ? c : 0.0;  // a select of values, no arithmetic in it
-                beam_sum[i] += energy * facing;
-                normal_sum[i] += energy;
-            }
+/// Adds a batch of masks, in time order, to one chunk's sums (count values from pixel first):
+/// lit pixels only, beam only where the surface faces the sun, incidence's weight wherever
+/// the sample has DNI (normal_sum, when kIncidence). Samples outside and pixels inside, so
+/// that the compiler vectorises across pixels (__restrict: the sums alias nothing else):
+/// each pixel's sums still get the same additions in the same order. Without branches (which
+/// the lit pattern mispredicts): an unlit sample, or a surface facing away, adds +0.0, which
+/// leaves a sum >= +0.0 unchanged.
+template <bool kIncidence>
+[[gnu::always_inline]] inline void add_batch_body(const BatchedSample* batch, int samples, std::ptrdiff_t first,
+                                                  std::ptrdiff_t count, const double* normals,
+                                                  double* __restrict beam_sum, double* __restrict normal_sum) {
+    const double *const nx = normals, *const ny = normals + kChunk, *const nz = normals + 2 * kChunk;
+    for (int k = 0; k < samples; ++k) {
+        const BatchedSample& s = batch[k];
+        if (!(s.energy > 0)) continue;  // it would add +0.0 everywhere
+        const std::uint8_t* const mask = s.mask + first;
+        const double sx = s.sun[0], sy = s.sun[1], sz = s.sun[2], e = s.energy;
+        for (std::ptrdiff_t i = 0; i < count; ++i) {
+            const double energy = e * double(mask[i] == kMaskLit);  // e or +0.0
+            const double c = nx[i] * sx + ny[i] * sy + nz[i] * sz;
+            const double facing = c > 0 ? c : 0.0;  // a select of values, no arithmetic in it
+            beam_sum[i] += energy * facing;
+            if (kIncidence) normal_sum[i] += energy;
         }
-        std::copy_n(beam_sum, count, r.beam_sum.data() + first);
-        if (incidence) std::copy_n(normal_sum, count, r.normal_sum.data() + first);
+    }
+}
+
+// Compiled twice, as Pass0 is (core/smap_classify.cpp): for AVX2 and for the portable x86-64
+// baseline, chosen by the same switch (core::pass0_uses_avx2, which tests force to the
+// portable one). No FMA (-ffp-contract=off): both give the same bits, which Beam.* checks.
+using AddBatch = void (*)(const BatchedSample*, int, std::ptrdiff_t, std::ptrdiff_t, const double*, double*, double*);
+template <bool kIncidence>
+void add_batch_portable(const BatchedSample* batch, int samples, std::ptrdiff_t first, std::ptrdiff_t count,
+                        const double* normals, double* beam_sum, double* normal_sum) {
+    add_batch_body<kIncidence>(batch, samples, first, count, normals, beam_sum, normal_sum);
+}
+#if defined(__x86_64__) || defined(__i386__)
+template <bool kIncidence>
+[[gnu::target("avx2")]] void add_batch_avx2(const BatchedSample* batch, int samples, std::ptrdiff_t first,
+                                            std::ptrdiff_t count, const double* normals, double* beam_sum,
+                                            double* normal_sum) {
+    add_batch_body<kIncidence>(batch, samples, first, count, normals, beam_sum, normal_sum);
+}
+AddBatch add_batch_kernel(bool incidence) {
+    if (core::pass0_uses_avx2()) return incidence ? add_batch_avx2<true> : add_batch_avx2<false>;
+    return incidence ? add_batch_portable<true> : add_batch_portable<false>;
+}
+#else
+AddBatch add_batch_kernel(bool incidence) { return incidence ? add_batch_portable<true> : add_batch_portable<false>; }
+#endif
+
+/// Adds a batch of masks to beam_sum and normal_sum, chunk by chunk.
+void accumulate_beam(const std::vector<BatchedSample>& batch, const ChunkedNormals& normals, SeriesResult& r) {
+    const bool incidence = !r.normal_sum.empty();
+    const AddBatch add_batch = add_batch_kernel(incidence);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t chunk = 0; chunk < normals.chunks(); ++chunk) {
+        const std::ptrdiff_t first = chunk * kChunk;
+        add_batch(batch.data(), int(batch.size()), first, normals.count(chunk), normals.chunk(chunk),
+                  r.beam_sum.data() + first, incidence ? r.normal_sum.data() + first : nullptr);
     }
 }
 
@@ -142,9 +213,9 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     if (products.firstlight) r.firstlight.assign(n, kNaN);
     if (products.lastlight) r.lastlight.assign(n, kNaN);
     const bool beam = products.beam || products.incidence;
-    std::vector<double> normals;
+    std::optional<ChunkedNormals> normals;
     if (beam) {
-        normals = surface_normals(heights, width, height, target, products.ground);
+        normals.emplace(heights, width, height, target, products.ground);
         r.beam_sum.assign(n, 0.0);
         if (products.incidence) r.normal_sum.assign(n, 0.0);
     }
@@ -161,7 +232,7 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         accumulate_hours(mask, samples[k], r);
         if (beam) batch.push_back(batched(mask, samples[k]));
         if (beam && (batch.size() == masks.size() || k + 1 == total)) {
-            accumulate_beam(batch, n, normals, r);
+            accumulate_beam(batch, *normals, r);
             batch.clear();
         }
         if (progress) progress(k + 1, total);

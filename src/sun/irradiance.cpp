@@ -9,6 +9,7 @@
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/time.hpp"
+#include "sun/surface_normal.hpp"
 
 namespace hillshadow {
 
@@ -112,54 +113,53 @@ DniSeries read_dni_csv(const std::string& path, const std::string& tz) {
     return s;
 }
 
+namespace sun {
+
+SurfaceNormal::SurfaceNormal(const std::vector<float>& heights, int width, int height, const LightParams& g)
+    : h_(heights.data()), width_(width), height_(height) {
+    if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
+        throw Error("surface normals: the heights are not a width x height grid");
+    if (!(g.pixel_size_x > 0 && g.pixel_size_y > 0 && g.z_factor > 0 && g.scale > 0))
+        throw UsageError("surface normals: pixel sizes, z factor and scale must be > 0");
+    kx_ = g.z_factor / g.scale / (8.0 * g.pixel_size_x);
+    ky_ = g.z_factor / g.scale / (8.0 * g.pixel_size_y);
+}
+
+float SurfaceNormal::neighbour(int r, int c, float centre) const {
+    float v;
+    if (r >= 0 && r < height_ && c >= 0 && c < width_) {
+        v = height_at(r, c);
+    } else {
+        // Outside the grid, gdaldem's 2a - b across the edge: the missing side reflected
+        // through the edge (the centre for a one-pixel-wide grid).
+        const int er = std::clamp(r, 0, height_ - 1), ec = std::clamp(c, 0, width_ - 1);
+        const int ir = std::clamp(2 * er - r, 0, height_ - 1), ic = std::clamp(2 * ec - c, 0, width_ - 1);
+        v = 2 * height_at(er, ec) - height_at(ir, ic);
+    }
+    return std::isnan(v) ? centre : v;
+}
+
+void SurfaceNormal::at_edge(int r, int c, double out[3]) const {
+    const float centre = height_at(r, c);
+    if (std::isnan(centre)) return nodata(out);
+    float w[9];
+    for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) w[(dr + 1) * 3 + (dc + 1)] = neighbour(r + dr, c + dc, centre);
+    from_window(w, out);
+}
+
+}  // namespace sun
+
 std::vector<double> surface_normals(const std::vector<float>& heights, int width, int height,
                                     const PixelWindow& target, const LightParams& g) {
-    if (heights.size() != std::size_t(width) * std::size_t(height) ||
-        !PixelWindow{0, 0, width, height}.contains(target))
+    const sun::SurfaceNormal normal(heights, width, height, g);
+    if (!PixelWindow{0, 0, width, height}.contains(target))
         throw Error("surface_normals: the target is not inside the height grid");
-    if (!(g.pixel_size_x > 0 && g.pixel_size_y > 0 && g.z_factor > 0 && g.scale > 0))
-        throw UsageError("surface_normals: pixel sizes, z factor and scale must be > 0");
-    const double kx = g.z_factor / g.scale / (8.0 * g.pixel_size_x);
-    const double ky = g.z_factor / g.scale / (8.0 * g.pixel_size_y);
     std::vector<double> n(3 * target.pixel_count());
-    const auto at = [&](int r, int c) { return heights[std::size_t(r) * width + c]; };
 #pragma omp parallel for schedule(static)
-    for (int row = 0; row < target.height; ++row) {
-        const int r = target.y0 + row;
-        for (int col = 0; col < target.width; ++col) {
-            const int c = target.x0 + col;
-            double* out = n.data() + 3 * (std::size_t(row) * target.width + col);
-            const float centre = at(r, c);
-            if (std::isnan(centre)) {
-                out[0] = out[1] = out[2] = std::numeric_limits<double>::quiet_NaN();
-                continue;
-            }
-            // Neighbour (dr, dc): outside the grid, gdaldem's 2a - b across the edge (the centre
-            // for a one-pixel-wide grid); nodata, the centre.
-            float w[9];
-            for (int dr = -1; dr <= 1; ++dr)
-                for (int dc = -1; dc <= 1; ++dc) {
-                    int rr = r + dr, cc = c + dc;
-                    float v;
-                    if (rr >= 0 && rr < height && cc >= 0 && cc < width) {
-                        v = at(rr, cc);
-                    } else {
-                        // Reflect the missing side through the edge: 2 * edge - inner.
-                        const int er = std::clamp(rr, 0, height - 1), ec = std::clamp(cc, 0, width - 1);
-                        const int ir = std::clamp(2 * er - rr, 0, height - 1), ic = std::clamp(2 * ec - cc, 0, width - 1);
-                        v = 2 * at(er, ec) - at(ir, ic);
-                    }
-                    w[(dr + 1) * 3 + (dc + 1)] = std::isnan(v) ? centre : v;
-                }
-            // Horn: dz/dx (east) and dz/dy (north, up the raster).
-            const double dzdx = double((w[2] + w[5] + w[5] + w[8]) - (w[0] + w[3] + w[3] + w[6])) * kx;
-            const double dzdy = double((w[0] + w[1] + w[1] + w[2]) - (w[6] + w[7] + w[7] + w[8])) * ky;
-            const double inv = 1.0 / std::sqrt(1.0 + dzdx * dzdx + dzdy * dzdy);
-            out[0] = -dzdx * inv;
-            out[1] = -dzdy * inv;
-            out[2] = inv;
-        }
-    }
+    for (int row = 0; row < target.height; ++row)
+        for (int col = 0; col < target.width; ++col)
+            normal.at(target.y0 + row, target.x0 + col, n.data() + 3 * (std::size_t(row) * target.width + col));
     return n;
 }
 

@@ -13,6 +13,7 @@
 #include "hillshadow/series.hpp"
 #include "hillshadow/sun.hpp"
 #include "hillshadow/time.hpp"
+#include "core/smap.hpp"
 #include "terrains.hpp"
 
 namespace hillshadow::test {
@@ -101,8 +102,9 @@ TEST(Beam, PlanesOfSeveralSlopesAndAspectsEqualTheClosedForm) {
 }
 
 // 19 samples: run_series accumulates its masks in batches, so this crosses two batch
-// boundaries and ends in a partial one; a sample without DNI and one below the horizon.
-// The sums are compared bit for bit: they are added in the same order as here.
+// boundaries and ends in a partial one; a sample without DNI and one below the horizon. Its
+// 3000 pixels are worked in chunks of 256, the last one partial. The sums are compared bit
+// for bit: they are added in the same order as here.
 TEST(Beam, CastShadowsAndNodata) {
     Terrain t = with_voids(fbm(60, 50, 3, 80.0), 1);
     std::vector<SeriesSample> samples;
@@ -116,7 +118,6 @@ TEST(Beam, CastShadowsAndNodata) {
     }
     SeriesProducts products;
     products.beam = products.incidence = true;
-    const SeriesResult r = run_series(t.h, t.width, t.height, {0, 0, t.width, t.height}, samples, products, {}, {}, {});
     const std::vector<double> normals = surface_normals(t.h, t.width, t.height, {0, 0, t.width, t.height}, products.ground);
     std::vector<double> expected(t.h.size(), 0.0), weight(t.h.size(), 0.0);
     std::vector<float> hours(t.h.size(), 0.0f);
@@ -139,15 +140,21 @@ TEST(Beam, CastShadowsAndNodata) {
         }
     }
     EXPECT_GT(shadowed, t.h.size());  // cast shadows matter here
-    for (std::size_t i = 0; i < t.h.size(); ++i) {
-        if (std::isnan(t.h[i])) {
-            EXPECT_TRUE(std::isnan(r.beam[i]));
-            continue;
+    // The beam loop's two builds (AVX2 where the CPU has it, and the portable one) alike.
+    for (const core::Pass0Kernel kernel : {core::Pass0Kernel::Best, core::Pass0Kernel::Portable}) {
+        core::set_pass0_kernel(kernel);
+        const SeriesResult r = run_series(t.h, t.width, t.height, {0, 0, t.width, t.height}, samples, products, {}, {}, {});
+        core::set_pass0_kernel(core::Pass0Kernel::Best);
+        for (std::size_t i = 0; i < t.h.size(); ++i) {
+            if (std::isnan(t.h[i])) {
+                EXPECT_TRUE(std::isnan(r.beam[i]));
+                continue;
+            }
+            EXPECT_EQ(r.beam_sum[i], expected[i]) << i;
+            EXPECT_EQ(r.normal_sum[i], weight[i]) << i;
+            EXPECT_EQ(r.sunhours[i], hours[i]) << i;
+            EXPECT_EQ(r.beam[i], float(expected[i])) << i;
         }
-        EXPECT_EQ(r.beam_sum[i], expected[i]) << i;
-        EXPECT_EQ(r.normal_sum[i], weight[i]) << i;
-        EXPECT_EQ(r.sunhours[i], hours[i]) << i;
-        EXPECT_EQ(r.beam[i], float(expected[i])) << i;
     }
 }
 
