@@ -52,6 +52,13 @@ struct OutputRaster {
         r.nodata = nodata;
         return r;
     }
+    /// A single-band Byte raster. The band is moved in: a braced list of bands would copy it
+    /// (the elements of an initializer_list are const).
+    static OutputRaster byte_band(int width, int height, std::vector<std::uint8_t> band, double nodata) {
+        OutputRaster r = bytes(width, height, {}, nodata);
+        r.bands_u8.push_back(std::move(band));
+        return r;
+    }
     /// A single-band Float32 raster with NaN as nodata.
     static OutputRaster floats(int width, int height, std::vector<float> band) {
         OutputRaster r;

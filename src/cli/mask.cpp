@@ -31,7 +31,7 @@ int run_mask(const ShadingCommandOptions& o, double above_ground) {
     std::vector<std::uint8_t> mask;
     ShadowEngine(g.grid.heights, g.grid.width, g.grid.height, options).compute(light, g.target, mask);
     progress.finish();
-    const OutputRaster raster = OutputRaster::bytes(g.target.width, g.target.height, {std::move(mask)}, kMaskNodata);
+    const OutputRaster raster = OutputRaster::byte_band(g.target.width, g.target.height, std::move(mask), kMaskNodata);
     write_raster(o.output.path, raster, in.target.dem.georef, write_options(o.output));
     return 0;
 }

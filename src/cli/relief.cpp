@@ -121,10 +121,10 @@ OutputRaster relief_raster(const ContextGrid& g, const ReliefOptions& o, const H
                                         return hillshade_float(heights, aw, ah, p, s, o.shadow_strength);
                                     }));
     // gdaldem's Byte: 1..255, 0 = nodata.
-    return OutputRaster::bytes(w, h, {shade_target<std::uint8_t>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
-                                   return hillshade_byte(heights, aw, ah, p, s, o.shadow_strength);
-                               })},
-                               0);
+    return OutputRaster::byte_band(w, h, shade_target<std::uint8_t>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
+                                       return hillshade_byte(heights, aw, ah, p, s, o.shadow_strength);
+                                   }),
+                                   0);
 }
 
 int run_relief(const ReliefOptions& o) {
