@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
@@ -101,6 +102,34 @@ TEST_F(Writer, DefaultGeoTiffIsDeflateStrips) {
     EXPECT_EQ(info["bands"][0]["block"][0].number, 300.0);
     EXPECT_EQ(info["bands"][0]["block"][1].number, 27.0);  // 8 KB strips: 8192 / 300 rows
     EXPECT_EQ(test::files_in(dir_), std::vector<std::string>{"default.tif"});
+}
+
+// The default DEFLATE level is 2 for Byte rasters and 1 for Float32 (creation_options.hpp):
+// a default file is the same file as the one written at that level, and not the other's.
+TEST_F(Writer, DefaultDeflateLevelFollowsTheSampleType) {
+    const auto bytes_of = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    // Long runs of one value with short breaks, like a mask: the levels compress it differently.
+    std::vector<std::uint8_t> mask(512 * 512);
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = std::uint8_t((i / 37 + i / 1500) % 5 == 0);
+    std::vector<float> ramp_values(mask.begin(), mask.end());
+    for (std::size_t i = 0; i < ramp_values.size(); ++i) ramp_values[i] += float(i % 513) * 0.37f;
+    const OutputRaster byte = OutputRaster::byte_band(512, 512, mask, 255);
+    const OutputRaster real = OutputRaster::floats(512, 512, ramp_values);
+    const auto write = [&](const std::string& name, const OutputRaster& r, std::vector<std::string> options) {
+        WriteOptions w;
+        w.creation_options = std::move(options);
+        write_raster(dir_ + "/" + name, r, {}, w);
+        return bytes_of(dir_ + "/" + name);
+    };
+    const std::string byte_default = write("b.tif", byte, {});
+    EXPECT_EQ(byte_default, write("b2.tif", byte, {"ZLEVEL=2"}));
+    EXPECT_NE(byte_default, write("b1.tif", byte, {"ZLEVEL=1"}));
+    const std::string real_default = write("f.tif", real, {});
+    EXPECT_EQ(real_default, write("f1.tif", real, {"ZLEVEL=1"}));
+    EXPECT_NE(real_default, write("f2.tif", real, {"ZLEVEL=2"}));
 }
 
 TEST_F(Writer, CreationOptionsReachTheFile) {
