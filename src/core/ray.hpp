@@ -25,6 +25,9 @@ struct CanonicalGrid {
     /// Lowest valid cell, when the grid's maker knows it (make_canonical_grid); +inf otherwise,
     /// and then make_geometry scans the grid for it.
     float min_height = INFINITY;
+    /// Whether some cell may be nodata (NaN). A grid's maker that has counted none says false,
+    /// and Pass0 then skips its test for nodata (smap_classify.cpp); true is always safe.
+    bool may_have_nodata = true;
 
     const float* row(int v) const { return h.data() + std::size_t(v) * W; }
 };

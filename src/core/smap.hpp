@@ -37,6 +37,8 @@
 // Speed without a changed bit. Pass0's cut loop runs four beams at a time in vectors (and in
 // an AVX2 build where the CPU has it): per lane the same IEEE operations, no fused
 // multiply-add (-ffp-contract=off), so the colours and bounds are those of the scalar formula.
+// It detects nodata by a sum that a NaN turns into NaN; on a grid whose maker counted no NaN
+// (CanonicalGrid::may_have_nodata false) that sum could only be a number, so it is skipped.
 // The query of grid points (smap_query_row) reads the sample offsets ceil(Lu*k) and weights
 // from per-light tables evaluated by sample_position's own expressions (smap_query.cpp).
 #pragma once

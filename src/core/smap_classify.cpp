@@ -241,6 +241,7 @@ void interior_beams(const SMapGeometry& geo, const LinePlan& plan, int v, int be
 // -ffp-contract=off), which Pass0Kernels.* checks.
 namespace {
 
+template <bool kNodata>
 [[gnu::always_inline]] inline void classify_block_body(const CanonicalGrid& g, const SMapGeometry& geo, int v,
                                                        int beam_begin, int beam_end, ElementInfo* info) {
     int lo = beam_begin, hi = beam_begin;
@@ -273,7 +274,8 @@ namespace {
     // Four beams at a time in explicit vectors, then one at a time, the cuts innermost so that
     // the running extremes stay in registers: per lane the very same IEEE operations in the
     // same order (no contraction), so every value equals the scalar formula's. A NaN anywhere
-    // (nodata touched) propagates into sums[i].
+    // (nodata touched) propagates into sums[i]; a grid without nodata (kNodata false) needs no
+    // sums, which were an eighth of the loop's arithmetic.
     const int n4 = n - n % 4;
     const V4 vs = splat(s);
     for (int i = 0; i < n4; i += 4) {
@@ -286,7 +288,7 @@ namespace {
             const V4 a = h1 - h0 + vs, bb = h1 - h2 - vs;
             store4(A[j] + i, a);
             store4(B[j] + i, bb);
-            sum = sum + (h0 + h1 + h2);
+            if (kNodata) sum = sum + (h0 + h1 + h2);
             omin = vmin(h1, omin);
             omax = vmax(h1, omax);
             amax = vmax(a, amax);
@@ -309,7 +311,7 @@ namespace {
             const double a = h1 - h0 + s, bb = h1 - h2 - s;
             A[j][i] = a;
             B[j][i] = bb;
-            sum = sum + (h0 + h1 + h2);
+            if (kNodata) sum = sum + (h0 + h1 + h2);
             omin = h1 < omin ? h1 : omin;
             omax = h1 > omax ? h1 : omax;
             amax = a > amax ? a : amax;
@@ -324,7 +326,7 @@ namespace {
     for (int i = 0; i < n; ++i) {
         const int b = lo + i;
         ElementInfo& e = info[b - beam_begin];
-        if (std::isnan(sums[i])) {  // nodata touched: the conservative rules
+        if (kNodata && std::isnan(sums[i])) {  // nodata touched: the conservative rules
             e = run_all_nodata(own_row + i, 1, plan) ? ElementInfo{} : classify_element_general(g, geo, b, v);
             continue;
         }
@@ -343,19 +345,21 @@ namespace {
 
 void classify_block_portable(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
                              ElementInfo* info) {
-    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+    if (g.may_have_nodata) classify_block_body<true>(g, geo, v, beam_begin, beam_end, info);
+    else classify_block_body<false>(g, geo, v, beam_begin, beam_end, info);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
 [[gnu::target("avx2")]] void classify_block_avx2(const CanonicalGrid& g, const SMapGeometry& geo, int v,
                                                  int beam_begin, int beam_end, ElementInfo* info) {
-    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+    if (g.may_have_nodata) classify_block_body<true>(g, geo, v, beam_begin, beam_end, info);
+    else classify_block_body<false>(g, geo, v, beam_begin, beam_end, info);
 }
 bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
 #else
 void classify_block_avx2(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
                          ElementInfo* info) {
-    classify_block_body(g, geo, v, beam_begin, beam_end, info);
+    classify_block_portable(g, geo, v, beam_begin, beam_end, info);
 }
 bool cpu_has_avx2() { return false; }
 #endif

@@ -109,15 +109,18 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     core::to_canonical(heights.data(), width, height, octant, g.h.data());
     // The height range, once per grid and octant instead of once per light (make_geometry).
     float lo = g.min_height, hi = g.max_height;
+    std::ptrdiff_t nodata = 0;
     const std::ptrdiff_t n = std::ptrdiff_t(g.h.size());
     const float* h = g.h.data();
-#pragma omp parallel for simd schedule(static) reduction(min : lo) reduction(max : hi)
+#pragma omp parallel for simd schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (h[i] > hi) hi = h[i];  // NaN compares false
         if (h[i] < lo) lo = h[i];
+        nodata += h[i] != h[i];
     }
     g.min_height = lo;
     g.max_height = hi;
+    g.may_have_nodata = nodata > 0;
     return g;
 }
 
