@@ -60,10 +60,12 @@ for r in rows:
 PY
 
 echo
-echo "== 2. wall time (best of 5, runs interleaved) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
+# Best of 11: single runs of 0.13-0.2 s on a shared machine varied by a third; the ratio of the
+# two best is steadier than any one pair.
+echo "== 2. wall time (best of 11, runs interleaved) and peak RSS: hillshadow mask vs gdaldem hillshade, az 315 alt 15"
 printf "%-34s %8s %9s %8s %9s %7s %12s\n" dem pixels gdaldem_s RSS_MiB mask_s RSS_MiB mask/gdaldem
 for dem in "$fbm" "$fbm16" $largest; do
-  { read -r g_s g_rss; read -r m_s m_rss; } < <(scripts/measure.py 5 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q \
+  { read -r g_s g_rss; read -r m_s m_rss; } < <(scripts/measure.py 11 gdaldem hillshade "$dem" "$work/hs.tif" -az 315 -alt 15 -q \
     :: $hs mask "$dem" "$work/mask.tif" -az 315 -alt 15 -q)
   read -r w h < <(gdalinfo -json "$dem" | python3 -c 'import json,sys; print(*json.load(sys.stdin)["size"])')
   printf "%-34s %8s %9s %8s %9s %7s %12s\n" "$(basename "$dem")" "$((w * h))" "$g_s" "$g_rss" "$m_s" "$m_rss" \
