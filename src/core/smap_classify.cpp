@@ -343,17 +343,22 @@ template <bool kNodata>
     }
 }
 
-void classify_block_portable(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
-                             ElementInfo* info) {
+/// classify_block_body with or without its nodata test, as the grid needs.
+[[gnu::always_inline]] inline void classify_block_any(const CanonicalGrid& g, const SMapGeometry& geo, int v,
+                                                      int beam_begin, int beam_end, ElementInfo* info) {
     if (g.may_have_nodata) classify_block_body<true>(g, geo, v, beam_begin, beam_end, info);
     else classify_block_body<false>(g, geo, v, beam_begin, beam_end, info);
+}
+
+void classify_block_portable(const CanonicalGrid& g, const SMapGeometry& geo, int v, int beam_begin, int beam_end,
+                             ElementInfo* info) {
+    classify_block_any(g, geo, v, beam_begin, beam_end, info);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
 [[gnu::target("avx2")]] void classify_block_avx2(const CanonicalGrid& g, const SMapGeometry& geo, int v,
                                                  int beam_begin, int beam_end, ElementInfo* info) {
-    if (g.may_have_nodata) classify_block_body<true>(g, geo, v, beam_begin, beam_end, info);
-    else classify_block_body<false>(g, geo, v, beam_begin, beam_end, info);
+    classify_block_any(g, geo, v, beam_begin, beam_end, info);
 }
 bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
 #else

@@ -13,6 +13,7 @@
 #include "cpu/cpu_backend.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/irradiance.hpp"
+#include "sun/surface_normal.hpp"
 
 namespace hillshadow {
 
@@ -216,13 +217,13 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     const std::size_t n = points.size();
     std::vector<float> hours(n, 0.0f), first(n, float(kNaN)), last(n, float(kNaN));
     std::vector<double> beam(n, 0.0);
-    // The normal of each point's nearest pixel, from its 3x3 window in the whole grid.
+    // The normal of each point's nearest pixel, from its 3x3 window in the whole grid: the
+    // series' formula (sun/surface_normal.hpp), so that a pixel centre gets the raster's beam.
+    const sun::SurfaceNormal normal(heights, width, height, ground);
     std::vector<double> normals(3 * n, kNaN);
     for (std::size_t i = 0; i < n; ++i) {
         if (e.status()[i] != PointStatus::Ok) continue;
-        const int c = int(std::round(points[i].col)), r = int(std::round(points[i].row));
-        const std::vector<double> one = surface_normals(heights, width, height, {c, r, 1, 1}, ground);
-        std::copy(one.begin(), one.end(), normals.begin() + 3 * std::ptrdiff_t(i));
+        normal.at(int(std::round(points[i].row)), int(std::round(points[i].col)), normals.data() + 3 * i);
     }
     PointSeriesResult out;
     std::vector<std::uint8_t> states;

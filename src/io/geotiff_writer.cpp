@@ -80,7 +80,7 @@ void set_sample_tags(TIFF* tif, const OutputRaster& raster, const std::string& t
     set_or_fail(ok, target, "layout");
 }
 
-void set_compression_tags(TIFF* tif, const OutputRaster& raster, const GTiffOptions& gtiff, const std::string& target) {
+void set_compression_tags(TIFF* tif, const GTiffOptions& gtiff, int zlevel, const std::string& target) {
     const std::uint16_t scheme = libtiff_compression(gtiff.compression);
     if (!TIFFIsCODECConfigured(scheme)) fail(target, "this libtiff cannot compress with that scheme");
     set_or_fail(TIFFSetField(tif, TIFFTAG_COMPRESSION, scheme), target, "Compression");
@@ -89,8 +89,7 @@ void set_compression_tags(TIFF* tif, const OutputRaster& raster, const GTiffOpti
     if (predicting && gtiff.predictor > 1)
         set_or_fail(TIFFSetField(tif, TIFFTAG_PREDICTOR, gtiff.predictor), target, "Predictor");
     if (gtiff.compression == Compression::Deflate)
-        set_or_fail(TIFFSetField(tif, TIFFTAG_ZIPQUALITY, deflate_level(gtiff, raster.type == SampleType::UInt8)),
-                    target, "ZipQuality");
+        set_or_fail(TIFFSetField(tif, TIFFTAG_ZIPQUALITY, zlevel), target, "ZipQuality");
 }
 
 void set_block_tags(TIFF* tif, const OutputRaster& raster, const GTiffOptions& gtiff, const std::string& target) {
@@ -238,14 +237,15 @@ void write_geotiff(const std::string& file_path, const std::string& target, cons
     if (!tif) fail(target, "cannot create the TIFF file");
     register_gdal_tags(tif.get());
     set_sample_tags(tif.get(), raster, target);
-    set_compression_tags(tif.get(), raster, gtiff, target);
+    const int zlevel = deflate_level(gtiff, raster.type == SampleType::UInt8);
+    set_compression_tags(tif.get(), gtiff, zlevel, target);
     set_block_tags(tif.get(), raster, gtiff, target);
     set_georef_tags(tif.get(), georef, target);
     set_text_tags(tif.get(), raster, options, target);
     for (int band = 0; band < raster.band_count(); ++band) {
         if (gtiff.tiled) write_tiles(tif.get(), raster, band, gtiff, target);
         else if (gtiff.compression == Compression::Deflate && gtiff.predictor <= 1)
-            write_strips_deflate_parallel(tif.get(), raster, band, deflate_level(gtiff, raster.type == SampleType::UInt8), target);
+            write_strips_deflate_parallel(tif.get(), raster, band, zlevel, target);
         else write_strips(tif.get(), raster, band, target);
     }
     if (!TIFFWriteDirectory(tif.get())) fail(target, "writing the TIFF directory");
