@@ -231,18 +231,46 @@ std::size_t convert_to_float(TypeDesc type, const std::vector<unsigned char>& ra
 }
 
 // Reads one channel in its own type: asking OIIO for FLOAT would normalise integers to 0..1.
+// OIIO is asked for every channel as stored, which it writes straight into the buffer given:
+// a read of one channel, or with a conversion, goes through a temporary of OIIO's that holds
+// 256 scanlines whatever the image's height (OIIO 2.4's read_scanlines), 3.3 GB for a 1 KB EXR
+// claiming a row of 6.4 million pixels (found by fuzz_oiio). A one-channel image is read into
+// the result itself; otherwise a band of about kBandBytes of rows at a time, from which the
+// channel is taken out, so that the other channels never all sit in memory at once.
 std::vector<unsigned char> read_native_channel(OIIO::ImageInput& in, int channel, TypeDesc type,
                                                const std::string& path) {
+    constexpr std::size_t kBandBytes = std::size_t(4) << 20;
     const OIIO::ImageSpec& spec = in.spec();
-    std::vector<unsigned char> raw(std::size_t(spec.width) * std::size_t(spec.height) * type.size());
-    const bool ok = in.read_image(0, 0, channel, channel + 1, type, raw.data());
-    // Some readers report a damaged block only as a recorded error, so has_error() decides.
-    if (!ok || in.has_error()) {
-        const std::string why = first_line(in.geterror());
-        throw Error(path + ": cannot read the pixels (truncated or corrupt file?)" +
-                    (why.empty() ? "" : ": " + why));
+    const std::size_t width = std::size_t(spec.width), pixel_bytes = spec.pixel_bytes(true);
+    const std::size_t sample_bytes = type.size(), row_bytes = width * pixel_bytes;
+    const bool whole_pixels = pixel_bytes == sample_bytes;  // the only channel
+    std::size_t offset = 0;  // the channel's bytes in a pixel: after the channels before it
+    for (int c = 0; c < channel; ++c) offset += spec.channelformat(c).size();
+    // Whole rows of tiles for a tiled file (OIIO reads tile-aligned regions).
+    const int step = spec.tile_height > 0 ? spec.tile_height : 1;
+    const int rows = std::min(spec.height, std::max(step, int(kBandBytes / std::max<std::size_t>(row_bytes, 1)) / step * step));
+    std::vector<unsigned char> samples(width * std::size_t(spec.height) * sample_bytes);
+    std::vector<unsigned char> band(whole_pixels ? 0 : std::size_t(rows) * row_bytes);
+    for (int y = 0; y < spec.height; y += rows) {
+        const int y1 = std::min(spec.height, y + rows);
+        unsigned char* const into = whole_pixels ? samples.data() + std::size_t(y) * row_bytes : band.data();
+        const bool ok =
+            spec.tile_width > 0
+                ? in.read_tiles(0, 0, spec.x, spec.x + spec.width, spec.y + y, spec.y + y1, spec.z, spec.z + 1, 0,
+                                spec.nchannels, TypeDesc::UNKNOWN, into)
+                : in.read_scanlines(0, 0, spec.y + y, spec.y + y1, spec.z, 0, spec.nchannels, TypeDesc::UNKNOWN, into);
+        // Some readers report a damaged block only as a recorded error, so has_error() decides.
+        if (!ok || in.has_error()) {
+            const std::string why = first_line(in.geterror());
+            throw Error(path + ": cannot read the pixels (truncated or corrupt file?)" +
+                        (why.empty() ? "" : ": " + why));
+        }
+        if (whole_pixels) continue;
+        unsigned char* const out = samples.data() + std::size_t(y) * width * sample_bytes;
+        for (std::size_t i = 0; i < std::size_t(y1 - y) * width; ++i)
+            std::memcpy(out + i * sample_bytes, band.data() + i * pixel_bytes + offset, sample_bytes);
     }
-    return raw;
+    return samples;
 }
 
 }  // namespace

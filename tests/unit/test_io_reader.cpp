@@ -282,5 +282,40 @@ TEST(ReadDemExr, ChannelsAreChosenByNameOrNumber) {
     EXPECT_NE(unknown.find("slope"), std::string::npos) << unknown;
 }
 
+// Channels of different types: each is read from its own byte offset in the pixel ("slope"
+// after a float and a half: 6 bytes in, not aligned to its type), in scanline and tiled files
+// (tiles of 16 x 2: the last row of tiles is cut by the image's edge). 4096 x 301 pixels of
+// 10 bytes are read in three bands of rows (read_native_channel's 4 MiB), the last one short.
+TEST(ReadDemExr, ChannelsOfMixedTypes) {
+    const int width = 4096, height = 301;
+    std::vector<float> data;
+    for (int i = 0; i < width * height; ++i) data.insert(data.end(), {1000.25f + i, 0.5f * (i % 64), 20.125f + i});
+    const auto channel = [&](int c) {
+        std::vector<float> v;
+        for (int i = 0; i < width * height; ++i) v.push_back(data[std::size_t(3 * i + c)]);
+        return v;
+    };
+    for (const bool tiled : {false, true}) {
+        const std::string path = test::scratch_dir("mixed_exr") + (tiled ? "/tiled.exr" : "/scanlines.exr");
+        OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
+        spec.channelnames = {"elevation", "quality", "slope"};
+        spec.channelformats = {OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT};
+        spec.alpha_channel = -1;
+        if (tiled) spec.tile_width = 16, spec.tile_height = 2;
+        auto out = OIIO::ImageOutput::create("openexr");
+        ASSERT_TRUE(out && out->open(path, spec)) << OIIO::geterror();
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, data.data()));
+        ASSERT_TRUE(out->close());
+
+        const Dem slope = read_dem(path, "slope");
+        EXPECT_EQ(slope.sample_type, "float32");
+        EXPECT_EQ(slope.heights, channel(2)) << path;
+        const Dem quality = read_dem(path, "quality");
+        EXPECT_EQ(quality.sample_type, "half");
+        EXPECT_EQ(quality.heights, channel(1)) << path;
+        EXPECT_EQ(read_dem(path, "elevation").heights, channel(0)) << path;
+    }
+}
+
 }  // namespace
 }  // namespace hillshadow
