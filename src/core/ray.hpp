@@ -16,11 +16,16 @@
 
 namespace hillshadow::core {
 
-/// A heightmap in the canonical frame: W x N, row v = h[v*W ... v*W + W-1], nodata as NaN.
+/// A heightmap in the canonical frame: W x N, nodata as NaN. Row v is h[v*W ... v*W + W-1],
+/// or, for a grid that views heights it does not own (h empty, `view` set), the W cells from
+/// view + v * view_step: an octant that neither transposes nor flips u keeps every row of the
+/// original grid as it is, in the same or the reverse order, so it needs no copy.
 struct CanonicalGrid {
     int W = 0;
     int N = 0;
-    Buffer<float> h;  ///< written whole by its maker (core/buffer.hpp)
+    Buffer<float> h;  ///< written whole by its maker (core/buffer.hpp); empty for a view
+    const float* view = nullptr;  ///< row 0 of a viewed grid (its owner must outlive this grid)
+    std::ptrdiff_t view_step = 0;  ///< elements from a viewed row to the next one: W or -W
     float max_height = -INFINITY;  ///< highest valid cell (for the brute force's early exit)
     /// Lowest valid cell, when the grid's maker knows it (make_canonical_grid); +inf otherwise,
     /// and then make_geometry scans the grid for it.
@@ -29,7 +34,9 @@ struct CanonicalGrid {
     /// and Pass0 then skips its test for nodata (smap_classify.cpp); true is always safe.
     bool may_have_nodata = true;
 
-    const float* row(int v) const { return h.data() + std::size_t(v) * W; }
+    const float* row(int v) const { return row0() + std::ptrdiff_t(v) * row_step(); }
+    const float* row0() const { return view ? view : h.data(); }
+    std::ptrdiff_t row_step() const { return view ? view_step : std::ptrdiff_t(W); }
 };
 
 /// The light in the canonical frame.

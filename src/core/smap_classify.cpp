@@ -404,11 +404,14 @@ SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
         geo.floor_luv[v] = int(std::floor(geo.luv[v]));
     }
     double lo = g.min_height, hi = g.max_height;
-    if (!(lo <= hi)) {  // the grid's maker did not record its range
+    const bool has_cells = g.view || g.h.size() == std::size_t(g.W) * std::size_t(g.N);
+    if (!(lo <= hi) && has_cells) {  // the grid's maker did not record its range
         lo = kInf;
         hi = -kInf;
-        for (float h : g.h)
-            if (!std::isnan(h)) {
+        for (int v = 0; v < g.N; ++v)
+            for (int u = 0; u < g.W; ++u) {
+                const float h = g.row(v)[u];
+                if (std::isnan(h)) continue;
                 lo = std::min(lo, double(h));
                 hi = std::max(hi, double(h));
             }

@@ -38,9 +38,10 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
     const int* const floor_luv = geo.floor_luv.data();
     const std::int64_t* const shift = geo.grid_shift.data();
     const double* const frac = geo.grid_frac.data();
-    const float* const heights = g.h.data();
+    const float* const row0 = g.row0();
+    const std::ptrdiff_t row_step = g.row_step();
     const std::size_t stride = std::size_t(geo.stride), W = std::size_t(g.W);
-    const float* const row = heights + std::size_t(v) * W;
+    const float* const row = g.row(v);
     const double luv = geo.light.Lu * double(v), s = geo.light.s;
     const std::int64_t last_cell = std::int64_t(W) - 1;
     // geo.index(beam, v) = own_links + beam, and the same for any line.
@@ -62,7 +63,7 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
             // inside_row, spelled out: 0 <= u' <= W - 1.
             if (pos.cell < 0 || pos.cell > last_cell || (pos.cell == last_cell && pos.frac != 0.0)) break;
             ++tested;
-            if (sample_height(heights + std::size_t(line) * W, pos) > w + s * double(k)) {
+            if (sample_height(row0 + std::ptrdiff_t(line) * row_step, pos) > w + s * double(k)) {
                 state = kMaskShadow;
                 break;
             }

@@ -38,18 +38,18 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
     if (progress) progress(1.0);
 }
 
-/// The canonical-layout mask of rect, one row at a time in parallel: row(v, out, count)
-/// writes canonical row v's rect.W states to out and adds the samples it tested to *count
-/// (count is null when samples are not wanted), into mask (resized; every element is written,
-/// so a buffer kept from the last light is reused as it is).
+/// The mask of rect, one row at a time in parallel: row(v, out, count) writes canonical row
+/// v's rect.W states to out and adds the samples it tested to *count (count is null when
+/// samples are not wanted); a reversed row is turned round where it lies, still in cache.
 template <typename RowFn>
 void query_rows(const CanonicalRect& rect, int threads, const Progress& progress, std::size_t* samples,
-                std::vector<std::uint8_t>& mask, RowFn&& row) {
-    mask.resize(std::size_t(rect.W) * std::size_t(rect.N));
+                const MaskRows& mask, RowFn&& row) {
     std::atomic<std::size_t> total{0};
     for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
         std::size_t count = 0;
-        row(rect.v0 + r, mask.data() + std::size_t(r) * rect.W, samples ? &count : nullptr);
+        std::uint8_t* const out = mask.first + std::ptrdiff_t(r) * mask.step;
+        row(rect.v0 + r, out, samples ? &count : nullptr);
+        if (mask.reversed) std::reverse(out, out + rect.W);
         if (samples) total.fetch_add(count, std::memory_order_relaxed);
     });
     if (samples) *samples = total.load();
@@ -58,7 +58,7 @@ void query_rows(const CanonicalRect& rect, int threads, const Progress& progress
 /// query_rows with a per-pixel test shadowed(P, count) of the grid points at their heights.
 template <typename PixelFn>
 void query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int threads, const Progress& progress,
-                std::size_t* samples, double above_ground, std::vector<std::uint8_t>& mask, PixelFn&& shadowed) {
+                std::size_t* samples, double above_ground, const MaskRows& mask, PixelFn&& shadowed) {
     query_rows(rect, threads, progress, samples, mask, [&](int v, std::uint8_t* out, std::size_t* count) {
         const float* row = g.row(v);
         for (int i = 0; i < rect.W; ++i) {
@@ -76,7 +76,7 @@ void query_grid(const core::CanonicalGrid& g, const CanonicalRect& rect, int thr
 /// query_rows with the SMap's row kernel.
 void query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
                      const Progress& progress, std::size_t* samples, double above_ground,
-                     std::vector<std::uint8_t>& mask) {
+                     const MaskRows& mask) {
     query_rows(rect, threads, progress, samples, mask, [&](int v, std::uint8_t* out, std::size_t* count) {
         core::smap_query_row(smap, g, v, rect.u0, rect.u0 + rect.W, above_ground, out, count);
     });
@@ -89,6 +89,19 @@ int resolve_threads(int threads) {
     // to start at all (libgomp then aborts the process): capped at 4 per core.
     const int cap = 4 * std::max(1, omp_get_num_procs());
     return threads > 0 ? std::min(threads, cap) : omp_get_max_threads();
+}
+
+MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& out) {
+    out.resize(std::size_t(rect.W) * std::size_t(rect.N));
+    return {out.data(), std::ptrdiff_t(rect.W), false};
+}
+
+MaskRows original_rows(const CanonicalRect& rect, const Octant& o, std::vector<std::uint8_t>& out) {
+    out.resize(std::size_t(rect.W) * std::size_t(rect.N));
+    // Canonical row r is the window's row r, or N - 1 - r under flip_v (canonical_to_original).
+    const std::ptrdiff_t W = rect.W;
+    if (o.flip_v) return {out.data() + (rect.N - 1) * W, -W, o.flip_u};
+    return {out.data(), W, o.flip_u};
 }
 
 CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& o) {
@@ -105,13 +118,22 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     const core::CanonicalSize size = core::canonical_size(width, height, octant);
     g.W = size.W;
     g.N = size.N;
-    g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
-    core::to_canonical(heights.data(), width, height, octant, g.h.data());
-    // The height range, once per grid and octant instead of once per light (make_geometry).
+    if (!octant.transpose && !octant.flip_u) {
+        // Every canonical row is an original row (flip_v reverses their order only): a view.
+        // On 2048^2 the copy took 6-20 ms of a 110 ms mask, most of it the first touch of its
+        // 16 MB, where the range scan below over the original takes about 1 ms.
+        g.view = heights.data() + (octant.flip_v ? std::ptrdiff_t(height - 1) * width : 0);
+        g.view_step = octant.flip_v ? -std::ptrdiff_t(width) : std::ptrdiff_t(width);
+    } else {
+        g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
+        core::to_canonical(heights.data(), width, height, octant, g.h.data());
+    }
+    // The height range, once per grid and octant instead of once per light (make_geometry):
+    // the same cells in either layout.
     float lo = g.min_height, hi = g.max_height;
     std::ptrdiff_t nodata = 0;
-    const std::ptrdiff_t n = std::ptrdiff_t(g.h.size());
-    const float* h = g.h.data();
+    const std::ptrdiff_t n = std::ptrdiff_t(heights.size());
+    const float* h = g.view ? heights.data() : g.h.data();
 #pragma omp parallel for simd schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (h[i] > hi) hi = h[i];  // NaN compares false
@@ -176,12 +198,12 @@ std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::Ca
                                           int threads, const Progress& progress,
                                           std::size_t* samples) {
     std::vector<std::uint8_t> mask;
-    query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0, mask);
+    query_rows_smap(smap, g, whole(g), threads, progress, samples, 0.0, canonical_rows(whole(g), mask));
     return mask;
 }
 
 void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
-                     const Progress& progress, double above_ground, std::vector<std::uint8_t>& out) {
+                     const Progress& progress, double above_ground, const MaskRows& out) {
     query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground, out);
 }
 
@@ -197,7 +219,7 @@ auto brute_test(const core::CanonicalGrid& g, const core::RayLight& light) {
 }  // namespace
 
 void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
-                      int threads, const Progress& progress, double above_ground, std::vector<std::uint8_t>& out) {
+                      int threads, const Progress& progress, double above_ground, const MaskRows& out) {
     query_grid(g, rect, threads, progress, nullptr, above_ground, out, brute_test(g, light));
 }
 
@@ -205,7 +227,7 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
                                            int threads, const Progress& progress,
                                            std::size_t* samples) {
     std::vector<std::uint8_t> mask;
-    query_grid(g, whole(g), threads, progress, samples, 0.0, mask, brute_test(g, light));
+    query_grid(g, whole(g), threads, progress, samples, 0.0, canonical_rows(whole(g), mask), brute_test(g, light));
     return mask;
 }
 

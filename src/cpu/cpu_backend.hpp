@@ -28,6 +28,8 @@ inline CanonicalRect whole(const core::CanonicalGrid& g) { return {0, 0, g.W, g.
 /// The canonical rectangle of an original-layout window (x0, y0, w, h) of a width x height grid.
 CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& octant);
 
+/// The canonical grid of an original-layout grid for an octant: a copy, or (octants that
+/// neither transpose nor flip u) a view of heights, which must then outlive it.
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
                                         const Octant& octant);
 
@@ -68,12 +70,25 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
                                            int threads, const Progress& progress = {},
                                            std::size_t* samples = nullptr);
 
-/// The same for the points of rect only, each at its height + above_ground (>= 0): a
-/// rect.W x rect.N mask in canonical layout (the canonical layout of the original window the
-/// rect came from), into out (resized; a buffer kept from the last light is reused as it is).
+/// Where the mask rows of a rect go: the states of canonical row rect.v0 + r start at
+/// first + r * step, in increasing u, or in decreasing u when reversed.
+struct MaskRows {
+    std::uint8_t* first = nullptr;
+    std::ptrdiff_t step = 0;
+    bool reversed = false;
+};
+/// rect.W x rect.N states in canonical layout, in out (resized; a buffer kept from the last
+/// light is reused as it is: every element is written).
+MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& out);
+/// The original layout of the window that rect is the canonical image of, in out (resized),
+/// for an octant that does not transpose: canonical rows are the window's rows, in the same
+/// or the reverse order, each read left to right or (flip_u) right to left.
+MaskRows original_rows(const CanonicalRect& rect, const Octant& octant, std::vector<std::uint8_t>& out);
+
+/// The same for the points of rect only, each at its height + above_ground (>= 0), into out.
 void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
-                     const Progress& progress, double above_ground, std::vector<std::uint8_t>& out);
+                     const Progress& progress, double above_ground, const MaskRows& out);
 void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
-                      int threads, const Progress& progress, double above_ground, std::vector<std::uint8_t>& out);
+                      int threads, const Progress& progress, double above_ground, const MaskRows& out);
 
 }  // namespace hillshadow::cpu

@@ -110,14 +110,19 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
     const core::RayLight ray{light.Lu, light.s};
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
+    // An octant that does not transpose maps canonical rows to the target's rows: the query
+    // writes them where they belong, turning a flip_u row round in cache. A transposed one
+    // goes through the canonical layout and a blocked transpose.
+    const cpu::MaskRows rows = light.octant.transpose ? cpu::canonical_rows(rect, st.canonical_mask)
+                                                      : cpu::original_rows(rect, light.octant, mask);
     if (o.backend == Backend::Brute) {
-        cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, st.canonical_mask);
+        cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
     } else {
         const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
         cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
-        cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground, st.canonical_mask);
+        cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground, rows);
     }
-    core::from_canonical(st.canonical_mask, target.width, target.height, light.octant, mask);
+    if (light.octant.transpose) core::from_canonical(st.canonical_mask, target.width, target.height, light.octant, mask);
 }
 
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,

@@ -26,7 +26,11 @@ core::SMapGeometry geometry_for_range(int W, int N, bool has_valid, float lo, fl
     core::CanonicalGrid range;
     range.W = W;
     range.N = N;
-    if (has_valid) range.h = {lo, hi};
+    // A grid without cells: make_geometry takes the range as recorded (none: no valid cell).
+    if (has_valid) {
+        range.min_height = lo;
+        range.max_height = hi;
+    }
     return core::make_geometry(range, light);
 }
 

@@ -19,7 +19,7 @@ namespace {
 /// The definition, pixel by pixel: the brute-force ray of (u, v, h + offset), no early exit.
 std::vector<std::uint8_t> reference(const Terrain& t, const CanonicalLight& light, double offset) {
     const core::CanonicalGrid g = cpu::make_canonical_grid(t.h, t.width, t.height, light.octant);
-    std::vector<std::uint8_t> canonical(g.h.size());
+    std::vector<std::uint8_t> canonical(std::size_t(g.W) * std::size_t(g.N));
     for (int v = 0; v < g.N; ++v)
         for (int u = 0; u < g.W; ++u) {
             const float h = g.row(v)[u];

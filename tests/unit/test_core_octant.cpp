@@ -4,13 +4,16 @@
 // differ; every other pixel must agree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <utility>
 #include <vector>
 
 #include "core/canonical.hpp"
+#include "cpu/cpu_backend.hpp"
 #include "exactness.hpp"
 #include "terrains.hpp"
 
@@ -127,6 +130,35 @@ TEST(Octant, ByteCopiesMatchTheCellMapping) {
                     int x, y;
                     core::canonical_to_original(u, v, w, h, o, x, y);
                     ASSERT_EQ(canonical[std::size_t(v) * c.W + u], original[std::size_t(y) * w + x]);
+                }
+        }
+}
+
+// The grid the engine works on, in every octant: each canonical row holds the cells that
+// canonical_to_original names, with the range and the nodata flag of the original cells; the
+// octants that neither transpose nor flip u view the original rows instead of copying them.
+TEST(Octant, CanonicalGridRowsMatchTheCellMapping) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {9, 8}, {37, 53}, {130, 17}})
+        for (int bits = 0; bits < 8; ++bits) {
+            const Octant o{bool(bits & 1), bool(bits & 2), bool(bits & 4)};
+            std::vector<float> original(std::size_t(w) * h);
+            for (std::size_t i = 0; i < original.size(); ++i) original[i] = float(i % 97) - 40.0f;
+            const bool with_void = bits % 3 == 0 && original.size() > 3;
+            if (with_void) original[original.size() / 2] = std::numeric_limits<float>::quiet_NaN();
+            const core::CanonicalGrid g = cpu::make_canonical_grid(original, w, h, o);
+            const bool viewed = !o.transpose && !o.flip_u;
+            EXPECT_EQ(g.view != nullptr, viewed) << "octant " << bits;
+            EXPECT_EQ(g.h.empty(), viewed) << "octant " << bits;
+            EXPECT_EQ(g.may_have_nodata, with_void);
+            EXPECT_EQ(g.min_height, -40.0f);
+            EXPECT_EQ(g.max_height, float(std::min<std::size_t>(96, original.size() - 1)) - 40.0f);
+            for (int v = 0; v < g.N; ++v)
+                for (int u = 0; u < g.W; ++u) {
+                    int x, y;
+                    core::canonical_to_original(u, v, w, h, o, x, y);
+                    const float expected = original[std::size_t(y) * w + x], got = g.row(v)[u];
+                    ASSERT_TRUE(got == expected || (std::isnan(got) && std::isnan(expected)))
+                        << w << "x" << h << " octant " << bits << " at " << u << "," << v;
                 }
         }
 }
