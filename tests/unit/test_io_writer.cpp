@@ -96,11 +96,11 @@ protected:
 TEST_F(Writer, DefaultGeoTiffIsDeflateStrips) {
     require_gdalinfo();
     const std::string path = dir_ + "/default.tif";
-    write_raster(path, ramp(300, 70, SampleType::UInt8), {}, {});
+    write_raster(path, ramp(300, 700, SampleType::UInt8), {}, {});
     const auto info = test::gdalinfo(path);
     EXPECT_EQ(info["metadata"]["IMAGE_STRUCTURE"]["COMPRESSION"].string, "DEFLATE");
     EXPECT_EQ(info["bands"][0]["block"][0].number, 300.0);
-    EXPECT_EQ(info["bands"][0]["block"][1].number, 27.0);  // 8 KB strips: 8192 / 300 rows
+    EXPECT_EQ(info["bands"][0]["block"][1].number, 218.0);  // 64 KiB strips: 65536 / 300 rows
     EXPECT_EQ(test::files_in(dir_), std::vector<std::string>{"default.tif"});
 }
 
@@ -148,7 +148,7 @@ TEST_F(Writer, CreationOptionsReachTheFile) {
         {"lower_case", {"compress=packbits", "tiled=yes"}, SampleType::UInt8, "PACKBITS", "", 256, 256},
         {"none_strips", {"COMPRESS=NONE", "BLOCKYSIZE=5"}, SampleType::Float32, "", "", 100, 5},
         {"float_predictor", {"COMPRESS=DEFLATE", "PREDICTOR=3", "ZLEVEL=9"}, SampleType::Float32, "DEFLATE",
-         "3", 100, 20},
+         "3", 100, 90},  // one strip: 64 KiB hold 163 rows of 400 bytes
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
