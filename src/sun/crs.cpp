@@ -18,6 +18,7 @@ double snap_to_one(double v) { return std::abs(v - 1.0) < 1e-12 ? 1.0 : v; }
 
 class ProjCrs {
 public:
+    explicit ProjCrs(ProjContext context) : ctx(std::move(context)) {}
     ProjContext ctx;  // first: destroyed last
     Pj horizontal;
     Pj to_geographic;  ///< normalised for visualisation: (easting, northing) -> (lon, lat)
@@ -119,9 +120,8 @@ bool Crs::equivalent_to(const Crs& other) const {
 std::shared_ptr<const Crs> make_crs(ProjContext ctx, Pj horizontal, double coordinate_scale,
                                     const std::function<std::string(const std::string&)>& describe,
                                     std::string& why_not) {
-    auto p = std::make_unique<ProjCrs>();
-    PJ_CONTEXT* c = ctx.get();
-    p->ctx = std::move(ctx);
+    auto p = std::make_unique<ProjCrs>(std::move(ctx));  // not a context made to be replaced
+    PJ_CONTEXT* c = p->ctx.get();
     p->horizontal = std::move(horizontal);
     p->coordinate_scale = snap_to_one(coordinate_scale);
     Pj geographic(proj_crs_get_geodetic_crs(c, p->horizontal.get()));

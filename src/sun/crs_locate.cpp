@@ -437,53 +437,66 @@ LocatedCrs locate_uncached(const Georef& georef) {
         return fail(std::move(out), "unsupported GTModelTypeGeoKey " + std::to_string(*d.model));
     const std::optional<int> code = d.projected() ? d.pcs : d.gcs;
     if (is_code(code)) {
-        LocatedCrs by_database = by_code(out, ProjContext(), georef, keys, d, *code);
+        LocatedCrs by_database = by_code(out, std::move(ctx), georef, keys, d, *code);
         // Some writers spell out an EPSG CRS's parameters too: they serve when PROJ lacks the code.
         if (by_database.crs || !keys.has(kProjCoordTrans)) return by_database;
+        return by_keys(std::move(out), ProjContext(), georef, keys, d);
     }
     return by_keys(std::move(out), std::move(ctx), georef, keys, d);
+}
+
+/// The GeoKeys' identity: their directory and their values.
+void add_tags(std::string& key, const GeoTiffTags& t) {
+    const auto add = [&key](const void* data, std::size_t size) {
+        key.append(static_cast<const char*>(data), size);
+        key.push_back('|');
+    };
+    add(t.key_directory.data(), t.key_directory.size() * sizeof(std::uint16_t));
+    add(t.double_params.data(), t.double_params.size() * sizeof(double));
+    add(t.ascii_params.data(), t.ascii_params.size());
 }
 
 /// A Georef's identity for the cache: its keys and the interpreted fields that stand in for them.
 std::string fingerprint(const Georef& g) {
     std::string key;
-    const auto add = [&key](const void* data, std::size_t size) {
-        key.append(static_cast<const char*>(data), size);
-        key.push_back('|');
-    };
-    add(g.tags.key_directory.data(), g.tags.key_directory.size() * sizeof(std::uint16_t));
-    add(g.tags.double_params.data(), g.tags.double_params.size() * sizeof(double));
-    add(g.tags.ascii_params.data(), g.tags.ascii_params.size());
+    add_tags(key, g.tags);
     const int flags[] = {g.geographic, g.projected, g.epsg.value_or(-1)};
-    add(flags, sizeof flags);
-    add(&g.linear_unit_m, sizeof g.linear_unit_m);
-    add(g.citation.data(), g.citation.size());
+    key.append(reinterpret_cast<const char*>(flags), sizeof flags);
+    key.append(reinterpret_cast<const char*>(&g.linear_unit_m), sizeof g.linear_unit_m);
+    key.append(g.citation);
     return key;
 }
 
-}  // namespace
-
-LocatedCrs locate_crs(const Georef& georef) {
-    static std::mutex mutex;
-    static std::list<std::pair<std::string, LocatedCrs>> recent;  // most recent first
-    constexpr std::size_t kKept = 8;
-    const std::string key = fingerprint(georef);
-    {
-        const std::lock_guard<std::mutex> lock(mutex);
-        for (auto it = recent.begin(); it != recent.end(); ++it)
-            if (it->first == key) {
-                recent.splice(recent.begin(), recent, it);
-                return it->second;
-            }
+/// The answers for the last few keys: a run asks the same of one DEM's keys several times
+/// (its file is opened once to plan the work and once to read it, and the light, the sun and
+/// the output each locate its CRS), and each new PROJ context costs a database connection.
+template <typename T>
+class RecentAnswers {
+public:
+    template <typename Compute>
+    T get(const std::string& key, Compute&& compute) {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            for (auto it = recent_.begin(); it != recent_.end(); ++it)
+                if (it->first == key) {
+                    recent_.splice(recent_.begin(), recent_, it);
+                    return it->second;
+                }
+        }
+        T answer = compute();
+        const std::lock_guard<std::mutex> lock(mutex_);
+        recent_.emplace_front(key, answer);
+        if (recent_.size() > kKept) recent_.pop_back();
+        return answer;
     }
-    LocatedCrs located = locate_uncached(georef);
-    const std::lock_guard<std::mutex> lock(mutex);
-    recent.emplace_front(key, located);
-    if (recent.size() > kKept) recent.pop_back();
-    return located;
-}
 
-DeclaredDatum declared_datum(const GeoTiffTags& tags) {
+private:
+    static constexpr std::size_t kKept = 8;
+    std::mutex mutex_;
+    std::list<std::pair<std::string, T>> recent_;  // most recent first
+};
+
+DeclaredDatum declared_datum_uncached(const GeoTiffTags& tags) {
     DeclaredDatum out;
     ProjContext ctx;
     const Defn defn = read_defn(ctx.get(), tags);
@@ -495,6 +508,20 @@ DeclaredDatum declared_datum(const GeoTiffTags& tags) {
         out.ellipsoid = Ellipsoid{defn->SemiMajor, (defn->SemiMajor - defn->SemiMinor) / defn->SemiMajor};
     if (defn->UOMLengthInMeters > 0) out.linear_unit_m = defn->UOMLengthInMeters;
     return out;
+}
+
+}  // namespace
+
+LocatedCrs locate_crs(const Georef& georef) {
+    static RecentAnswers<LocatedCrs> recent;
+    return recent.get(fingerprint(georef), [&] { return locate_uncached(georef); });
+}
+
+DeclaredDatum declared_datum(const GeoTiffTags& tags) {
+    static RecentAnswers<DeclaredDatum> recent;
+    std::string key;
+    add_tags(key, tags);
+    return recent.get(key, [&] { return declared_datum_uncached(tags); });
 }
 
 }  // namespace hillshadow::sun
