@@ -213,37 +213,54 @@ void transpose_8x8(const std::uint8_t* block, std::size_t stride, std::uint8_t o
 #endif
 }
 
-/// from_canonical of a transposed octant, in 8 x 8 blocks: canonical rows are original
-/// columns, so each block's 8 canonical rows become 8-byte runs of 8 original rows (reversed
-/// for flip_v). Bands of 64 canonical rows per thread: one thread writes each 64-byte run.
-/// The blocks off the 8-grid at the right and bottom go cell by cell.
-void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int width, int height, const Octant& o) {
+}  // namespace
+
+/// A band's 8 x 8 blocks: canonical rows are original columns, so each block's 8 canonical
+/// rows become 8-byte runs of 8 original rows (reversed for flip_v). The cells off the 8-grid
+/// at the right and bottom go one by one.
+void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height,
+                                    const Octant& o, std::uint8_t* dst) {
     const CanonicalSize c = canonical_size(width, height, o);
-    const int W = c.W, N = c.N, full_u = W - W % 8, full_v = N - N % 8;
+    const int W = c.W, full_u = W - W % 8, full_v = c.N - c.N % 8;
+    const auto src = [&](int u, int v) { return band + std::size_t(v - v_begin) * W + u; };
     const auto cell = [&](int u, int v) {
         int x, y;
         canonical_to_original(u, v, width, height, o, x, y);
-        dst[std::size_t(y) * width + x] = src[std::size_t(v) * W + u];
+        dst[std::size_t(y) * width + x] = *src(u, v);
     };
-#pragma omp parallel for schedule(static)
-    for (int band = 0; band < N; band += 64) {
-        const int band_end = std::min(N, band + 64);
-        for (int u0 = 0; u0 < full_u; u0 += 8)
-            for (int v0 = band; v0 + 8 <= std::min(band_end, full_v); v0 += 8) {
-                std::uint8_t t[8][8];
-                transpose_8x8(src + std::size_t(v0) * W + u0, std::size_t(W), t);
-                for (int k = 0; k < 8; ++k) {
-                    const int y = o.flip_u ? W - 1 - (u0 + k) : u0 + k;
-                    std::uint64_t run;
-                    std::memcpy(&run, t[k], 8);
-                    if (o.flip_v) run = __builtin_bswap64(run);  // little-endian: byte r -> 7 - r
-                    const int x = o.flip_v ? N - 8 - v0 : v0;
-                    std::memcpy(dst + std::size_t(y) * width + x, &run, 8);
-                }
-            }
-        for (int v = band; v < band_end; ++v)
-            for (int u = (v < full_v ? full_u : 0); u < W; ++u) cell(u, v);
+    if (!o.transpose || std::endian::native != std::endian::little) {  // the general mapping
+        for (int v = v_begin; v < v_end; ++v)
+            for (int u = 0; u < W; ++u) cell(u, v);
+        return;
     }
+    const int blocks_end = std::min(v_end, full_v);
+    for (int u0 = 0; u0 < full_u; u0 += 8)
+        for (int v0 = v_begin; v0 + 8 <= blocks_end; v0 += 8) {
+            std::uint8_t t[8][8];
+            transpose_8x8(src(u0, v0), std::size_t(W), t);
+            for (int k = 0; k < 8; ++k) {
+                const int y = o.flip_u ? W - 1 - (u0 + k) : u0 + k;
+                std::uint64_t run;
+                std::memcpy(&run, t[k], 8);
+                if (o.flip_v) run = __builtin_bswap64(run);  // little-endian: byte r -> 7 - r
+                const int x = o.flip_v ? c.N - 8 - v0 : v0;
+                std::memcpy(dst + std::size_t(y) * width + x, &run, 8);
+            }
+        }
+    for (int v = v_begin; v < v_end; ++v)
+        for (int u = (v < blocks_end ? full_u : 0); u < W; ++u) cell(u, v);
+}
+
+namespace {
+
+/// from_canonical of a transposed octant, by bands of 64 canonical rows per thread: one
+/// thread writes each 64-byte run of an original row.
+void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int width, int height, const Octant& o) {
+    const CanonicalSize c = canonical_size(width, height, o);
+#pragma omp parallel for schedule(static)
+    for (int band = 0; band < c.N; band += kTransposeBand)
+        band_from_canonical(src + std::size_t(band) * c.W, band, std::min(c.N, band + kTransposeBand), width,
+                                       height, o, dst);
 }
 
 }  // namespace

@@ -59,4 +59,15 @@ template <>
 void from_canonical(const std::vector<std::uint8_t>& src, int width, int height, const Octant& o,
                     std::vector<std::uint8_t>& dst);
 
+/// Canonical rows per band of the byte transposes: 64, so that a thread given whole bands
+/// writes whole 64-byte runs of each original row (no cache line shared between threads).
+inline constexpr int kTransposeBand = 64;
+
+/// from_canonical for the canonical rows [v_begin, v_end) of a width x height byte grid alone,
+/// given at band (row v_begin first, rows canonical-W bytes apart), into dst (width * height,
+/// original layout). Bands that start on multiples of kTransposeBand can go to different
+/// threads. Any octant; a transposed one by 8 x 8 block transposes.
+void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height,
+                                    const Octant& o, std::uint8_t* dst);
+
 }  // namespace hillshadow::core

@@ -40,18 +40,43 @@ void for_each_row(int N, int threads, const Progress& progress, RowFn&& row) {
 
 /// The mask of rect, one row at a time in parallel: row(v, out, count) writes canonical row
 /// v's rect.W states to out and adds the samples it tested to *count (count is null when
-/// samples are not wanted); a reversed row is turned round where it lies, still in cache.
+/// samples are not wanted). A reversed row is turned round where it lies, still in cache; a
+/// transposed layout takes bands of rows, each queried into a buffer of the thread and
+/// written out as columns while in cache.
 template <typename RowFn>
 void query_rows(const CanonicalRect& rect, int threads, const Progress& progress, std::size_t* samples,
                 const MaskRows& mask, RowFn&& row) {
     std::atomic<std::size_t> total{0};
-    for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
+    const auto query = [&](int r, std::uint8_t* out) {
         std::size_t count = 0;
-        std::uint8_t* const out = mask.first + std::ptrdiff_t(r) * mask.step;
         row(rect.v0 + r, out, samples ? &count : nullptr);
-        if (mask.reversed) std::reverse(out, out + rect.W);
         if (samples) total.fetch_add(count, std::memory_order_relaxed);
-    });
+    };
+    if (!mask.transposed) {
+        for_each_row(rect.N, resolve_threads(threads), progress, [&](int r) {
+            std::uint8_t* const out = mask.first + std::ptrdiff_t(r) * mask.step;
+            query(r, out);
+            if (mask.reversed) std::reverse(out, out + rect.W);
+        });
+    } else {
+        const Octant& o = *mask.transposed;
+        const int window_width = o.transpose ? rect.N : rect.W, window_height = o.transpose ? rect.W : rect.N;
+        const int bands = (rect.N + core::kTransposeBand - 1) / core::kTransposeBand;
+        std::atomic<int> done{0};
+#pragma omp parallel num_threads(resolve_threads(threads))
+        {
+            std::vector<std::uint8_t> band(std::size_t(core::kTransposeBand) * std::size_t(rect.W));
+#pragma omp for schedule(dynamic, 1)
+            for (int b = 0; b < bands; ++b) {
+                const int first = b * core::kTransposeBand, end = std::min(rect.N, first + core::kTransposeBand);
+                for (int r = first; r < end; ++r) query(r, band.data() + std::size_t(r - first) * rect.W);
+                core::band_from_canonical(band.data(), first, end, window_width, window_height, o, mask.first);
+                const int finished = done.fetch_add(end - first, std::memory_order_relaxed) + (end - first);
+                if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
+            }
+        }
+        if (progress) progress(1.0);
+    }
     if (samples) *samples = total.load();
 }
 
@@ -98,6 +123,7 @@ MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& ou
 
 MaskRows original_rows(const CanonicalRect& rect, const Octant& o, std::vector<std::uint8_t>& out) {
     out.resize(std::size_t(rect.W) * std::size_t(rect.N));
+    if (o.transpose) return {out.data(), 0, false, &o};
     // Canonical row r is the window's row r, or N - 1 - r under flip_v (canonical_to_original).
     const std::ptrdiff_t W = rect.W;
     if (o.flip_v) return {out.data() + (rect.N - 1) * W, -W, o.flip_u};

@@ -70,19 +70,23 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
                                            int threads, const Progress& progress = {},
                                            std::size_t* samples = nullptr);
 
-/// Where the mask rows of a rect go: the states of canonical row rect.v0 + r start at
-/// first + r * step, in increasing u, or in decreasing u when reversed.
+/// Where the states of a rect go. Row-wise (transposed null): the states of canonical row
+/// rect.v0 + r start at first + r * step, in increasing u, or in decreasing u when reversed.
+/// Transposed: the original layout of the window that rect is the canonical image of, at
+/// first, for that octant (a transposed one: canonical rows are the window's columns).
 struct MaskRows {
     std::uint8_t* first = nullptr;
     std::ptrdiff_t step = 0;
     bool reversed = false;
+    const Octant* transposed = nullptr;
 };
 /// rect.W x rect.N states in canonical layout, in out (resized; a buffer kept from the last
 /// light is reused as it is: every element is written).
 MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& out);
-/// The original layout of the window that rect is the canonical image of, in out (resized),
-/// for an octant that does not transpose: canonical rows are the window's rows, in the same
-/// or the reverse order, each read left to right or (flip_u) right to left.
+/// The original layout of the window that rect is the canonical image of, in out (resized):
+/// for an octant that does not transpose, canonical rows are the window's rows, in the same
+/// or the reverse order, each read left to right or (flip_u) right to left; a transposed
+/// octant's rows are written as columns, a band of rows at a time (octant must outlive it).
 MaskRows original_rows(const CanonicalRect& rect, const Octant& octant, std::vector<std::uint8_t>& out);
 
 /// The same for the points of rect only, each at its height + above_ground (>= 0), into out.

@@ -40,13 +40,10 @@ struct ShadowEngine::State {
     core::SMap smap;           ///< buffers reused from light to light
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
     std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
-    /// The last light's mask in canonical layout, kept so that the next light's query writes
-    /// into memory already mapped (a series' steps allocated 4 MB afresh twice each on 2048^2).
-    std::vector<std::uint8_t> canonical_mask;
 };
 
 ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int height, const ShadowOptions& options)
-    : state_(new State{heights, width, height, options, {}, {}, nullptr, {}, {}}) {
+    : state_(new State{heights, width, height, options, {}, {}, nullptr, {}}) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height)) {
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
@@ -110,11 +107,9 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
     const core::RayLight ray{light.Lu, light.s};
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
-    // An octant that does not transpose maps canonical rows to the target's rows: the query
-    // writes them where they belong, turning a flip_u row round in cache. A transposed one
-    // goes through the canonical layout and a blocked transpose.
-    const cpu::MaskRows rows = light.octant.transpose ? cpu::canonical_rows(rect, st.canonical_mask)
-                                                      : cpu::original_rows(rect, light.octant, mask);
+    // The query writes the target's mask in its own layout: canonical rows are its rows or
+    // (transposed octants) its columns (see cpu::original_rows).
+    const cpu::MaskRows rows = cpu::original_rows(rect, light.octant, mask);
     if (o.backend == Backend::Brute) {
         cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
     } else {
@@ -122,7 +117,6 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
         cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground, rows);
     }
-    if (light.octant.transpose) core::from_canonical(st.canonical_mask, target.width, target.height, light.octant, mask);
 }
 
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,
