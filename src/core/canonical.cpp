@@ -167,6 +167,121 @@ std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, co
 
 namespace {
 
+/// The range of some cells, NaN apart, and their count of NaN.
+struct RangeAccumulator {
+    float lo = INFINITY, hi = -INFINITY;
+    std::size_t nan = 0;
+    void add(float h) {
+        if (h > hi) hi = h;  // NaN compares false
+        if (h < lo) lo = h;
+        nan += h != h;
+    }
+#if defined(__SSE2__)
+    __m128 vlo = _mm_set1_ps(INFINITY), vhi = _mm_set1_ps(-INFINITY);
+    __m128i vnan = _mm_setzero_si128();  ///< per lane, below 2^31 for any grid this side of 8 Gpx a lane
+    void add(__m128 h) {
+        vhi = _mm_max_ps(h, vhi);  // h > vhi ? h : vhi, lane by lane: a NaN h keeps vhi
+        vlo = _mm_min_ps(h, vlo);
+        vnan = _mm_sub_epi32(vnan, _mm_castps_si128(_mm_cmpunord_ps(h, h)));  // a NaN lane's mask is -1
+    }
+    void fold_vectors() {
+        alignas(16) float l[4], h[4];
+        alignas(16) std::uint32_t n[4];
+        _mm_store_ps(l, vlo);
+        _mm_store_ps(h, vhi);
+        _mm_store_si128(reinterpret_cast<__m128i*>(n), vnan);
+        for (int k = 0; k < 4; ++k) {
+            lo = std::min(lo, l[k]);
+            hi = std::max(hi, h[k]);
+            nan += n[k];
+        }
+    }
+#else
+    void fold_vectors() {}
+#endif
+};
+
+constexpr int kBlock = 16;  ///< cells per side of the transposed copy's blocks: 64-byte rows
+
+/// The kBlock x kBlock block of a transposed octant's copy at original (x0, y0): original
+/// rows read and canonical rows written in whole 64-byte runs, through a 1 KB buffer, so that
+/// neither side touches a cache line twice. (Writing 16 bytes at a time into rows 8 KB apart,
+/// as a 4 x 4 transpose straight into the grid does, evicts partly written lines: the rows
+/// of a power-of-two grid all fall into the same few L1 sets.)
+void copy_block_transposed(const float* src, int width, int height, const Octant& o, int x0, int y0, float* dst,
+                           RangeAccumulator& range) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    alignas(64) float t[kBlock][kBlock];  // t[k]: original column x0 + k, rows y0 .. y0 + 15
+#if defined(__SSE2__)
+    for (int i = 0; i < kBlock; i += 4)
+        for (int j = 0; j < kBlock; j += 4) {
+            const float* p = src + std::size_t(y0 + i) * width + (x0 + j);
+            __m128 r0 = _mm_loadu_ps(p), r1 = _mm_loadu_ps(p + width), r2 = _mm_loadu_ps(p + 2 * std::size_t(width)),
+                   r3 = _mm_loadu_ps(p + 3 * std::size_t(width));
+            range.add(r0);
+            range.add(r1);
+            range.add(r2);
+            range.add(r3);
+            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+            _mm_store_ps(&t[j][i], r0);
+            _mm_store_ps(&t[j + 1][i], r1);
+            _mm_store_ps(&t[j + 2][i], r2);
+            _mm_store_ps(&t[j + 3][i], r3);
+        }
+#else
+    for (int i = 0; i < kBlock; ++i)
+        for (int j = 0; j < kBlock; ++j) {
+            const float h = src[std::size_t(y0 + i) * width + (x0 + j)];
+            range.add(h);
+            t[j][i] = h;
+        }
+#endif
+    for (int k = 0; k < kBlock; ++k) {
+        // Original column x0 + k is canonical row v; rows y0 .. y0+15 are u = y0 .. (or, under
+        // flip_u, W-1-y0 down to W-16-y0).
+        const int v = o.flip_v ? c.N - 1 - (x0 + k) : x0 + k;
+        float* row = dst + std::size_t(v) * c.W;
+        if (o.flip_u) std::reverse_copy(t[k], t[k] + kBlock, row + (c.W - kBlock - y0));
+        else std::memcpy(row + y0, t[k], sizeof t[k]);
+    }
+}
+
+}  // namespace
+
+CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    CellRange result;
+    const int full_x = width - width % kBlock, full_y = height - height % kBlock;
+#pragma omp parallel
+    {
+        RangeAccumulator range;
+        // Bands of kBlock original columns (canonical rows) per step: each thread writes whole
+        // canonical rows' runs.
+#pragma omp for schedule(static) nowait
+        for (int x0 = 0; x0 < full_x; x0 += kBlock)
+            for (int y0 = 0; y0 < full_y; y0 += kBlock) copy_block_transposed(src, width, height, o, x0, y0, dst, range);
+#pragma omp for schedule(static) nowait
+        for (int y = 0; y < height; ++y)  // the cells off the blocks, one by one
+            for (int x = (y < full_y ? full_x : 0); x < width; ++x) {
+                int u, v;
+                original_to_canonical(x, y, width, height, o, u, v);
+                const float h = src[std::size_t(y) * width + x];
+                range.add(h);
+                dst[std::size_t(v) * c.W + u] = h;
+            }
+        range.fold_vectors();
+#pragma omp critical(hillshadow_canonical_range)
+        {
+            result.lo = std::min(result.lo, range.lo);
+            result.hi = std::max(result.hi, range.hi);
+            result.nodata += range.nan;
+        }
+    }
+    return result;
+}
+
+namespace {
+
 /// from_canonical's general copy, by row segments.
 template <typename T>
 void copy_from_canonical(const std::vector<T>& src, std::vector<T>& dst, int width, int height, const Octant& o) {

@@ -2,6 +2,7 @@
 // with 0 <= Lu <= 1 (see include/hillshadow/light.hpp). Pure, no I/O.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -46,6 +47,15 @@ template <typename T>
 void to_canonical(const T* src, int width, int height, const Octant& o, T* dst);
 template <typename T>
 std::vector<T> to_canonical(const std::vector<T>& src, int width, int height, const Octant& o);
+
+/// The range of a grid's valid cells (+inf and -inf when none) and its count of NaN.
+struct CellRange {
+    float lo = INFINITY, hi = -INFINITY;
+    std::size_t nodata = 0;
+};
+/// to_canonical of a float grid for a transposed octant (o.transpose), by 4 x 4 block
+/// transposes, with the range of the cells copied (the copy reads them all anyway).
+CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst);
 
 /// Copies a canonical-layout grid back into the original layout (cache-blocked): into dst
 /// (resized; every element is written, so a buffer kept from the last light is reused as it

@@ -144,7 +144,16 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     const core::CanonicalSize size = core::canonical_size(width, height, octant);
     g.W = size.W;
     g.N = size.N;
-    if (!octant.transpose && !octant.flip_u) {
+    if (octant.transpose) {
+        // The transposing copy reads every cell: it takes the range as well.
+        g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
+        const core::CellRange range = core::to_canonical_transposed(heights.data(), width, height, octant, g.h.data());
+        g.min_height = range.lo;
+        g.max_height = range.hi;
+        g.may_have_nodata = range.nodata > 0;
+        return g;
+    }
+    if (!octant.flip_u) {
         // Every canonical row is an original row (flip_v reverses their order only): a view.
         // On 2048^2 the copy took 6-20 ms of a 110 ms mask, most of it the first touch of its
         // 16 MB, where the range scan below over the original takes about 1 ms.
@@ -159,7 +168,7 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
     float lo = g.min_height, hi = g.max_height;
     std::ptrdiff_t nodata = 0;
     const std::ptrdiff_t n = std::ptrdiff_t(heights.size());
-    const float* h = g.view ? heights.data() : g.h.data();
+    const float* h = heights.data();
 #pragma omp parallel for simd schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (h[i] > hi) hi = h[i];  // NaN compares false
