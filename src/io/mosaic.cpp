@@ -167,10 +167,15 @@ Dem DemMosaic::read(const PixelWindow& window) const {
                          io::kSplitWithSrcwin, peak_bytes_per_pixel_);
     d.heights.assign(window.pixel_count(), kNaN);
     d.georef = georef_of_window(input_.georef, window);
+    // The decoder counts the samples it turns into NaN: when one file's pixels fill the whole
+    // window, that is the window's count, and the pass that counts them again is saved.
+    std::optional<std::size_t> decoded_nan;
+    int parts = 0;
     for (const MosaicSource& s : sources_) {
         const PixelWindow placed{s.x0, s.y0, s.file_window.width, s.file_window.height};
         const PixelWindow part = window_intersection(window, placed);
         if (part.empty()) continue;
+        ++parts;
         float* out = d.heights.data() + std::size_t(part.y0 - window.y0) * window.width + (part.x0 - window.x0);
         const int fx = s.file_window.x0 + part.x0 - s.x0, fy = s.file_window.y0 + part.y0 - s.y0;
         const bool is_input = &s == &sources_.back();
@@ -187,13 +192,15 @@ Dem DemMosaic::read(const PixelWindow& window) const {
             if (!is_input) check_source(t.header, s);
             if (!is_input && part == placed && s.file_window == PixelWindow{0, 0, t.header.width, t.header.height})
                 io::check_tiff_claims(t.tif.get(), t.layout, t.channel, s.path);
-            io::read_band_window(t.tif.get(), t.layout, t.channel, t.header.nodata, std::uint32_t(fx), std::uint32_t(fy),
-                                 std::uint32_t(part.width), std::uint32_t(part.height), out, std::size_t(window.width), s.path);
+            const std::size_t nan =
+                io::read_band_window(t.tif.get(), t.layout, t.channel, t.header.nodata, std::uint32_t(fx), std::uint32_t(fy),
+                                     std::uint32_t(part.width), std::uint32_t(part.height), out, std::size_t(window.width), s.path);
+            if (part == window && !s.extra_nodata) decoded_nan = nan;
         }
         if (s.extra_nodata)
             for (int r = 0; r < part.height; ++r) replace_value_by_nan(out + std::size_t(r) * window.width, part.width, *s.extra_nodata);
     }
-    d.nodata_count = count_nan(d.heights);
+    d.nodata_count = decoded_nan && parts == 1 ? *decoded_nan : count_nan(d.heights);
     return d;
 }
 
