@@ -94,7 +94,10 @@ std::optional<bool> equivalent_crs(const Georef& a, const Georef& b);
 ///  * CRS located on the ellipsoid: geodesic distances (GeographicLib::Geodesic on the CRS's
 ///    ellipsoid) from the centre pixel's centre to the centres of its right-hand neighbour (x)
 ///    and of its lower neighbour (y), after inverse projection. Projected DEMs therefore include
-///    the projection's scale (UTM: 0.9996 ... 1.001; Web Mercator: cos(latitude)).
+///    the projection's scale (UTM: 0.9996 ... 1.001; Web Mercator: cos(latitude)). Two
+///    distances within 1e-7 of each other (relative) are both their mean: a conformal
+///    projection's square pixel, whose two distances differ only by the scale's change over
+///    one pixel (ground_pixel.cpp).
 ///  * No CRS at all: |dx|, |dy| of the geotransform, source "geotransform (no CRS)".
 ///  * CRS that cannot be located: |dx|, |dy| in the CRS's units, and `source` says so.
 /// @exception Error when the DEM has no geotransform (and only then).

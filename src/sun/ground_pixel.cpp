@@ -2,6 +2,7 @@
 // CRS room (sun/crs.hpp: PROJ), with GeographicLib's geodesics.
 #include <GeographicLib/Geodesic.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -62,13 +63,25 @@ double neighbour_distance(const sun::Crs& crs, const GeographicLib::Geodesic& ge
     return std::abs(s12);
 }
 
+/// Sizes closer than this, relative, are one square pixel's (see geodesic_pixel_size).
+constexpr double kSquarePixel = 1e-7;
+
 GroundPixelSize geodesic_pixel_size(const Dem& dem, const sun::Crs& crs) {
     const auto& gt = geotransform(dem);
     const GeographicLib::Geodesic geodesic(crs.ellipsoid().a, crs.ellipsoid().f);
     const PixelCentre c = centre_pixel(dem);
-    return {neighbour_distance(crs, geodesic, gt, c, 1, 0), neighbour_distance(crs, geodesic, gt, c, 0, 1),
-            "geodesic on " + crs.ellipsoid_name() + " between neighbouring pixel "
-            "centres (" + crs.description() + ")"};
+    GroundPixelSize size{neighbour_distance(crs, geodesic, gt, c, 1, 0), neighbour_distance(crs, geodesic, gt, c, 0, 1),
+                         "geodesic on " + crs.ellipsoid_name() + " between neighbouring pixel centres (" +
+                             crs.description() + ")"};
+    // A conformal projection's pixels are square: its scale is the same in every direction.
+    // The two sizes, from the centre to the next pixel along x and along y, differ by the
+    // scale's change over that step only: 1.4e-9 for a 10 m UTM pixel 10 km from the central
+    // meridian, 4e-8 at a zone's edge. Below kSquarePixel their mean is as good a size as
+    // either, and a diagonal sun is then exactly diagonal in the grid (Lu = 1), which the
+    // engine computes without a transposed copy and with fewer cuts per SMap element. A ray's
+    // direction moves by at most 1e-7 pixel per pixel travelled.
+    if (std::abs(size.x - size.y) <= kSquarePixel * std::max(size.x, size.y)) size.x = size.y = 0.5 * (size.x + size.y);
+    return size;
 }
 
 }  // namespace

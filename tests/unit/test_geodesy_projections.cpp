@@ -176,6 +176,21 @@ TEST(GeodesyWebMercator, PixelScaleAt49North) {
     EXPECT_NEAR(g.pixel.y, s[2], 1e-6);
 }
 
+// UTM is conformal: its pixels are square. The two neighbour distances differ by the scale's
+// change over one pixel (1.4e-9 at 10 km from the central meridian, 4e-8 at 300 km for 10 m
+// pixels), and are then made one size; Web Mercator's ellipsoidal pixels (above) are not square.
+TEST(GeodesyProjections, ConformalPixelsAreSquare) {
+    for (const double easting : {510240.0, 800000.0}) {
+        const DemGeodesy g = dem_geodesy(test::dem_around(test::epsg_projected_keys(32616), easting, 4e6, 10, 10));
+        EXPECT_EQ(g.pixel.x, g.pixel.y) << easting;
+        // The UTM scale k0 (1 + x^2 / 2R^2), R about 6371 km: ground = 10 / k.
+        const double x = easting - 500000.0, k = 0.9996 * (1 + x * x / (2 * 6371e3 * 6371e3));
+        EXPECT_NEAR(g.pixel.x, 10 / k, 1e-4) << easting;
+    }
+    const DemGeodesy mercator = dem_geodesy(test::dem_around(test::epsg_projected_keys(3857), 1e6, 6e6, 100, 100));
+    EXPECT_GT(std::abs(mercator.pixel.x - mercator.pixel.y), 1e-3 * mercator.pixel.x);
+}
+
 // ---- Geographic CRSs ------------------------------------------------------------------------
 
 TEST(GeodesyGeographic, PixelSizeMatchesGeodSolve) {
