@@ -72,6 +72,15 @@ for dem in "$fbm" "$fbm16" $largest; do
     "$(python3 -c "print(f'{$m_s / $g_s:.2f}x')") (target <= 1.0x)"
   echo "   peak RSS of mask: $(python3 -c "print(f'{$m_rss * 1048576 / ($w * $h):.1f}')") bytes per DEM pixel"
 done
+# The sun's azimuth changes the work: 315 is diagonal in the grid (Lu = 1: whole cells sampled,
+# the grid read as it is stored), 100 and 60 transpose it, 330 and 150 read it row by row with
+# interpolated samples.
+echo "   $(basename "$fbm16") by azimuth, alt 15 (best of 7, interleaved with gdaldem at the same azimuth):"
+for az in 315 330 150 100 60; do
+  { read -r g_s _; read -r m_s _; } < <(scripts/measure.py 7 gdaldem hillshade "$fbm16" "$work/hs.tif" -az $az -alt 15 -q \
+    :: $hs mask "$fbm16" "$work/mask.tif" -az $az -alt 15 -q)
+  echo "     az $az: gdaldem $g_s s, mask $m_s s: $(python3 -c "print(f'{$m_s / $g_s:.2f}x')")"
+done
 
 fbm_pixels=$((2048 * 2048))
 echo
