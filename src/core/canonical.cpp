@@ -178,7 +178,7 @@ struct RangeAccumulator {
     }
 #if defined(__SSE2__)
     __m128 vlo = _mm_set1_ps(INFINITY), vhi = _mm_set1_ps(-INFINITY);
-    __m128i vnan = _mm_setzero_si128();  ///< per lane, below 2^31 for any grid this side of 8 Gpx a lane
+    __m128i vnan = _mm_setzero_si128();  ///< NaN per lane (32 bits: one thread would need 16 G cells to wrap)
     void add(__m128 h) {
         vhi = _mm_max_ps(h, vhi);  // h > vhi ? h : vhi, lane by lane: a NaN h keeps vhi
         vlo = _mm_min_ps(h, vlo);
