@@ -10,6 +10,7 @@
 
 #include <geotiff/xtiffio.h>
 
+#include "core/buffer.hpp"
 #include "hillshadow/error.hpp"
 #include "io/gdal_tiff_text.hpp"
 #include "io/tiff_messages.hpp"
@@ -163,7 +164,9 @@ void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int ba
     const unsigned char* data = band_bytes(raster, band);
     const long strips = long((std::uint32_t(raster.height) + rows_per_strip - 1) / rows_per_strip);
     constexpr long kBatch = 256;  // bounds the memory held by compressed strips
-    std::vector<std::vector<unsigned char>> packed(std::size_t(std::min(strips, kBatch)));
+    // Not zero-filled: each holds a strip's compress bound, of which libdeflate writes what it
+    // needs (zeroing them cost as much as writing a mask's raw pixels once more).
+    std::vector<core::Buffer<unsigned char>> packed(std::size_t(std::min(strips, kBatch)));
     for (long first = 0; first < strips; first += kBatch) {
         const long count = std::min(kBatch, strips - first);
         bool ok = true;
