@@ -101,7 +101,7 @@ void set_block_tags(TIFF* tif, const OutputRaster& raster, const GTiffOptions& g
         return;
     }
     // Strips of about 64 KiB, not libtiff's and GDAL's 8 KiB: DEFLATE compresses a 2048^2 mask
-    // in 20% less time and 10% smaller (measured with libdeflate, level 2: 13.5 -> 10.7 ms,
+    // in 20% less time and 10% smaller (measured with libdeflate, level 2: 13.7 -> 10.7 ms,
     // 236 -> 214 KB), with an eighth of the writes; a reader of a small window decodes at most
     // one strip's rows more per strip.
     constexpr std::uint64_t kStripBytes = 64 * 1024;
