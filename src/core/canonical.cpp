@@ -248,13 +248,72 @@ void copy_block_transposed(const float* src, int width, int height, const Octant
 
 }  // namespace
 
-CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst) {
-    const CanonicalSize c = canonical_size(width, height, o);
+namespace {
+
+/// Runs work(range) on every thread of a parallel region (work holds orphaned `omp for
+/// nowait` loops that add the cells they visit to the thread's range) and combines the ranges.
+template <typename Work>
+CellRange range_in_parallel(Work&& work) {
     CellRange result;
-    const int full_x = width - width % kBlock, full_y = height - height % kBlock;
 #pragma omp parallel
     {
         RangeAccumulator range;
+        work(range);
+        range.fold_vectors();
+#pragma omp critical(hillshadow_canonical_range)
+        {
+            result.lo = std::min(result.lo, range.lo);
+            result.hi = std::max(result.hi, range.hi);
+            result.nodata += range.nan;
+        }
+    }
+    return result;
+}
+
+/// The n cells from p added to range, four at a time where there is SSE2; reversed, the
+/// cells are also copied to out in reverse order (out[n - 1 - i] = p[i]).
+template <bool kReversed>
+void add_run(const float* p, std::size_t n, RangeAccumulator& range, float* out = nullptr) {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    for (; i + 4 <= n; i += 4) {
+        const __m128 h = _mm_loadu_ps(p + i);
+        range.add(h);
+        if (kReversed) _mm_storeu_ps(out + (n - 4 - i), _mm_shuffle_ps(h, h, _MM_SHUFFLE(0, 1, 2, 3)));
+    }
+#endif
+    for (; i < n; ++i) {
+        range.add(p[i]);
+        if (kReversed) out[n - 1 - i] = p[i];
+    }
+}
+
+}  // namespace
+
+CellRange cell_range(const float* cells, std::size_t n) {
+    constexpr std::ptrdiff_t kRun = 4096;
+    const std::ptrdiff_t runs = std::ptrdiff_t((n + kRun - 1) / kRun);
+    return range_in_parallel([&](RangeAccumulator& range) {
+#pragma omp for schedule(static) nowait
+        for (std::ptrdiff_t r = 0; r < runs; ++r)
+            add_run<false>(cells + r * kRun, std::min<std::size_t>(kRun, n - std::size_t(r * kRun)), range);
+    });
+}
+
+CellRange to_canonical_rows_reversed(const float* src, int width, int height, const Octant& o, float* dst) {
+    return range_in_parallel([&](RangeAccumulator& range) {
+#pragma omp for schedule(static) nowait
+        for (int v = 0; v < height; ++v) {
+            const int y = o.flip_v ? height - 1 - v : v;
+            add_run<true>(src + std::size_t(y) * width, std::size_t(width), range, dst + std::size_t(v) * width);
+        }
+    });
+}
+
+CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    const int full_x = width - width % kBlock, full_y = height - height % kBlock;
+    return range_in_parallel([&](RangeAccumulator& range) {
         // Bands of kBlock original columns (canonical rows) per step: each thread writes whole
         // canonical rows' runs.
 #pragma omp for schedule(static) nowait
@@ -269,15 +328,7 @@ CellRange to_canonical_transposed(const float* src, int width, int height, const
                 range.add(h);
                 dst[std::size_t(v) * c.W + u] = h;
             }
-        range.fold_vectors();
-#pragma omp critical(hillshadow_canonical_range)
-        {
-            result.lo = std::min(result.lo, range.lo);
-            result.hi = std::max(result.hi, range.hi);
-            result.nodata += range.nan;
-        }
-    }
-    return result;
+    });
 }
 
 namespace {

@@ -53,8 +53,12 @@ struct CellRange {
     float lo = INFINITY, hi = -INFINITY;
     std::size_t nodata = 0;
 };
-/// to_canonical of a float grid for a transposed octant (o.transpose), by 4 x 4 block
-/// transposes, with the range of the cells copied (the copy reads them all anyway).
+/// The range of n cells, on every thread.
+CellRange cell_range(const float* cells, std::size_t n);
+/// to_canonical of a float grid, with the range of the cells copied (the copy reads them all
+/// anyway): for an octant that flips u and does not transpose (each row turned round), and
+/// for a transposed octant (by 16 x 16 blocks).
+CellRange to_canonical_rows_reversed(const float* src, int width, int height, const Octant& o, float* dst);
 CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst);
 
 /// Copies a canonical-layout grid back into the original layout (cache-blocked): into dst

@@ -138,75 +138,30 @@ CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height
     return {std::min(ua, ub), std::min(va, vb), std::abs(ub - ua) + 1, std::abs(vb - va) + 1};
 }
 
-namespace {
-
-void set_range(core::CanonicalGrid& g, float lo, float hi, std::size_t nodata) {
-    g.min_height = lo;
-    g.max_height = hi;
-    g.may_have_nodata = nodata > 0;
-}
-
-/// An untransposed octant's canonical rows are original rows, in the same or the reverse
-/// order: a view of them (no flip_u), or (flip_u) a copy of each turned round.
-void view_or_reverse_rows(const std::vector<float>& heights, int width, int height, const Octant& o,
-                          core::CanonicalGrid& g) {
-    const float* const first_row = heights.data() + (o.flip_v ? std::ptrdiff_t(height - 1) * width : 0);
-    const std::ptrdiff_t step = o.flip_v ? -std::ptrdiff_t(width) : std::ptrdiff_t(width);
-    if (!o.flip_u) {
-        // On 2048^2 the copy took 6-20 ms of a 110 ms mask, most of it the first touch of its
-        // 16 MB, where the range scan below takes about 1 ms.
-        g.view = first_row;
-        g.view_step = step;
-    } else {
-        g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
-    }
-    // The range, in the pass that copies (or else over the viewed rows): once per grid and
-    // octant instead of once per light (make_geometry).
-    float lo = INFINITY, hi = -INFINITY;
-    std::size_t nodata = 0;
-    float* const copy = g.h.data();
-#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
-    for (int v = 0; v < height; ++v) {
-        const float* const from = first_row + std::ptrdiff_t(v) * step;
-        if (copy) {
-            float* const to = copy + std::size_t(v) * width;
-#pragma omp simd reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
-            for (int u = 0; u < width; ++u) {
-                const float h = from[width - 1 - u];
-                to[u] = h;
-                if (h > hi) hi = h;  // NaN compares false
-                if (h < lo) lo = h;
-                nodata += h != h;
-            }
-        } else {
-#pragma omp simd reduction(min : lo) reduction(max : hi) reduction(+ : nodata)
-            for (int u = 0; u < width; ++u) {
-                const float h = from[u];
-                if (h > hi) hi = h;
-                if (h < lo) lo = h;
-                nodata += h != h;
-            }
-        }
-    }
-    set_range(g, lo, hi, nodata);
-}
-
-}  // namespace
-
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
                                         const Octant& octant) {
     core::CanonicalGrid g;
     const core::CanonicalSize size = core::canonical_size(width, height, octant);
     g.W = size.W;
     g.N = size.N;
-    if (!octant.transpose) {
-        view_or_reverse_rows(heights, width, height, octant, g);
-        return g;
+    // The height range, once per grid and octant instead of once per light (make_geometry),
+    // in the pass that copies the cells when there is a copy.
+    core::CellRange range;
+    if (!octant.transpose && !octant.flip_u) {
+        // Every canonical row is an original row (flip_v reverses their order only): a view.
+        // On 2048^2 the copy took 6-20 ms of a 110 ms mask, most of it the first touch of its
+        // 16 MB, where the range scan takes about 1 ms.
+        g.view = heights.data() + (octant.flip_v ? std::ptrdiff_t(height - 1) * width : 0);
+        g.view_step = octant.flip_v ? -std::ptrdiff_t(width) : std::ptrdiff_t(width);
+        range = core::cell_range(heights.data(), heights.size());
+    } else {
+        g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
+        range = octant.transpose ? core::to_canonical_transposed(heights.data(), width, height, octant, g.h.data())
+                                 : core::to_canonical_rows_reversed(heights.data(), width, height, octant, g.h.data());
     }
-    // The transposing copy reads every cell: it takes the range as well.
-    g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
-    const core::CellRange range = core::to_canonical_transposed(heights.data(), width, height, octant, g.h.data());
-    set_range(g, range.lo, range.hi, range.nodata);
+    g.min_height = range.lo;
+    g.max_height = range.hi;
+    g.may_have_nodata = range.nodata > 0;
     return g;
 }
 

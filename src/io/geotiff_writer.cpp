@@ -106,10 +106,9 @@ void set_block_tags(TIFF* tif, const OutputRaster& raster, const GTiffOptions& g
     // one strip's rows more per strip.
     constexpr std::uint64_t kStripBytes = 64 * 1024;
     const std::uint64_t row_bytes = std::max<std::uint64_t>(1, std::uint64_t(TIFFScanlineSize64(tif)));
-    std::uint32_t rows = gtiff.rows_per_strip_set ? std::uint32_t(gtiff.block_y)
-                                                  : std::uint32_t(std::max<std::uint64_t>(1, kStripBytes / row_bytes));
-    rows = std::clamp<std::uint32_t>(rows, 1, std::uint32_t(raster.height));
-    set_or_fail(TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, rows), target, "RowsPerStrip");
+    const std::uint64_t rows = gtiff.rows_per_strip_set ? std::uint64_t(gtiff.block_y) : kStripBytes / row_bytes;
+    set_or_fail(TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, std::uint32_t(std::clamp<std::uint64_t>(rows, 1, std::uint64_t(raster.height)))),
+                target, "RowsPerStrip");
 }
 
 // A Georef built without tags (no input GeoTIFF) still has its geotransform written.
