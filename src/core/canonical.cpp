@@ -442,8 +442,6 @@ void from_canonical(const std::vector<std::uint8_t>& src, int width, int height,
         copy_from_canonical(src, dst, width, height, o);
 }
 
-template void to_canonical(const float*, int, int, const Octant&, float*);
-template std::vector<float> to_canonical(const std::vector<float>&, int, int, const Octant&);
 template std::vector<std::uint8_t> to_canonical(const std::vector<std::uint8_t>&, int, int,
                                                 const Octant&);
 template std::vector<std::uint8_t> from_canonical(const std::vector<std::uint8_t>&, int, int, const Octant&);

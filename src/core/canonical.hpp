@@ -43,6 +43,7 @@ inline void original_to_canonical(int x, int y, int width, int height, const Oct
 
 /// Copies an original-layout grid into canonical layout (cache-blocked): into dst, which
 /// holds width * height elements (every one is written, on every thread), or a new vector.
+/// Instantiated for bytes; heights have their own copies below, which take their range too.
 template <typename T>
 void to_canonical(const T* src, int width, int height, const Octant& o, T* dst);
 template <typename T>
