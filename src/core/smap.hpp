@@ -25,14 +25,26 @@
 // hit's by more than delta, hence is also a brute-force hit (rounding errors are < delta/2).
 // So some delta-local maximum is always among the brute force's hits, and it is Black.
 //
-// NextV (Pass1, section 6, with the "better NextV values" of section 9). element.next is the
-// line the query visits after line v, or -1. Plain links (the paper's): the nearest Black line
+// NextV (Pass1, section 6, with the "better NextV values" of section 9). element.next names
+// the line the query visits after line v, or none. Plain links (the paper's): the nearest Black line
 // v'' < v of the beam. Improved links: the nearest Black line whose highest possible sample,
 // q_hi(v'') = max height on its segment + s*v'', exceeds q_lo(v) - 2 delta, where
 // q_lo(v) = min height on element (b, v) + s*v. A ray that has passed line v without a hit
 // (or starts on it at the terrain) has P.w + s*P.v >= q_lo(v), so a line with a lower q_hi
 // cannot shadow it. Elements touching nodata get q_lo = -inf (nothing is known of a ray that
 // passed a nodata sample), so their links are plain.
+//
+// Links of two bytes (the paper's NextV texture holds a line index). A link stores the
+// distance v - v'' back to the line it names, 0 meaning none: the 2048^2 SMap is 8 MB instead
+// of 16, which the query's chase and the first touch of fresh pages pay for (mask at 8192^2,
+// sun off the grid diagonal: 2.12 -> 1.57 s on a 2-core Xeon). A target farther than
+// kMaxLinkDistance lines is reached through a relay: the link names the line v - 65535, whose
+// own link goes on. Visiting a line that is not the target is always exact: the query tests
+// that line's sample, which is a real sample of the ray (a hit there is a brute-force hit),
+// and a ray that passes it without a hit satisfies the premise of that element's own
+// improved link (above); between the relay and v there is no line the original link would
+// have visited, and the relay's element is stored, since its beam's segment lies between
+// those of the target and of v, which are both stored.
 //
 // Speed without a changed bit. Pass0's cut loop runs four beams at a time in vectors (and in
 // an AVX2 build where the CPU has it): per lane the same IEEE operations, no fused
@@ -58,8 +70,22 @@ inline constexpr double kEpsilonU = 1e-7;
 /// Stored columns per line: b + floor(Lu*v) ranges over [-2, W-1]; one spare column each side.
 inline constexpr int kColumnOffset = 3;
 inline constexpr int kExtraColumns = 5;
+/// A link of the SMap: how many lines back the query visits next (see above).
+using Link = std::uint16_t;
 /// "no further line can shadow": the query ends lit.
-inline constexpr std::int32_t kNoLink = -1;
+inline constexpr Link kNoLink = 0;
+/// The farthest line a link can name; a target beyond it is reached through a relay.
+inline constexpr int kMaxLinkDistance = 65535;
+/// A line index that names no line (what Pass1's bookkeeping answers for kNoLink).
+inline constexpr int kNoLine = -1;
+
+/// The link of line v to line `target` (< v), or kNoLink for kNoLine: a relay (the line
+/// kMaxLinkDistance back) when the target is farther than that.
+inline Link link_to(int v, int target) {
+    return target == kNoLine ? kNoLink : Link(v - target < kMaxLinkDistance ? v - target : kMaxLinkDistance);
+}
+/// The line that link `link` of line v names, or kNoLine.
+inline int linked_line(int v, Link link) { return link == kNoLink ? kNoLine : v - int(link); }
 
 /// Where the segments of one line's elements start and bend, the same for every beam: element
 /// (b, v) covers u = b + Lu*v' + t on line v' in {v-1, v, v+1}, t in [-eps, 1+eps], and
@@ -129,7 +155,7 @@ enum class LinkKind { Improved, Plain };
 struct SMap {
     SMapGeometry geo;
     LinkKind kind = LinkKind::Improved;
-    Buffer<std::int32_t> next;  ///< stride * N links, written whole by the pass that builds them
+    Buffer<Link> next;  ///< stride * N links, written whole by the pass that builds them
 };
 
 /// Pass0 + Pass1 for the beams [beam_begin, beam_end) in one sweep of v upward (toward P),
@@ -147,8 +173,7 @@ void classify_line(const CanonicalGrid& g, const SMapGeometry& geo, int v, std::
 /// plain links from the colours. Lines with (v / dist) odd are updated from the line
 /// v - (v mod dist) - 1 of the same beam, whose link they take or which they take when Black.
 /// Before the first step every link must be kNoLink ("unknown").
-void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int dist, int v,
-                        std::int32_t* next);
+void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int dist, int v, Link* next);
 
 /// The query (section 8, IsShadowed) of any point P, visiting only the lines the links name.
 /// Tests T0 = the sample on line floor(P.v) first (skipping it when it is White is wrong for
@@ -168,8 +193,8 @@ inline bool smap_is_shadowed(const SMap& m, const CanonicalGrid& g, const QueryP
     }
     const int beam = int(std::floor(P.u - geo.light.Lu * P.v));
     for (;;) {
-        line = m.next[geo.index(beam, line)];
-        if (line == kNoLink) return false;
+        line = linked_line(line, m.next[geo.index(beam, line)]);
+        if (line == kNoLine) return false;
         const SamplePos u = sample_position(P, geo.light, line);
         if (!inside_row(u, geo.W)) return false;
         if (samples) ++*samples;

@@ -25,13 +25,13 @@ public:
         while (!lines_.empty() && lines_.back().q_hi <= line.q_hi) lines_.pop_back();
         lines_.push_back(line);
     }
-    /// The nearest line with q_hi > threshold, or kNoLink.
-    std::int32_t nearest_above(double threshold) const {
-        if (lines_.empty()) return kNoLink;
+    /// The nearest line with q_hi > threshold, or kNoLine.
+    int nearest_above(double threshold) const {
+        if (lines_.empty()) return kNoLine;
         if (lines_.back().q_hi > threshold) return lines_.back().v;  // the common case
         const auto end = std::partition_point(lines_.begin(), lines_.end(),
                                               [&](const BlackLine& l) { return l.q_hi > threshold; });
-        return end == lines_.begin() ? kNoLink : std::prev(end)->v;
+        return end == lines_.begin() ? kNoLine : std::prev(end)->v;
     }
 
 private:
@@ -63,13 +63,13 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
         if (first >= last) continue;
         // This line's links of the block are contiguous: written through one pointer (which
         // also tells the compiler that the stores cannot change geo's tables).
-        std::int32_t* const out = smap.next.data() + geo.index(first, v);
+        Link* const out = smap.next.data() + geo.index(first, v);
         BlackLineStack* const line_stacks = stacks.data() + (first - beam_begin);
         double* const line_highest = highest.data() + (first - beam_begin);
         for (int i = 0; i < last - first; ++i) {
             const ElementInfo& info = infos[i];
             const double threshold = improved ? info.q_lo - slack : kNoBound;
-            out[i] = line_highest[i] > threshold ? line_stacks[i].nearest_above(threshold) : kNoLink;
+            out[i] = line_highest[i] > threshold ? link_to(v, line_stacks[i].nearest_above(threshold)) : kNoLink;
             if (info.black) {
                 line_stacks[i].push({v, info.q_hi});
                 line_highest[i] = std::max(line_highest[i], info.q_hi);
@@ -78,8 +78,7 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
     }
 }
 
-void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int dist, int v,
-                        std::int32_t* next) {
+void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int dist, int v, Link* next) {
     if ((v / dist) % 2 != 1) return;
     const int lookup_v = v - (v % dist) - 1;
     const std::size_t row = std::size_t(v) * geo.stride;
@@ -89,7 +88,8 @@ void doubling_step_line(const SMapGeometry& geo, const std::uint8_t* colour, int
         // Same beam on the lookup line, by integer arithmetic (defect (f)).
         const int lt = t - geo.floor_luv[v] + geo.floor_luv[lookup_v];
         if (lt < 0 || lt >= geo.stride) continue;
-        next[row + t] = colour[lookup_row + lt] ? lookup_v : next[lookup_row + lt];
+        // The lookup line's own link may be a relay; naming that relay is as exact (smap.hpp).
+        next[row + t] = link_to(v, colour[lookup_row + lt] ? lookup_v : linked_line(lookup_v, next[lookup_row + lt]));
     }
 }
 

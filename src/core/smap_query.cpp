@@ -34,7 +34,7 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
     const SMapGeometry& geo = m.geo;
     // Everything the loop reads, in locals: the mask's byte stores may alias any memory, so
     // through geo the compiler would reload every table pointer after each store.
-    const std::int32_t* const next = m.next.data();
+    const Link* const next = m.next.data();
     const int* const floor_luv = geo.floor_luv.data();
     const std::int64_t* const shift = geo.grid_shift.data();
     const double* const frac = geo.grid_frac.data();
@@ -57,7 +57,9 @@ void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, i
         const double w = double(h) + above_ground;
         const int beam = int(floor_of(double(u) - luv));
         std::uint8_t state = kMaskLit;
-        for (std::int32_t line = next[own_links + beam]; line != kNoLink; line = next[links_of(line) + beam]) {
+        int line = v;  // each link steps back from the line it belongs to
+        for (Link back = next[own_links + beam]; back != kNoLink; back = next[links_of(line) + beam]) {
+            line -= back;
             const int k = v - line;
             const SamplePos pos{std::int64_t(u) - shift[k], frac[k]};
             // inside_row, spelled out: 0 <= u' <= W - 1.

@@ -21,6 +21,8 @@ namespace hillshadow::vulkan::shader {
 HS_CONST double kEpsilonU = double(1) / double(10000000);  // 1e-7: segment widening in u
 HS_CONST int kColumnOffset = 3;
 HS_CONST int kExtraColumns = 5;
+// The device's links are line indices (4 bytes), -1 for none: core::kNoLine. The CPU stores
+// distances of 2 bytes (core::Link); the two agree through core::linked_line.
 HS_CONST int kNoLink = -1;
 HS_CONST int kMaxCuts = 8;  // core::LinePlan::kMaxCuts
 // Slack in the piece parameter lambda of the exact silhouette test ("Black when in doubt");

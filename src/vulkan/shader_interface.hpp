@@ -19,7 +19,7 @@ namespace sc = shader;
 static_assert(sc::kEpsilonU == core::kEpsilonU, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kColumnOffset == core::kColumnOffset, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kExtraColumns == core::kExtraColumns, "shader_constants.h is out of sync with core/smap.hpp");
-static_assert(sc::kNoLink == core::kNoLink, "shader_constants.h is out of sync with core/smap.hpp");
+static_assert(sc::kNoLink == core::kNoLine, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kMaxCuts == core::LinePlan::kMaxCuts, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sizeof(int) == 4, "GLSL int is 32 bits");
 // std430: the record's members at their natural alignment, the array stride its size.

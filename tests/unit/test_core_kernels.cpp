@@ -40,7 +40,7 @@ void expect_same_smaps(const Terrain& t) {
                         << t.name << " az " << az << " alt " << alt;
                 }
                 ASSERT_EQ(best.next, portable.next) << t.name << " az " << az << " alt " << alt;
-                for (std::int32_t link : best.next) black_links += link != core::kNoLink;
+                for (core::Link link : best.next) black_links += link != core::kNoLink;
             }
         }
     EXPECT_GT(black_links, 0u) << t.name;  // the SMaps compared are not empty

@@ -30,17 +30,19 @@ protected:
         const std::string label = t.name + " az=" + std::to_string(lp.azimuth_deg) + " alt=" + std::to_string(lp.altitude_deg);
         ASSERT_EQ(engine.geometry().stride, smap.geo.stride) << label;
         ASSERT_EQ(engine.geometry().delta, smap.geo.delta) << label;
+        // The device stores line indices, the CPU distances back from the element's line.
         const std::vector<std::int32_t> links = engine.download_links();
         ASSERT_EQ(links.size(), smap.next.size()) << label;
+        const auto cpu_line = [&](std::size_t i) { return core::linked_line(int(i / smap.geo.stride), smap.next[i]); };
         std::size_t differ = 0, first = links.size();
         for (std::size_t i = 0; i < links.size(); ++i)
-            if (links[i] != smap.next[i]) {
+            if (links[i] != cpu_line(i)) {
                 if (!differ) first = i;
                 ++differ;
             }
         EXPECT_EQ(differ, 0u) << label << ": first at element " << first << " (v=" << first / smap.geo.stride
                               << ", column " << first % smap.geo.stride << "): "
-                              << (differ ? links[first] : 0) << " vs " << (differ ? smap.next[first] : 0);
+                              << (differ ? links[first] : 0) << " vs " << (differ ? cpu_line(first) : 0);
         const auto cpu_mask = core::from_canonical(cpu::query_grid_smap(smap, g, 0), t.width, t.height, light.octant);
         std::string where;
         EXPECT_EQ(count_mismatches(mask, cpu_mask, t.width, &where), 0u) << label << where;
