@@ -12,6 +12,9 @@
 // smap_is_shadowed; floor_of() is that floor without a libm call (an exact floor for
 // |x| < 2^62). T0, the sample on P's own line, is k = 0: cell u, weight 0, the cell's own
 // height, which is never above w (grid_point), so it is skipped as smap_is_shadowed skips it.
+// inside_row(pos) is pos.cell >= 0 for these samples: Lu >= 0 in the canonical frame, so
+// c = ceil(Lu * k) >= 0 and cell = u - c <= u <= W - 1; and cell = W - 1 needs c = 0, i.e.
+// Lu * k = 0, whose frac is 0 - 0 = 0. So neither of inside_row's upper tests can fail.
 #include <cmath>
 
 #include "core/smap.hpp"
@@ -27,51 +30,57 @@ inline std::int64_t floor_of(double x) {
     return double(t) > x ? t - 1 : t;
 }
 
+/// Everything a row's queries read, in locals: the mask's byte stores may alias any memory, so
+/// through geo the compiler would reload every table pointer after each store.
+struct RowQuery {
+    const Link* next;
+    const int* floor_luv;
+    const std::int64_t* shift;
+    const double* frac;
+    const float* row0;
+    std::ptrdiff_t row_step;
+    std::ptrdiff_t stride;
+    const float* row;  ///< the query's own line v
+    int v;
+    double luv, s, above_ground;
+    std::ptrdiff_t own_links;  ///< geo.index(beam, v) = own_links + beam
+
+    /// geo.index(beam, line) - beam.
+    std::ptrdiff_t links_of(int line) const { return std::ptrdiff_t(line) * stride + floor_luv[line] + kColumnOffset; }
+};
+
+/// The ray of pixel u (ray height w on its own line, beam `beam`) from line `line` on, whose
+/// link is `back`: kMaskShadow at the first sample above the ray, else kMaskLit.
+inline std::uint8_t follow_links(const RowQuery& q, int u, double w, int beam, int line, Link back,
+                                 std::size_t& tested) {
+    for (; back != kNoLink; back = q.next[q.links_of(line) + beam]) {
+        line -= back;
+        const int k = q.v - line;
+        const SamplePos pos{std::int64_t(u) - q.shift[k], q.frac[k]};
+        if (pos.cell < 0) return kMaskLit;  // inside_row: see the derivation at the top
+        ++tested;
+        if (sample_height(q.row0 + std::ptrdiff_t(line) * q.row_step, pos) > w + q.s * double(k)) return kMaskShadow;
+    }
+    return kMaskLit;
+}
+
+inline std::uint8_t query_pixel(const RowQuery& q, int u, std::size_t& tested) {
+    const float h = q.row[u];
+    if (std::isnan(h)) return kMaskNodata;
+    const int beam = int(floor_of(double(u) - q.luv));
+    return follow_links(q, u, double(h) + q.above_ground, beam, q.v, q.next[q.own_links + beam], tested);
+}
+
 }  // namespace
 
 void smap_query_row(const SMap& m, const CanonicalGrid& g, int v, int u_begin, int u_end, double above_ground,
                     std::uint8_t* out, std::size_t* samples) {
     const SMapGeometry& geo = m.geo;
-    // Everything the loop reads, in locals: the mask's byte stores may alias any memory, so
-    // through geo the compiler would reload every table pointer after each store.
-    const Link* const next = m.next.data();
-    const int* const floor_luv = geo.floor_luv.data();
-    const std::int64_t* const shift = geo.grid_shift.data();
-    const double* const frac = geo.grid_frac.data();
-    const float* const row0 = g.row0();
-    const std::ptrdiff_t row_step = g.row_step();
-    const std::size_t stride = std::size_t(geo.stride), W = std::size_t(g.W);
-    const float* const row = g.row(v);
-    const double luv = geo.light.Lu * double(v), s = geo.light.s;
-    const std::int64_t last_cell = std::int64_t(W) - 1;
-    // geo.index(beam, v) = own_links + beam, and the same for any line.
-    const auto links_of = [&](int line) { return std::ptrdiff_t(line) * std::ptrdiff_t(stride) + floor_luv[line] + kColumnOffset; };
-    const std::ptrdiff_t own_links = links_of(v);
+    RowQuery q{m.next.data(), geo.floor_luv.data(), geo.grid_shift.data(), geo.grid_frac.data(), g.row0(), g.row_step(),
+               std::ptrdiff_t(geo.stride), g.row(v), v, geo.light.Lu * double(v), geo.light.s, above_ground, 0};
+    q.own_links = q.links_of(v);
     std::size_t tested = 0;
-    for (int u = u_begin; u < u_end; ++u) {
-        const float h = row[u];
-        if (std::isnan(h)) {
-            out[u - u_begin] = kMaskNodata;
-            continue;
-        }
-        const double w = double(h) + above_ground;
-        const int beam = int(floor_of(double(u) - luv));
-        std::uint8_t state = kMaskLit;
-        int line = v;  // each link steps back from the line it belongs to
-        for (Link back = next[own_links + beam]; back != kNoLink; back = next[links_of(line) + beam]) {
-            line -= back;
-            const int k = v - line;
-            const SamplePos pos{std::int64_t(u) - shift[k], frac[k]};
-            // inside_row, spelled out: 0 <= u' <= W - 1.
-            if (pos.cell < 0 || pos.cell > last_cell || (pos.cell == last_cell && pos.frac != 0.0)) break;
-            ++tested;
-            if (sample_height(row0 + std::ptrdiff_t(line) * row_step, pos) > w + s * double(k)) {
-                state = kMaskShadow;
-                break;
-            }
-        }
-        out[u - u_begin] = state;
-    }
+    for (int u = u_begin; u < u_end; ++u) out[u - u_begin] = query_pixel(q, u, tested);
     if (samples) *samples += tested;
 }
 
