@@ -262,14 +262,26 @@ template <bool kNodata>
     constexpr std::size_t M = kMaxBlock;
     double A[LinePlan::kMaxCuts][M], B[LinePlan::kMaxCuts][M];
     double own_min[M], own_max[M], a_max[M], b_max[M], sums[M];
-    // Where each cut reads: the cells of beam lo on the three lines, and the weights.
-    const float* p0[LinePlan::kMaxCuts];
-    const float* p1[LinePlan::kMaxCuts];
-    const float* p2[LinePlan::kMaxCuts];
+    // The cells the run reads on each line, converted to double once (exactly): the cuts read
+    // each cell several times, and a float load with its conversion costs the arithmetic's
+    // ports what a double load does not. SMap build of a 2048^2 Int16 DEM, 2 threads, best of
+    // 4: 44.8 -> 40.5 ms at azimuth 100, 37.7 -> 32.5 ms at 315. (Also keeping the differences
+    // of neighbouring cells, to save a subtraction per lerp, was slower: 41.1 ms.)
+    // Line k reads cells first_cell .. last_cell + n - 1 from beam lo's ib': at most n + 4 of
+    // them, since each cut's cell is -1 .. 2 from ib' (make_line_plan).
+    double cells[3][M + 8];
+    const double* p0[LinePlan::kMaxCuts];
+    const double* p1[LinePlan::kMaxCuts];
+    const double* p2[LinePlan::kMaxCuts];
+    for (int k = 0; k < 3; ++k) {
+        const float* from = g.row(v - 1 + k) + (lo + geo.floor_luv[v - 1 + k] + plan.first_cell[k]);
+        const int count = n + plan.last_cell[k] - plan.first_cell[k];
+        for (int c = 0; c < count; ++c) cells[k][c] = from[c];
+    }
     for (int j = 0; j < plan.cuts; ++j) {
-        p0[j] = g.row(v - 1) + (lo + geo.floor_luv[v - 1] + plan.cell[j][0]);
-        p1[j] = g.row(v) + (lo + geo.floor_luv[v] + plan.cell[j][1]);
-        p2[j] = g.row(v + 1) + (lo + geo.floor_luv[v + 1] + plan.cell[j][2]);
+        p0[j] = cells[0] + (plan.cell[j][0] - plan.first_cell[0]);
+        p1[j] = cells[1] + (plan.cell[j][1] - plan.first_cell[1]);
+        p2[j] = cells[2] + (plan.cell[j][2] - plan.first_cell[2]);
     }
     // Four beams at a time in explicit vectors, then one at a time, the cuts innermost so that
     // the running extremes stay in registers: per lane the very same IEEE operations in the
