@@ -16,6 +16,9 @@ DATE ?= 2026-06-21
 STEP ?= 15m
 TZ ?=
 SERIES_FLAGS ?=
+# One worker thread per job: make -jN runs N jobs, a core each (twice as fast as N jobs that
+# each take every core, measured on 2 cores).
+THREADS ?= 1
 
 size := $(shell $(HILLSHADOW) info $(DEM) --json | sed -n 's/^{"width": \([0-9]*\), "height": \([0-9]*\),.*/\1 \2/p')
 width := $(word 1,$(size))
@@ -34,7 +37,7 @@ yoff = $(word 2,$(subst _, ,$*))
 all: $(OUT)/sunhours.vrt
 
 $(OUT)/job_%_sunhours.tif: $(DEM) | $(OUT)
-	$(HILLSHADOW) series $(DEM) -o $(OUT)/job_$* --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours -q \
+	$(HILLSHADOW) series $(DEM) -o $(OUT)/job_$* --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours -q --threads $(THREADS) \
 	  --srcwin $(xoff) $(yoff) $(call span,$(xoff),$(width)) $(call span,$(yoff),$(height)) $(SERIES_FLAGS)
 
 $(OUT)/sunhours.vrt: $(products)

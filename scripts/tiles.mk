@@ -19,6 +19,9 @@ DATE ?= 2026-06-21
 STEP ?= 15m
 TZ ?=
 SERIES_FLAGS ?=
+# One worker thread per job: make -jN runs N jobs, a core each (twice as fast as N jobs that
+# each take every core, measured on 2 cores).
+THREADS ?= 1
 
 tiles := $(wildcard $(TILES)/*.tif)
 sunhours := $(patsubst $(TILES)/%.tif,$(OUT)/%_sunhours.tif,$(tiles))
@@ -28,7 +31,7 @@ tz_flag := $(if $(TZ),--tz $(TZ))
 all: $(OUT)/sunhours.vrt
 
 $(OUT)/%_sunhours.tif: $(TILES)/%.tif $(tiles) | $(OUT)
-	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q $(SERIES_FLAGS) --context $(tiles)
+	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q --threads $(THREADS) $(SERIES_FLAGS) --context $(tiles)
 
 $(OUT)/sunhours.vrt: $(sunhours)
 	gdalbuildvrt -q -overwrite $@ $^

@@ -16,8 +16,9 @@
 //   anywhere in a larger grid gives bit-identical samples, so a tile computed with its
 //   surroundings as context equals the same pixels of the whole mosaic's run.
 //
-// Conventions: masks are row-major in the original raster's layout; threads = 0 uses every
-// core; progress callbacks receive a fraction in [0, 1] from the calling thread.
+// Conventions: masks are row-major in the original raster's layout; threads = 0 uses the
+// default (set_default_threads: every core unless changed); progress callbacks receive a
+// fraction in [0, 1] from the calling thread.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +52,14 @@ struct ShadowOptions {
     /// 0 = on the ground. A positive offset never adds shadow.
     double above_ground = 0.0;
 };
+
+/// The number of worker threads of every parallel step that is given no count of its own
+/// (reading and writing rasters, the canonical copies, shading, a series' sums), which is
+/// also what threads = 0 means everywhere: threads > 0 of them (at most 4 per core), or 0 for
+/// the initial default (every core, or OMP_NUM_THREADS when set). Process-wide: it sets
+/// OpenMP's default team size. A program that runs one job per core calls it with 1, so that
+/// no step of a job takes a second core.
+void set_default_threads(int threads);
 
 /// Computes the cast-shadow mask of a DEM (nodata as NaN): kMaskShadow, kMaskLit or
 /// kMaskNodata per pixel. With light.below_horizon every valid pixel is kMaskShadow.

@@ -105,10 +105,18 @@ void add_engine_options(CLI::App* app, EngineOptions& engine) {
         ->check(CLI::IsMember({"smap", "smap-paper", "brute", "vulkan", "auto"}));
     app->add_option("--device", engine.device, "Vulkan device index (see hillshadow devices; default: the best)")
         ->check(CLI::NonNegativeNumber);
-    app->add_option("--threads", engine.threads, "Worker threads (0 = all cores; at most 4 per core)")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 4096));
+    add_threads_option(app, engine.threads);
     app->add_flag("-q,--quiet", engine.quiet, "No progress and no warnings on stderr");
+}
+
+void add_threads_option(CLI::App* app, int& threads) {
+    // Every step of the run takes the count, reading and writing included (the library's
+    // default team size), not only the engine's passes: a batch that runs one job per core
+    // with --threads 1 then has no job spilling onto the others' cores.
+    app->add_option("--threads", threads, "Worker threads for every step (0 = all cores; at most 4 per core)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 4096))
+        ->each([](const std::string& value) { set_default_threads(std::stoi(value)); });
 }
 
 void warn(const EngineOptions& engine, const std::string& message) {

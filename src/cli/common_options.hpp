@@ -51,6 +51,9 @@ void add_output_options(CLI::App* app, OutputOptions& out);
 void add_format_options(CLI::App* app, OutputOptions& out);
 void add_light_options(CLI::App* app, LightOptions& light);
 void add_engine_options(CLI::App* app, EngineOptions& engine);
+/// --threads N: the engine's threads and, from the moment it is parsed, every other parallel
+/// step's (set_default_threads).
+void add_threads_option(CLI::App* app, int& threads);
 
 /// "hillshadow: warning: ..." on stderr, unless quiet.
 void warn(const EngineOptions& engine, const std::string& message);

@@ -288,9 +288,7 @@ Command setup_points(CLI::App& parent) {
         ->check(CLI::IsMember({"auto", "raycast", "smap"}));
     add_place_options(app, o->sun);
     add_light_options(app, o->light);
-    app->add_option("--threads", o->engine.threads, "Worker threads (0 = all cores)")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 4096));
+    add_threads_option(app, o->engine.threads);
     app->add_flag("-q,--quiet", o->engine.quiet, "No warnings on stderr");
     app->callback([time, date, range] {
         if (time->count() + date->count() + range->count() == 0) throw CLI::RequiredError("--time, --date or --date-range");

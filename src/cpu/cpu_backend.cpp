@@ -109,12 +109,16 @@ void query_rows_smap(const core::SMap& smap, const core::CanonicalGrid& g, const
 
 }  // namespace
 
-int resolve_threads(int threads) {
-    // More threads than a few per core only cost memory and start-up, and thousands can fail
-    // to start at all (libgomp then aborts the process): capped at 4 per core.
-    const int cap = 4 * std::max(1, omp_get_num_procs());
-    return threads > 0 ? std::min(threads, cap) : omp_get_max_threads();
-}
+namespace {
+
+/// More threads than a few per core only cost memory and start-up, and thousands can fail to
+/// start at all (libgomp then aborts the process): capped at 4 per core.
+int capped(int threads) { return std::min(threads, 4 * std::max(1, omp_get_num_procs())); }
+
+}  // namespace
+
+int resolve_threads(int threads) { return threads > 0 ? capped(threads) : omp_get_max_threads(); }
+
 
 MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& out) {
     out.resize(std::size_t(rect.W) * std::size_t(rect.N));
@@ -251,3 +255,12 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
 }
 
 }  // namespace hillshadow::cpu
+
+namespace hillshadow {
+
+void set_default_threads(int threads) {
+    static const int initial = omp_get_max_threads();  // before the first change
+    omp_set_num_threads(threads > 0 ? cpu::capped(threads) : initial);
+}
+
+}  // namespace hillshadow

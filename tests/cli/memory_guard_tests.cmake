@@ -1,5 +1,6 @@
 # The pre-flight memory check on a real DEM (not a header claiming pixels it lacks, as in
 # cli.huge_claims): a 2048^2 Float32 fBm GeoTIFF written at test time, ~84 MB estimated.
+# The same DEM shows that --threads 1 holds for a whole run (last test).
 # Included from cli_tests.cmake, with its variables (HS, EXPECT, OUT).
 set(MEMORY_DEM ${OUT}/memory_fbm2048.tif)
 add_test(NAME cli.memory_dem COMMAND $<TARGET_FILE:hillshadow_bench_smap> --write-fbm ${MEMORY_DEM} 2048)
@@ -30,3 +31,8 @@ set_tests_properties(cli.memory_guard_series_refuses PROPERTIES ENVIRONMENT HILL
 set_tests_properties(cli.memory_guard_series_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=330)
 set_tests_properties(cli.memory_guard_series_refuses cli.memory_guard_series_allows PROPERTIES
                      FIXTURES_REQUIRED memory_dem TIMEOUT 30)
+
+# --threads 1 holds for every step of a run, reading and writing included (the same DEM).
+add_test(NAME cli.threads_one_core COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/threads_one_core.py ${HS} ${MEMORY_DEM}
+         ${OUT}/threads)
+set_tests_properties(cli.threads_one_core PROPERTIES FIXTURES_REQUIRED memory_dem TIMEOUT 60)
