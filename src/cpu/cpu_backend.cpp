@@ -119,7 +119,6 @@ int capped(int threads) { return std::min(threads, 4 * std::max(1, omp_get_num_p
 
 int resolve_threads(int threads) { return threads > 0 ? capped(threads) : omp_get_max_threads(); }
 
-
 MaskRows canonical_rows(const CanonicalRect& rect, std::vector<std::uint8_t>& out) {
     out.resize(std::size_t(rect.W) * std::size_t(rect.N));
     return {out.data(), std::ptrdiff_t(rect.W), false};
