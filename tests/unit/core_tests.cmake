@@ -3,6 +3,7 @@ hillshadow_add_unit_test(hillshadow_core_tests
   tests/unit/test_core_exactness.cpp
   tests/unit/test_core_kernels.cpp
   tests/unit/test_core_links.cpp
+  tests/unit/test_threads.cpp
   tests/unit/test_core_octant.cpp
   tests/unit/test_core_real_dems.cpp
   tests/unit/test_core_windows.cpp
