@@ -246,10 +246,6 @@ void copy_block_transposed(const float* src, int width, int height, const Octant
     }
 }
 
-}  // namespace
-
-namespace {
-
 /// Runs work(range) on every thread of a parallel region (work holds orphaned `omp for
 /// nowait` loops that add the cells they visit to the thread's range) and combines the ranges.
 template <typename Work>
@@ -384,8 +380,8 @@ void transpose_8x8(const std::uint8_t* block, std::size_t stride, std::uint8_t o
 /// A band's 8 x 8 blocks: canonical rows are original columns, so each block's 8 canonical
 /// rows become 8-byte runs of 8 original rows (reversed for flip_v). The cells off the 8-grid
 /// at the right and bottom go one by one.
-void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height,
-                                    const Octant& o, std::uint8_t* dst) {
+void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height, const Octant& o,
+                         std::uint8_t* dst) {
     const CanonicalSize c = canonical_size(width, height, o);
     const int W = c.W, full_u = W - W % 8, full_v = c.N - c.N % 8;
     const auto src = [&](int u, int v) { return band + std::size_t(v - v_begin) * W + u; };
@@ -425,8 +421,8 @@ void from_canonical_transposed(const std::uint8_t* src, std::uint8_t* dst, int w
     const CanonicalSize c = canonical_size(width, height, o);
 #pragma omp parallel for schedule(static)
     for (int band = 0; band < c.N; band += kTransposeBand)
-        band_from_canonical(src + std::size_t(band) * c.W, band, std::min(c.N, band + kTransposeBand), width,
-                                       height, o, dst);
+        band_from_canonical(src + std::size_t(band) * c.W, band, std::min(c.N, band + kTransposeBand), width, height, o,
+                            dst);
 }
 
 }  // namespace

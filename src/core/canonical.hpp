@@ -82,7 +82,7 @@ inline constexpr int kTransposeBand = 64;
 /// given at band (row v_begin first, rows canonical-W bytes apart), into dst (width * height,
 /// original layout). Bands that start on multiples of kTransposeBand can go to different
 /// threads. Any octant; a transposed one by 8 x 8 block transposes.
-void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height,
-                                    const Octant& o, std::uint8_t* dst);
+void band_from_canonical(const std::uint8_t* band, int v_begin, int v_end, int width, int height, const Octant& o,
+                         std::uint8_t* dst);
 
 }  // namespace hillshadow::core

@@ -60,7 +60,8 @@ void query_rows(const CanonicalRect& rect, int threads, const Progress& progress
         });
     } else {
         const Octant& o = *mask.transposed;
-        const int window_width = o.transpose ? rect.N : rect.W, window_height = o.transpose ? rect.W : rect.N;
+        // The window whose canonical image rect is: its columns are rect's rows.
+        const int window_width = rect.N, window_height = rect.W;
         const int bands = (rect.N + core::kTransposeBand - 1) / core::kTransposeBand;
         std::atomic<int> done{0};
 #pragma omp parallel num_threads(resolve_threads(threads))

@@ -72,8 +72,9 @@ std::vector<std::uint8_t> query_grid_brute(const core::CanonicalGrid& g, const c
 
 /// Where the states of a rect go. Row-wise (transposed null): the states of canonical row
 /// rect.v0 + r start at first + r * step, in increasing u, or in decreasing u when reversed.
-/// Transposed: the original layout of the window that rect is the canonical image of, at
-/// first, for that octant (a transposed one: canonical rows are the window's columns).
+/// Transposed (set for octants that transpose only): the original layout of the window that
+/// rect is the canonical image of, at first, for that octant: canonical rows are the window's
+/// columns.
 struct MaskRows {
     std::uint8_t* first = nullptr;
     std::ptrdiff_t step = 0;
