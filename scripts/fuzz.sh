@@ -24,6 +24,11 @@ shared=../shared/data/dem
 # The readers refuse rasters beyond the memory budget (src/io/raster_budget.hpp): keep it
 # under libFuzzer's RSS limit, so that a plausible huge raster is an error and not an OOM.
 export HILLSHADOW_MEMORY_MB=1500
+# tests/fuzz/lsan.supp names functions: a stack without symbols matches none of its lines, and
+# a known library leak would fail the run. So the symbolizer (llvm-14) is required, by path.
+symbolizer=${ASAN_SYMBOLIZER_PATH:-/usr/lib/llvm-14/bin/llvm-symbolizer}
+[ -x "$symbolizer" ] || { echo "fuzz.sh: $symbolizer not found (scripts/install-deps.sh installs llvm-14)" >&2; exit 1; }
+export ASAN_SYMBOLIZER_PATH=$symbolizer
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
@@ -34,6 +39,8 @@ for t in "${targets[@]}"; do
   seeds=(tests/fuzz/corpus/$t tests/data)
   [ -d "$shared" ] && seeds+=("$shared")
   log=$build/logs/$t.log
+  # Sanitizer reports are files named by process id: only this run's may be shown.
+  rm -f "$log" "$build/logs/$t.asan".*
   echo "fuzz_$t: ${seconds}s, seeds ${seeds[*]}"
   set +e
   # The OpenImageIO reader keeps libpng's stderr lines away while it reads: sanitizer reports

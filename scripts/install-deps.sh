@@ -24,6 +24,9 @@ packages=(
   python3-matplotlib  # scripts/plot-scale.py: the log-log plot of scripts/bench-scale.sh
   grass-core    # GRASS r.sun: the beam comparison of cli.rsun_compare
   clang libclang-rt-14-dev libomp-14-dev  # scripts/fuzz.sh: libFuzzer and sanitizers
+  llvm-14       # llvm-symbolizer: sanitizer stacks with function names, which tests/fuzz/lsan.supp matches
+                # (clang's recommends, left out by --no-install-recommends)
+  debootstrap   # scripts/bare-check.sh: the README's commands in a bare Debian 12 chroot
 )
 
 missing=()

@@ -86,6 +86,16 @@ double height_units_per_metre(const Georef& georef);
 /// ground metres or a linear CRS unit is known, else 1 (both are taken to be the same unit).
 double height_units_per_pixel_unit(const Dem& dem);
 
+/// gdaldem's -s for a DEM (height units per horizontal unit of its geotransform) as its declared
+/// units imply it: metres per horizontal unit (111120 per degree, gdaldem's figure) over metres
+/// per height unit. nullopt when the file declares no horizontal unit.
+std::optional<double> implied_scale(const Georef& georef);
+
+/// Why a scale given by the user contradicts the DEM's declared units, or nullopt: the scale is
+/// nearer (on a log scale) to the other kind of unit's figure than to the one `implied_scale`
+/// gives, e.g. -s 111120 on metres (the shading comes out flat) or -s 1 on degrees (saturated).
+std::optional<std::string> scale_contradiction(const Georef& georef, double scale);
+
 /// Whether two rasters have the same located CRS: PROJ's equivalence (proj_is_equivalent_to),
 /// with the same units of coordinates and heights. nullopt when either is not located.
 std::optional<bool> equivalent_crs(const Georef& a, const Georef& b);

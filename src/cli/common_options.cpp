@@ -154,6 +154,22 @@ WriteOptions write_options(const OutputOptions& out) {
     return w;
 }
 
+namespace {
+
+/// gdaldem would shade a metre grid with -s 111120 without a word (a flat image); the DEM's
+/// declared units say when -s belongs to the other kind of grid.
+void warn_if_scale_contradicts(const Dem& dem, const InputOptions& in, const LightOptions& light,
+                               const EngineOptions& engine) {
+    if (!light.scale) return;
+    const std::optional<std::string> why = scale_contradiction(dem.georef, *light.scale);
+    if (!why) return;
+    char given[32];
+    std::snprintf(given, sizeof given, "%g", *light.scale);
+    warn(engine, std::string("-s ") + given + " contradicts '" + in.path + "': " + *why);
+}
+
+}  // namespace
+
 LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOptions& light,
                           const EngineOptions& engine, double grid_azimuth_deg, double altitude_deg) {
     LightParams p;
@@ -163,6 +179,7 @@ LightParams resolve_light(const Dem& dem, const InputOptions& in, const LightOpt
     p.scale = light.scale.value_or(1.0);
 
     const std::optional<PixelSize> given = in.pixel_size.empty() ? std::nullopt : parse_pixel_size(in.pixel_size);
+    warn_if_scale_contradicts(dem, in, light, engine);
     if (dem.georef.geotransform) {
         const auto& gt = *dem.georef.geotransform;
         PixelSize own{std::abs(gt[1]), std::abs(gt[5])};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "hillshadow/error.hpp"
@@ -12,6 +13,9 @@
 
 namespace hillshadow {
 namespace {
+
+/// gdaldem's metres per degree (the -s of its documentation's geographic example).
+constexpr double kMetresPerDegree = 111120.0;
 
 const std::array<double, 6>& geotransform(const Dem& dem) {
     if (!dem.georef.geotransform) throw Error("the DEM has no geotransform");
@@ -129,6 +133,29 @@ CrsInfo crs_info(const Georef& georef) {
 double height_units_per_metre(const Georef& georef) {
     const sun::LocatedCrs located = sun::locate_crs(georef);
     return located.vertical ? 1.0 / located.vertical->si : 1.0;
+}
+
+std::optional<double> implied_scale(const Georef& georef) {
+    const CrsInfo info = crs_info(georef);
+    if (!info.horizontal) return std::nullopt;
+    const double metres_per_unit = info.horizontal->angular ? kMetresPerDegree : info.horizontal->si;
+    return metres_per_unit / info.vertical.si;
+}
+
+std::optional<std::string> scale_contradiction(const Georef& georef, double scale) {
+    const std::optional<double> implied = implied_scale(georef);
+    if (!implied || !(scale > 0)) return std::nullopt;
+    // A degree is 111120 m: the two kinds of grid differ by that factor, so a scale more than
+    // its square root (~333x) away from the implied one belongs to the other kind.
+    const double off = std::abs(std::log(scale / *implied));
+    if (off <= 0.5 * std::log(kMetresPerDegree)) return std::nullopt;
+    const CrsInfo info = crs_info(georef);
+    char implied_text[32];
+    std::snprintf(implied_text, sizeof implied_text, "%.6g", *implied);
+    return "its horizontal unit is the " + info.horizontal->name + " and its vertical unit the " +
+           info.vertical.name + ", for which the scale is " + implied_text +
+           (scale > *implied ? " (this one gives flat shading and almost no cast shadows)"
+                             : " (this one gives saturated shading and cast shadows that reach far)");
 }
 
 double height_units_per_pixel_unit(const Dem& dem) {

@@ -53,6 +53,12 @@ hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the hor
 hillshadow_cli_test(gdal_spellings 0 "" mask ${SAMPLE} ${OUT}/gdal_spellings.tif -az 110 -alt 8 -of GTiff -co COMPRESS=LZW -co TILED=YES -q)
 hillshadow_cli_test(png_output 0 "" mask ${SAMPLE} ${OUT}/mask.png ${LIGHT} -q)
 hillshadow_cli_test(no_georef_warning 0 "warning: .*no georeferencing" mask ${FIX}/plain_grid.tif ${OUT}/plain.tif ${LIGHT})
+# -s against the DEM's declared units: gdaldem's geographic scale on metres, a metre grid's on degrees.
+hillshadow_cli_test(scale_degrees_on_metres 0 "warning: -s 111120 contradicts '.*utm.tif': its horizontal unit is the metre and its vertical unit the metre, for which the scale is 1 .*flat" relief ${FIX}/utm.tif ${OUT}/scale_degrees_on_metres.tif --no-cast-shadows -s 111120)
+hillshadow_cli_test(scale_metres_on_degrees 0 "warning: -s 1 contradicts .*horizontal unit is the degree.* the scale is 111120 .*saturated" relief ${SAMPLE} ${OUT}/scale_metres_on_degrees.tif -az 315 -alt 45 -s 1)
+add_test(NAME cli.scale_matching_units COMMAND ${EXPECT} --status 0 --no-stderr -- ${HS} relief ${SAMPLE} ${OUT}/scale_matching_units.tif --no-cast-shadows -s 111120)
+add_test(NAME cli.scale_matching_units_metres COMMAND ${EXPECT} --status 0 --no-stderr -- ${HS} relief ${FIX}/utm.tif ${OUT}/scale_matching_units_metres.tif -az 315 -alt 30 -s 1)
+set_tests_properties(cli.scale_matching_units cli.scale_matching_units_metres PROPERTIES FIXTURES_REQUIRED cli_fixtures)
 hillshadow_cli_test(force_pixel_size 0 "" mask ${SAMPLE} ${OUT}/forced.tif ${LIGHT} --pixel-size 90 --force-pixel-size -q)
 
 # One meaning per spelling: -az is gdaldem's grid azimuth, --azimuth a true azimuth; no --az, --alt.

@@ -27,5 +27,6 @@ cat >"$dir/rotated.vrt" <<VRT
 </VRTDataset>
 VRT
 gdal_translate -q "$dir/rotated.vrt" "$dir/rotated.tif"
+gdalwarp -q -t_srs EPSG:32616 -tr 90 90 "$sample" "$dir/utm.tif"  # metres horizontally
 GDAL_PAM_ENABLED=NO gdal_translate -q -co PROFILE=BASELINE "$sample" "$dir/plain_grid.tif"  # no georeferencing
 mkdir -p "$dir/readonly" && chmod 555 "$dir/readonly"

@@ -2,10 +2,8 @@
 # The README's examples work as written. Every command line of its ```sh code blocks that runs
 # hillshadow (directly, or through GNU parallel, xargs, ...) is run by bash, with this build's
 # hillshadow first on PATH (no installation needed), each in a fresh directory that holds what
-# the examples name, as the repository does after scripts/demo.sh:
-#   dem.tif      the bundled sample DEM            heights.exr  a float OpenEXR DEM made from it
-#   dem_tiles/   four tiles of it, t_00_00.tif .. t_01_01.tif (scripts/cut-tiles.sh)          out/         an empty folder
-#   points.csv   two lon,lat points on it
+# the examples name, made by scripts/example-inputs.sh as scripts/demo.sh makes out/examples/
+# (dem.tif, heights.exr, dem_tiles/, points.csv, out/).
 # Each must exit 0 within 5 minutes. The lines are listed as they run; a failure shows the
 # line and its stderr. A line that needs GNU parallel is not run without it (the test then
 # skips, status 77), unless HILLSHADOW_REQUIRE_TOOLS=1, when that fails.
@@ -26,13 +24,9 @@ mapfile -t lines < <(awk '
   { line = "" }' "$readme")
 [ ${#lines[@]} -gt 0 ] || { echo "FAIL: no hillshadow command line in the sh code blocks of $readme"; exit 1; }
 
-# The inputs the examples name.
+# The inputs the examples name: the ones scripts/demo.sh leaves in out/examples/.
 inputs=$out/inputs
-cp "$sample" "$inputs/dem.tif"
-# OpenImageIO reads the Int16 sample as normalised floats: scale back to metres.
-oiiotool "$sample" --ch 0 --mulc 32767 -d float -o "$inputs/heights.exr"
-"$(dirname "$0")/../../scripts/cut-tiles.sh" "$sample" "$inputs/dem_tiles" 202 172  # t_00_00 .. t_01_01
-printf 'id,lon,lat,height_above_ground\nridge,-84.25,36.60,0\nvalley,-84.15,36.52,2\n' >"$inputs/points.csv"
+"$(dirname "$0")/../../scripts/example-inputs.sh" "$inputs" "$sample"
 
 echo "README: ${#lines[@]} hillshadow command lines; in each run's folder: dem.tif, heights.exr, dem_tiles/*.tif, points.csv, out/"
 failed=0 not_run=0 n=0
@@ -47,7 +41,7 @@ for line in "${lines[@]}"; do
     continue
   fi
   dir=$out/run$n
-  cp -r "$inputs" "$dir"; mkdir -p "$dir/out"
+  cp -r "$inputs" "$dir"
   set +e
   (cd "$dir" && HOME=$dir PATH="$out/bin:$PATH" timeout 300 bash -o pipefail -c "$line" </dev/null >"$dir.stdout" 2>"$dir.stderr")
   rc=$?
