@@ -113,6 +113,14 @@ std::optional<bool> equivalent_crs(const Georef& a, const Georef& b);
 /// @exception Error when the DEM has no geotransform (and only then).
 GroundPixelSize ground_pixel_size(const Dem& dem);
 
+/// Refuses georeferencing that cannot be on the Earth. With a located CRS, the centres of the
+/// DEM's corner, edge-middle and centre pixels must survive PROJ's round trip (grid -> latitude
+/// and longitude -> grid) within 1e-3 pixel, at latitudes within +-90 degrees: a UTM northing of
+/// -1e8 m, which PROJ's inverse alone reads as 0.3 N 93 E, fails. A DEM without geotransform, or
+/// without a CRS that PROJ locates, passes: nothing is known of where it lies.
+/// @exception Error  "PATH: pixel (COL, ROW) at (X, Y) cannot be on the Earth in CRS ...".
+void check_on_earth(const Dem& dem, const std::string& path);
+
 /// Centre position, convergence, ground pixel size and CRS description of a DEM.
 /// @exception Error  no geotransform; no CRS or a CRS that cannot be located (see above).
 DemGeodesy dem_geodesy(const Dem& dem);

@@ -141,6 +141,7 @@ void print_text(const std::string& path, const Dem& dem, const Facts& f) {
 
 int run_info(const InfoOptions& o) {
     const Dem dem = read_dem(o.path, o.band);
+    check_on_earth(dem, o.path);
     const Facts f = gather(dem, o);
     if (o.json) print_json(dem, f);
     else print_text(o.path, dem, f);

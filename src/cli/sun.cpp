@@ -66,6 +66,7 @@ Report compute(const SunCommandOptions& o) {
     std::optional<Dem> dem;
     if (!o.dem.empty()) {
         dem = read_dem(o.dem);
+        check_on_earth(*dem, o.dem);
         const GeoPoint c = dem_geodesy(*dem).center;
         place.latitude_deg = c.lat_deg;
         place.longitude_deg = c.lon_deg;

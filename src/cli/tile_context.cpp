@@ -82,6 +82,7 @@ void add_tile_options(CLI::App* app, TileOptions& t) {
 
 Target open_target(const InputOptions& in, const TileOptions& tiles, std::optional<double> peak_bytes_per_pixel) {
     DemMosaic mosaic(in.path, in.band, tiles.context);
+    check_on_earth(mosaic.input(), in.path);
     if (peak_bytes_per_pixel) mosaic.set_peak_bytes_per_pixel(*peak_bytes_per_pixel);
     const PixelWindow window = requested_window(mosaic.input(), in.path, tiles);
     Dem dem = mosaic.read(window);

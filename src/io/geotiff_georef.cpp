@@ -1,6 +1,9 @@
 #include "io/geotiff_georef.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdarg>
+#include <cstdio>
 #include <memory>
 
 #include <geotiff/geotiffio.h>
@@ -86,6 +89,29 @@ void interpret_geokeys(GTIF* gtif, Georef& georef) {
 
 }  // namespace
 
+void check_geotransform(const std::array<double, 6>& gt, const std::string& path) {
+    const auto number = [](double v) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.17g", v);
+        return std::string(text);
+    };
+    for (int i : {0, 3})
+        if (!std::isfinite(gt[i]))
+            throw Error(path + ": the geotransform's origin " + (i == 0 ? "x" : "y") + " is " + number(gt[i]));
+    for (int i : {1, 5}) {
+        const char* axis = i == 1 ? "x" : "y";
+        const double size = gt[i], origin = gt[i - 1];
+        if (size == 0.0) throw Error(path + ": zero pixel size in the geotransform");
+        if (!std::isnormal(size))
+            throw Error(path + ": degenerate pixel size " + axis + " in the geotransform: " + number(size));
+        // Below this, the coordinates of neighbouring pixels (origin + i * size) differ in their
+        // last few bits only: no position, distance or light vector could be derived from them.
+        if (std::abs(size) < 1e-9 * std::max(1.0, std::abs(origin)))
+            throw Error(path + ": degenerate pixel size " + axis + " in the geotransform: " + number(size) +
+                        " at an origin of " + number(origin));
+    }
+}
+
 TiffHandle open_geotiff(const std::string& path) {
     quiet_libtiff();
     return TiffHandle(XTIFFOpen(path.c_str(), "r"));  // XTIFFClose is plain TIFFClose
@@ -107,7 +133,7 @@ std::optional<std::array<double, 6>> geotransform_of(const GeoTiffTags& tags, bo
     } else {
         return std::nullopt;
     }
-    if (gt[1] == 0.0 || gt[5] == 0.0) throw Error(path + ": zero pixel size in the geotransform");
+    check_geotransform(gt, path);
     if (pixel_is_point) {
         // GDAL reports the corner of the first pixel, not its centre.
         gt[0] -= gt[1] * 0.5 + gt[2] * 0.5;

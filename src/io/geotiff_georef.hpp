@@ -34,9 +34,15 @@ TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path);
 /// As above, opening path itself. @exception Error  also when the file cannot be opened.
 TiffMetadata read_tiff_metadata(const std::string& path);
 
+/// Refuses a north-up geotransform that cannot place pixels: an origin that is not a finite
+/// number; a pixel size that is zero, NaN, infinite or subnormal; or one below 1e-9 of the
+/// origin's magnitude (or of 1), where neighbouring pixels' coordinates round together.
+/// @exception Error  naming `path` and the offending value.
+void check_geotransform(const std::array<double, 6>& gt, const std::string& path);
+
 /// GDAL's geotransform from the model tags (PixelScale + Tiepoint, or ModelTransformation),
 /// shifted by half a pixel for PixelIsPoint. nullopt when the tags do not define one (no tags,
-/// or ground control points only). @exception Error  rotated/sheared, zero pixel size.
+/// or ground control points only). @exception Error  rotated/sheared, check_geotransform.
 std::optional<std::array<double, 6>> geotransform_of(const GeoTiffTags& tags, bool pixel_is_point,
                                                      const std::string& path);
 

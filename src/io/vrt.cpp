@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hillshadow/error.hpp"
+#include "io/geotiff_georef.hpp"
 
 namespace hillshadow::io {
 namespace {
@@ -88,6 +89,7 @@ std::array<double, 6> geotransform_of(const XMLElement* root, const std::string&
     for (double& x : v)
         if (!(in >> x)) fail(path, "VRT GeoTransform is not six numbers");
     if (v[2] != 0.0 || v[4] != 0.0) fail(path, "rotated or sheared VRT GeoTransform is not supported");
+    check_geotransform(v, path);
     return v;
 }
 

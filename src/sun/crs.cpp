@@ -30,6 +30,7 @@ public:
     mutable std::mutex mutex;
 
     CrsPoint locate(double x, double y) const;
+    bool round_trips(double x, double y, double tolerance) const;
 
 private:
     bool forward(double lon_u, double lat_u, double& x, double& y) const;
@@ -97,12 +98,26 @@ CrsPoint ProjCrs::locate(double x, double y) const {
     return p;
 }
 
+bool ProjCrs::round_trips(double x, double y, double tolerance) const {
+    const PJ_COORD c =
+        proj_trans(to_geographic.get(), PJ_FWD, proj_coord(x * coordinate_scale, y * coordinate_scale, 0, 0));
+    if (!finite(c) || !(std::abs(c.xy.y * unit_deg) <= 90.0)) return false;
+    double bx = 0, by = 0;
+    if (!forward(c.xy.x, c.xy.y, bx, by)) return false;
+    return std::abs(bx / coordinate_scale - x) <= tolerance && std::abs(by / coordinate_scale - y) <= tolerance;
+}
+
 Crs::Crs(std::unique_ptr<ProjCrs> impl) : impl_(std::move(impl)) {}
 Crs::~Crs() = default;
 
 CrsPoint Crs::to_geographic(double x, double y) const {
     const std::lock_guard<std::mutex> lock(impl_->mutex);
     return impl_->locate(x, y);
+}
+
+bool Crs::round_trips(double x, double y, double tolerance) const {
+    const std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->round_trips(x, y, tolerance);
 }
 
 const Ellipsoid& Crs::ellipsoid() const { return impl_->ellipsoid; }

@@ -43,6 +43,12 @@ public:
     /// Inverse projection of (x, y), in the file's units, with the convergence there.
     CrsPoint to_geographic(double x, double y) const;
 
+    /// Whether (x, y) (file units) comes back from the round trip through geographic
+    /// coordinates within `tolerance` (file units), at a latitude within +-90 degrees. PROJ's
+    /// inverse answers for some points outside a projection's domain (a UTM northing of -1e8 m
+    /// reads as 0.3 N 93 E); the forward projection of that answer does not return to them.
+    bool round_trips(double x, double y, double tolerance) const;
+
     /// The ellipsoid the latitudes/longitudes refer to (for geodesics) and PROJ's name of it.
     const Ellipsoid& ellipsoid() const;
     const std::string& ellipsoid_name() const;

@@ -107,6 +107,24 @@ DemGeodesy dem_geodesy(const Dem& dem) {
             crs->description()};
 }
 
+void check_on_earth(const Dem& dem, const std::string& path) {
+    if (!dem.georef.geotransform) return;
+    const sun::LocatedCrs located = sun::locate_crs(dem.georef);
+    if (!located.crs) return;
+    const auto& gt = *dem.georef.geotransform;
+    const double tolerance = 1e-3 * std::min(std::abs(gt[1]), std::abs(gt[5]));
+    for (double fc : {0.0, 0.5, 1.0})
+        for (double fr : {0.0, 0.5, 1.0}) {
+            const double col = 0.5 + std::floor(fc * (dem.width - 1)), row = 0.5 + std::floor(fr * (dem.height - 1));
+            const double x = gt[0] + col * gt[1], y = gt[3] + row * gt[5];
+            if (located.crs->round_trips(x, y, tolerance)) continue;
+            char where[160];
+            std::snprintf(where, sizeof where, "pixel (%.1f, %.1f) at (%.10g, %.10g)", col, row, x, y);
+            throw Error(path + ": " + where + " cannot be on the Earth in " + located.crs->description() +
+                        " (it does not survive PROJ's round trip to latitude and longitude and back)");
+        }
+}
+
 GeoPoint pixel_to_geographic(const Dem& dem, double col, double row) {
     const auto crs = required_crs(dem);
     const sun::CrsPoint p = required_point(*crs, geotransform(dem), col, row);

@@ -34,6 +34,12 @@ hillshadow_cli_test(corrupt_strip 1 "error: .*corrupt_strip.tif: cannot read the
 hillshadow_cli_test(two_bands_without_band 1 "error: .*has 2 bands. choose one with --band" mask ${FIX}/two_bands.tif ${OUT}/two_bands_without_band.tif ${LIGHT})
 hillshadow_cli_test(zero_pixel_size 1 "error: .*zero pixel size" mask ${FIX}/zero_pixel.tif ${OUT}/zero_pixel_size.tif ${LIGHT})
 hillshadow_cli_test(rotated_transform 1 "error: .*rotated or sheared" mask ${FIX}/rotated.tif ${OUT}/rotated_transform.tif ${LIGHT})
+hillshadow_cli_test(nan_geotransform 1 "error: .*nan_geotransform.tif: the geotransform's origin x is nan" mask ${FIX}/nan_geotransform.tif ${OUT}/nan_geotransform.tif ${LIGHT})
+hillshadow_cli_test(subnormal_pixel 1 "error: .*subnormal_pixel.tif: degenerate pixel size x in the geotransform: 4.94.*e-324" mask ${FIX}/subnormal_pixel.tif ${OUT}/subnormal_pixel.tif ${LIGHT})
+hillshadow_cli_test(vanishing_pixel 1 "error: .*vanishing_pixel.tif: degenerate pixel size x in the geotransform: 3.5.*e-17 at an origin of -84.5" relief ${FIX}/vanishing_pixel.tif ${OUT}/vanishing_pixel.tif)
+hillshadow_cli_test(off_earth 1 "error: .*off_earth.tif: pixel \\(0.5, 0.5\\) at \\(500044.665, -100000043.6\\) cannot be on the Earth in EPSG:32616" mask ${FIX}/off_earth.tif ${OUT}/off_earth.tif --time 2026-06-21T12:00Z)
+hillshadow_cli_test(off_earth_info 1 "error: .*off_earth.tif: .* cannot be on the Earth" info ${FIX}/off_earth.tif)
+hillshadow_cli_test(off_earth_series 1 "error: .*off_earth.tif: .* cannot be on the Earth" series ${FIX}/off_earth.tif --date 2026-06-21 --step 1h --outdir ${OUT}/off_earth_series)
 hillshadow_cli_test(missing_output_dir 1 "error: .*cannot write: directory .* does not exist" mask ${SAMPLE} ${OUT}/no/such/dir.tif ${LIGHT})
 # Usage errors: status 2.
 hillshadow_cli_test(altitude_out_of_range 2 "error: --altitude: .*93.* not in range" mask ${SAMPLE} ${OUT}/altitude_out_of_range.tif --azimuth 110 --altitude 93)

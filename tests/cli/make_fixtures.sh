@@ -27,6 +27,13 @@ cat >"$dir/rotated.vrt" <<VRT
 </VRTDataset>
 VRT
 gdal_translate -q "$dir/rotated.vrt" "$dir/rotated.tif"
-gdalwarp -q -t_srs EPSG:32616 -tr 90 90 "$sample" "$dir/utm.tif"  # metres horizontally
+# Georeferencing that cannot be on the Earth: a NaN corner, a subnormal and a vanishing pixel
+# size, a UTM northing of -1e8 m (PROJ's inverse alone reads it as 0.3 N 93 E).
+gdal_translate -q -a_srs EPSG:4326 -a_ullr -84.5 36.7 nan 36.4 "$sample" "$dir/nan_geotransform.tif"
+sed "s/-84.0, 0.000833, 0.0001/-84.0, 5e-324, 0/; s/0.0001, -0.000833/0, -0.000833/" "$dir/rotated.vrt" >"$dir/subnormal.vrt"
+gdal_translate -q "$dir/subnormal.vrt" "$dir/subnormal_pixel.tif"
+gdal_translate -q -a_srs EPSG:4326 -a_ullr -84.5 36.7 -84.49999999999999 36.4 "$sample" "$dir/vanishing_pixel.tif"
+gdal_translate -q -a_srs EPSG:32616 -a_ullr 500000 -100000000 536000 -100030000 "$sample" "$dir/off_earth.tif"
+gdalwarp -q -overwrite -t_srs EPSG:32616 -tr 90 90 "$sample" "$dir/utm.tif"  # metres horizontally
 GDAL_PAM_ENABLED=NO gdal_translate -q -co PROFILE=BASELINE "$sample" "$dir/plain_grid.tif"  # no georeferencing
 mkdir -p "$dir/readonly" && chmod 555 "$dir/readonly"
