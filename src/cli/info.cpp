@@ -72,7 +72,7 @@ Facts gather(const Dem& dem, const InfoOptions& o) {
     }
     if (!o.time.empty()) {
         if (!f.geo) throw UsageError("--time needs a DEM whose CRS can be located: " + o.path);
-        const SunSpread d = sun_spread(dem, parse_time(o.time, o.tz).unix_seconds, SunOptions{});
+        const SunSpread d = sun_spread(dem, parse_time(o.time, o.tz).unix_seconds, Atmosphere{});
         f.sun_azimuth_spread = d.azimuth_deg;
         f.sun_elevation_spread = d.elevation_deg;
     }

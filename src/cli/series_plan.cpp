@@ -194,7 +194,7 @@ SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptio
                        const EngineOptions& engine, const std::string& tz, const char* command) {
     SunContext c;
     c.tz = tz;
-    c.elevation_m = center_height(dem);
+    c.elevation_m = centre_height_m(dem);
     c.pressure_mbar = sun.pressure_mbar;
     c.temperature_c = sun.temperature_c;
     c.delta_t_s = sun.delta_t_s;

@@ -70,7 +70,7 @@ Report compute(const SunCommandOptions& o) {
         const GeoPoint c = dem_geodesy(*dem).center;
         place.latitude_deg = c.lat_deg;
         place.longitude_deg = c.lon_deg;
-        place.elevation_m = center_height(*dem);
+        place.elevation_m = centre_height_m(*dem);
     }
     if (o.lat) place.latitude_deg = *o.lat;
     if (o.lon) place.longitude_deg = *o.lon;

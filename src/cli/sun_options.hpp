@@ -1,7 +1,7 @@
 // The sun options shared by the shading subcommands: a direction (--azimuth true north,
 // --grid-azimuth gdaldem's grid north, --altitude) or an instant (--time [--tz]) at a place
 // (the DEM centre, or --lat/--lon), and their resolution into the grid azimuth and altitude
-// that the light vector needs.
+// that the light vector needs, which the library does (hillshadow/sun_resolution.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,6 +13,7 @@
 #include "cli/tile_context.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/sun.hpp"
+#include "hillshadow/sun_resolution.hpp"
 
 namespace hillshadow::cli {
 
@@ -35,24 +36,14 @@ void add_sun_options(CLI::App* app, SunOptions& sun);
 /// --convergence), refraction, delta T, -v.
 void add_place_options(CLI::App* app, SunOptions& sun);
 
-/// The sun direction for a DEM, in grid terms.
-struct ResolvedSun {
-    double grid_azimuth_deg = 315.0;
-    double altitude_deg = 45.0;
-    std::optional<double> true_azimuth_deg;
-    std::optional<double> convergence_deg;
-    std::optional<double> unix_seconds;  ///< when given by --time
-};
+/// The library's request for these options (the instant parsed with --tz).
+SunRequest sun_request(const SunOptions& sun);
+Atmosphere atmosphere_of(const SunOptions& sun);
 
-/// Resolves the options for a DEM. with_default: no sun option gives the cartographic default
-/// (grid azimuth 315, altitude 45); otherwise a direction or a time is required (UsageError).
-/// Warnings (no CRS, sun below the horizon, sun varying over the DEM) go through `engine`.
+/// hillshadow::resolve_sun for the options, its warnings shown through `engine`, and with -v
+/// the sun's spread over the DEM and the resolved direction on stderr.
 ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
                         const EngineOptions& engine, bool with_default);
-
-/// The DEM centre's height in metres (the observer height for the solar position and the ESRA
-/// beam's elevation correction); the mean valid height when the centre is nodata, 0 when all is.
-double center_height(const Dem& dem);
 
 /// --above-ground METRES (mask, series, points): query points that far above the terrain.
 void add_above_ground_option(CLI::App* app, double& metres);
@@ -80,16 +71,5 @@ struct ShadingInput {
 /// peak_bytes_per_pixel: as open_target's (default a mask's).
 ShadingInput prepare_shading(const ShadingCommandOptions& o, bool default_light,
                              std::optional<double> peak_bytes_per_pixel = std::nullopt);
-
-/// How much the sun's azimuth and elevation differ between the DEM's corners and its centre at
-/// an instant (the model uses one sun vector for the whole DEM). Needs a locatable CRS.
-struct SunSpread {
-    double azimuth_deg = 0, elevation_deg = 0;
-};
-SunSpread sun_spread(const Dem& dem, double unix_seconds, const SunOptions& sun);
-
-/// Sun position at the instant and place of the options (no DEM: --lat/--lon required).
-SolarPosition solar_position_at(double unix_seconds, double lat, double lon, double elevation_m,
-                                const SunOptions& sun);
 
 }  // namespace hillshadow::cli

@@ -14,4 +14,5 @@ list(APPEND HILLSHADOW_SOURCES
   src/sun/sunrise.cpp
   src/sun/time.cpp
   src/sun/irradiance.cpp
+  src/sun/sun_resolution.cpp
 )
