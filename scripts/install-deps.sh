@@ -16,6 +16,7 @@ packages=(
   libhowardhinnant-date-dev tzdata
   libvulkan-dev glslc mesa-vulkan-drivers
   gdal-bin python3
+  python3-numpy python3-pyproj  # tests/oracle/earth_oracle.py: the independent ray cast (PROJ from Python)
   time          # /usr/bin/time -f %M: peak memory of the bounded context reads (cli.tiles_context)
   proj-bin      # proj -V, projinfo: the convergence oracle and the feet CRS of the geodesy tests
   man-db        # man -l: the man page renders without groff warnings (cli.man_render)

@@ -7,4 +7,5 @@ set(HILLSHADOW_SHARED_DEM_DIR "${CMAKE_SOURCE_DIR}/../shared/data/dem" CACHE PAT
 
 include(unit/unit_tests.cmake)
 include(cli/cli_tests.cmake)
+include(oracle/oracle_tests.cmake)
 include(bench/bench.cmake)

@@ -26,6 +26,14 @@ higher than the DEM's maximum + 1 m.
 --flat reproduces hillshadow's CURRENT model independently, to validate this oracle: the grid is a
 flat plane with the ground pixel sizes that `hillshadow info --json` reports, the sun's grid azimuth
 is the true azimuth minus the convergence there, the ray rises tan(alt) per metre, no curvature.
+With the grid sampler it must agree with the mask pixel for pixel (ties within --tie aside).
+--local-sun (diagnostic) gives every pixel the sun at (az, alt) in its OWN East-North-Up frame: what
+is left against the flat mask is then the Earth's curvature (and the projection), not the change of
+the sun's local direction across the DEM that one ECEF vector implies (~ distance/R).
+--time takes az/alt from `hillshadow sun` (the only piece not independent of the engine).
+
+Usage: earth_oracle.py --hillshadow build/hillshadow --dem DEM --azimuth 100 --altitude 5 [--json]
+(python3 without numpy/pyproj, e.g. a pyenv shim, re-runs itself under /usr/bin/python3).
 """
 import argparse
 import json
@@ -80,7 +88,10 @@ class Dem:
         self.zmax = float(np.nanmax(self.z))
         a = np.array([[self.gt[1], self.gt[2]], [self.gt[4], self.gt[5]]])
         self.ginv = np.linalg.inv(a)
-        self.crs = pyproj.CRS.from_wkt(info["coordinateSystem"]["wkt"])
+        wkt = (info.get("coordinateSystem") or {}).get("wkt")
+        if not wkt:
+            sys.exit(f"earth_oracle: {path} has no CRS (both models need one)")
+        self.crs = pyproj.CRS.from_wkt(wkt)
         e = self.crs.ellipsoid
         ell = f"+a={e.semi_major_metre!r} +b={e.semi_minor_metre!r}"
         self.to_geo = pyproj.Transformer.from_crs(self.crs, self.crs.geodetic_crs, always_xy=True)
@@ -119,28 +130,42 @@ class Dem:
         return lon[0], lat[0], px, py, conv
 
 
+def sincosd(deg):
+    """sin, cos of degrees, exact at multiples of 90 (a due-south sun must give Lu = 0 exactly, as in
+    the engine: sin(pi) = 1.2e-16 would touch the neighbouring column with a tiny weight)."""
+    r = math.fmod(deg, 360.0) % 360.0
+    if r % 90.0 == 0:
+        return [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0)][int(r // 90)]
+    return math.sin(math.radians(r)), math.cos(math.radians(r))
+
+
 def sun_ecef(lon, lat, az, alt):
-    """ECEF unit vector toward the sun from true azimuth/altitude in the ENU frame at lon, lat."""
-    lo, la, a, h = map(math.radians, (lon, lat, az, alt))
-    e = np.array([-math.sin(lo), math.cos(lo), 0.0])
-    n = np.array([-math.sin(la) * math.cos(lo), -math.sin(la) * math.sin(lo), math.cos(la)])
-    u = np.array([math.cos(la) * math.cos(lo), math.cos(la) * math.sin(lo), math.sin(la)])
+    """ECEF unit vector(s) toward the sun from true azimuth/altitude in the ENU frame at lon, lat
+    (scalars, or arrays for --local-sun: one row per pixel)."""
+    lo, la = np.radians(lon), np.radians(lat)
+    a, h = math.radians(az), math.radians(alt)
+    e = np.stack([-np.sin(lo), np.cos(lo), np.zeros_like(lo)], axis=-1)
+    n = np.stack([-np.sin(la) * np.cos(lo), -np.sin(la) * np.sin(lo), np.cos(la)], axis=-1)
+    u = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=-1)
     return math.cos(h) * (math.sin(a) * e + math.cos(a) * n) + math.sin(h) * u
 
 
 class EarthRay:
     """Positions along the real-Earth rays of the sampled pixels: at(t, i) -> (col, row, h)."""
 
-    def __init__(self, dem, cols, rows, s_ecef, k_refr):
+    def __init__(self, dem, cols, rows, s_ecef, k_refr, local_sun=None):
         self.dem, self.S, self.k = dem, s_ecef, k_refr
         lon, lat = dem.to_geo.transform(*dem.xy(cols, rows))
+        if local_sun:  # diagnostic: each pixel sees the sun at (az, alt) in its own ENU frame
+            self.S = sun_ecef(lon, lat, *local_sun)
         z = dem.z[rows, cols]
         self.P = np.stack(dem.geo_to_ecef.transform(lon, lat, z), axis=1)
         lo, la = np.radians(lon), np.radians(lat)
         self.up = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=1)
 
     def at(self, t, i):
-        X = self.P[i] + t * self.S - (self.k * t * t / (2 * R_EARTH)) * self.up[i]
+        S = self.S[i] if self.S.ndim == 2 else self.S
+        X = self.P[i] + t * S - (self.k * t * t / (2 * R_EARTH)) * self.up[i]
         lon, lat, h = self.dem.ecef_to_geo.transform(X[:, 0], X[:, 1], X[:, 2])
         col, row = self.dem.pixel(*self.dem.from_geo.transform(lon, lat))
         return np.asarray(col), np.asarray(row), np.asarray(h)
@@ -150,8 +175,8 @@ class FlatRay:
     """hillshadow's flat model: straight line in pixel space, rising tan(alt) per ground metre."""
 
     def __init__(self, cols, rows, z, px, py, grid_az, alt):
-        a = math.radians(grid_az)
-        self.dc, self.dr = math.sin(a) / px, -math.cos(a) / py  # pixels per ground metre
+        sa, ca = sincosd(grid_az)
+        self.dc, self.dr = sa / px, -ca / py  # pixels per ground metre
         self.c, self.r, self.z, self.rise = cols, rows, z, math.tan(math.radians(alt))
 
     def at(self, t, i):
@@ -228,8 +253,8 @@ def march(ray, dem, cols, rows, step, sampler, major):
 def march_flat_grid(dem, cols, rows, px, py, grid_az, alt):
     """The engine's own sampling (EXACTNESS): rows k = 1, 2, ... of the major axis, cell offset
     ceil(Lu*k) and weight ceil(Lu*k) - Lu*k, ray height P.h + s*k; min clearance per pixel."""
-    a = math.radians(grid_az)
-    is_col, sm, sn, lu = major_axis(math.sin(a) / px, -math.cos(a) / py)
+    sa, ca = sincosd(grid_az)
+    is_col, sm, sn, lu = major_axis(sa / px, -ca / py)
     pmaj, pmin = (px, py) if is_col else (py, px)
     s = math.tan(math.radians(alt)) * math.hypot(pmaj, lu * pmin)
     pm, pn = (cols, rows) if is_col else (rows, cols)
@@ -279,6 +304,14 @@ def sample_pixels(dem, n, seed):
     return (idx % dem.W).astype(np.int64), (idx // dem.W).astype(np.int64)
 
 
+def markdown_row(r):
+    """DEM | sun | hillshadow shadow % | differing pixels | beyond the tie | |clearance| median / max."""
+    med, top = r["abs_clearance_median"], r["abs_clearance_max"]
+    clearance = f"{med:.1f} / {top:.1f}" if med is not None else "-"
+    return (f"| {r['dem']} | {r['azimuth']:g} / {r['altitude']:g} | {100 * r['hillshadow_shadow_frac']:.2f} | "
+            f"{r['disagree']} ({r['disagree_pct']:.2f} %) | {r['disagree_beyond_tie']} | {clearance} |")
+
+
 def parse():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--hillshadow", required=True)
@@ -290,12 +323,15 @@ def parse():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--refraction", type=float, default=0.0, help="coefficient K (0.13 typical)")
     p.add_argument("--flat", action="store_true", help="hillshadow's flat model (validation)")
+    p.add_argument("--local-sun", action="store_true",
+                   help="diagnostic: the sun at (az, alt) in EVERY pixel's own frame (curvature only)")
     p.add_argument("--sampler", choices=["auto", "step", "grid"], default="auto",
                    help="auto: grid with --flat, step otherwise")
     p.add_argument("--step-px", type=float, default=0.25, help="step, in smaller ground pixels")
     p.add_argument("--tie", type=float, default=0.5, help="tie tolerance on |clearance|, m")
     p.add_argument("--max-disagree-beyond-tie", type=int, help="exit 1 above this many")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--row", action="store_true", help="one Markdown table row (scripts/earth-gap.sh)")
     p.add_argument("--dump", help="write cols, rows, min clearance, mask values to this .npz")
     a = p.parse_args()
     if a.time is None and (a.azimuth is None or a.altitude is None):
@@ -313,6 +349,9 @@ def sun_from_time(args):
 
 def main():
     args = parse()
+    if not os.path.exists(args.dem):
+        print(f"skipped: {args.dem} not found (the shared DEMs are absent)")
+        sys.exit(77)
     t_start = time.time()
     if args.time:
         args.azimuth, args.altitude = sun_from_time(args)
@@ -344,7 +383,8 @@ def main():
         minclr = march(ray, dem, cols, rows, step, sampler, major_axis(ray.dc, ray.dr))
     else:
         S = sun_ecef(lon0, lat0, args.azimuth, args.altitude)
-        ray = EarthRay(dem, cols, rows, S, args.refraction)
+        ray = EarthRay(dem, cols, rows, S, args.refraction,
+                       (args.azimuth, args.altitude) if args.local_sun else None)
         cc, rc = np.array([dem.W // 2]), np.array([dem.H // 2])
         c1, r1, _ = EarthRay(dem, cc, rc, S, 0.0).at(1000.0, np.array([0]))
         minclr = march(ray, dem, cols, rows, step, sampler,
@@ -353,7 +393,8 @@ def main():
     res = stats(minclr, mask[rows, cols], args.tie)
     if args.dump:
         np.savez(args.dump, cols=cols, rows=rows, minclr=minclr, mask=mask[rows, cols])
-    res.update(dem=os.path.basename(args.dem), model="flat" if args.flat else "earth",
+    model = "flat" if args.flat else ("earth-localsun" if args.local_sun else "earth")
+    res.update(dem=os.path.basename(args.dem), model=model,
                sampler=sampler, azimuth=args.azimuth, altitude=args.altitude,
                refraction=0.0 if args.flat else args.refraction, step_m=step, seed=args.seed,
                centre_lon=lon0, centre_lat=lat0, hs_center_lon=hs["center_lon"],
@@ -361,7 +402,9 @@ def main():
                hs_pixel_size_m=hs["pixel_size_m"], own_convergence=conv,
                hs_convergence=hs["convergence"], hillshadow_s=round(t_hs, 3),
                march_s=round(t_march, 3), total_s=round(time.time() - t_start, 3), **extra)
-    if args.json:
+    if args.row:
+        print(markdown_row(res))
+    elif args.json:
         print(json.dumps(res))
     else:
         for k, v in res.items():
