@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ void paste_grid(const std::vector<T>& part, const PixelWindow& window, std::vect
                     grid.data() + std::size_t(window.y0 + r) * std::size_t(width) + std::size_t(window.x0));
 }
 
+/// A VRT's path and text, shared by its sources until they are parsed.
+struct VrtDocument {
+    std::string path, text;
+};
+
 /// One raster of a mosaic: which band of which file, and where its pixels lie.
 struct MosaicSource {
     std::string path;
@@ -84,6 +90,12 @@ struct MosaicSource {
     PixelWindow file_window;  ///< the pixels taken from the file, in the file's own grid
     int x0 = 0, y0 = 0;       ///< where file_window's top-left pixel lies in the input's grid
     std::optional<double> extra_nodata;  ///< a VRT source's <NODATA>, besides the file's own
+    /// A VRT source not parsed yet: the text of its element (vrt->text[vrt_begin, vrt_end)),
+    /// parsed when a read meets its placement, so that a VRT of 20 000 tiles costs a scan and
+    /// the few tiles a target reaches. Until then `path` and `band` are empty and
+    /// `file_window` holds the element's DstRect (VRT grid), as the scan read it.
+    std::shared_ptr<const VrtDocument> vrt;
+    std::size_t vrt_begin = 0, vrt_end = 0;
 };
 
 /// The input DEM and its context: what a target can be cut from and shadowed by.
@@ -99,6 +111,9 @@ public:
     /// The bounding box of every source, in the input's pixel grid (the input included).
     const PixelWindow& extent() const { return extent_; }
     const std::vector<MosaicSource>& sources() const { return sources_; }
+    /// How many sources (the input included) have pixels in `window`: the rasters a read of
+    /// it opens, at most (a VRT's entry for the input itself is not read).
+    std::size_t sources_meeting(const PixelWindow& window) const;
     /// Whether kHighestTerrainM bounds every height (metres on an Earth CRS).
     bool earth_bound_applies() const { return earth_bound_; }
 

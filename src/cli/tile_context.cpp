@@ -126,10 +126,12 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
         window_union(reach_window(t.window, lights, tiles, lowest, highest), window_grown(t.window, margin)), read);
     if (verbose)
         std::fprintf(stderr,
-                     "hillshadow: context: target %s, read %s (%.1f Mpx), computed on %s (input pixels: XOFF YOFF "
-                     "XSIZE YSIZE); highest terrain bound %.1f, highest read %.1f, lowest target %.1f\n",
+                     "hillshadow: context: target %s, read %s (%.1f Mpx, from %zu of %zu rasters), computed on %s "
+                     "(input pixels: XOFF YOFF XSIZE YSIZE); highest terrain bound %.1f, highest read %.1f, lowest "
+                     "target %.1f\n",
                      describe(t.window).c_str(), describe(read).c_str(), double(read.pixel_count()) / 1e6,
-                     describe(need).c_str(), bound, highest, lowest);
+                     t.mosaic.sources_meeting(read), t.mosaic.sources().size(), describe(need).c_str(), bound,
+                     highest, lowest);
     ContextGrid g;
     std::vector<float> heights = std::move(region.heights);
     g.grid = std::move(region);  // size, nodata, sample type; the heights are set below

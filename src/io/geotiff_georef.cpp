@@ -151,11 +151,17 @@ TiffMetadata read_tiff_metadata(const std::string& path) {
     return read_tiff_metadata(tif.get(), path);
 }
 
-TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path) {
+TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path, const Georef* like) {
     TiffMetadata meta;
     meta.gdal_nodata = get_ascii(tif, TIFFTAG_GDAL_NODATA);
     meta.georef.tags = read_raw_tags(tif);
-    if (!meta.georef.tags.key_directory.empty()) {
+    const GeoTiffTags& t = meta.georef.tags;
+    if (like && !t.key_directory.empty() && t.key_directory == like->tags.key_directory &&
+        t.double_params == like->tags.double_params && t.ascii_params == like->tags.ascii_params) {
+        GeoTiffTags own = std::move(meta.georef.tags);
+        meta.georef = *like;
+        meta.georef.tags = std::move(own);
+    } else if (!meta.georef.tags.key_directory.empty()) {
         std::unique_ptr<GTIF, GtifFreer> gtif(GTIFNewEx(tif, ignore_geotiff_message, nullptr));
         if (gtif) interpret_geokeys(gtif.get(), meta.georef);
     }

@@ -29,7 +29,10 @@ TiffHandle open_geotiff(const std::string& path);
 /// Reads the GeoTIFF tags, interprets the GeoKeys hillshadow uses, and the GDAL_NODATA tag.
 /// @param tif  opened with open_geotiff; path is for messages.
 /// @exception Error  rotated/sheared transform, zero pixel size.
-TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path);
+/// like: a Georef (the input's) whose interpretation is reused when the file's GeoKeys are the
+/// same, verbatim (the tiles of one folder): libgeotiff's GTIFNew, which clears a table of
+/// every possible key, cost 290 000 instructions per tile, most of a 900-tile --context.
+TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path, const Georef* like = nullptr);
 
 /// As above, opening path itself. @exception Error  also when the file cannot be opened.
 TiffMetadata read_tiff_metadata(const std::string& path);

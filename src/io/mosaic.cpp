@@ -43,6 +43,10 @@ std::vector<std::uint16_t> crs_keys(const GeoTiffTags& t) {
 }
 
 bool same_crs(const Georef& a, const Georef& b) {
+    // The same GeoKeys (the tiles of one folder) are the same CRS, whatever it is: no PROJ.
+    if (!a.tags.key_directory.empty() && a.tags.key_directory == b.tags.key_directory &&
+        a.tags.double_params == b.tags.double_params && a.tags.ascii_params == b.tags.ascii_params)
+        return true;
     // Located CRSs compare as PROJ objects (an EPSG code and its spelled-out GeoKeys agree).
     if (const auto equivalent = equivalent_crs(a, b)) return *equivalent;
     if (a.geographic != b.geographic || a.projected != b.projected) return false;
@@ -84,12 +88,17 @@ void check_context(const Dem& h, const std::string& path, const Dem& input) {
 /// The header of a GeoTIFF context raster, checked against the input.
 Dem context_header(const std::string& path, const std::string& band, const Dem& input) {
     if (!io::has_tiff_signature(path)) throw Error(path + ": context rasters must be GeoTIFF tiles or a VRT of them");
-    Dem h = io::open_tiff_raster(path, band).header;
+    Dem h = io::open_tiff_raster(path, band, &input.georef).header;
     check_context(h, path, input);
     return h;
 }
 
+/// Whether two paths name one file. Only paths with the same file name are asked of the file
+/// system: a 20 000-tile VRT or glob would otherwise cost two stat() calls per tile. Two names
+/// of one file (a link) are then both read, which costs time, never a pixel: the input is
+/// drawn last, over the same heights.
 bool same_file(const std::string& a, const std::string& b) {
+    if (fs::path(a).filename() != fs::path(b).filename()) return false;
     std::error_code ec;
     return fs::equivalent(a, b, ec);
 }
@@ -120,13 +129,20 @@ DemMosaic::DemMosaic(const std::string& input, const std::string& band, const st
         if (io::is_vrt(path)) add_vrt(path, band);
         else add_tiff(path, band);
     }
-    sources_.push_back({input, band, {0, 0, input_.width, input_.height}, 0, 0, std::nullopt});
+    MosaicSource own;
+    own.path = input;
+    own.band = band;
+    own.file_window = {0, 0, input_.width, input_.height};
+    sources_.push_back(own);
     for (const MosaicSource& s : sources_) extent_ = window_union(extent_, {s.x0, s.y0, s.file_window.width, s.file_window.height});
 }
 
 void DemMosaic::add_tiff(const std::string& path, const std::string& band) {
     const Dem h = context_header(path, band, input_);
-    MosaicSource s{path, band, {0, 0, h.width, h.height}, 0, 0, std::nullopt};
+    MosaicSource s;
+    s.path = path;
+    s.band = band;
+    s.file_window = {0, 0, h.width, h.height};
     place_on_lattice(*input_.georef.geotransform, *h.georef.geotransform, path, s.x0, s.y0);
     sources_.push_back(s);
 }
@@ -135,13 +151,12 @@ void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
     const io::VrtMosaic vrt = io::read_vrt(path, band);
     int vx = 0, vy = 0;
     place_on_lattice(*input_.georef.geotransform, vrt.geotransform, path, vx, vy);
-    // The sources are checked when they are read: a continent-wide VRT costs only the tiles
-    // that a target's reach meets.
+    // The sources are parsed and checked when they are read: a continent-wide VRT costs a
+    // scan and the tiles that a target's reach meets.
     for (MosaicSource s : vrt.sources) {
         s.x0 += vx;
         s.y0 += vy;
-        if (same_file(s.path, input_path_)) continue;  // the input supplies its own pixels
-        sources_.push_back(s);
+        sources_.push_back(std::move(s));
     }
 }
 
@@ -171,14 +186,16 @@ Dem DemMosaic::read(const PixelWindow& window) const {
     // window, that is the window's count, and the pass that counts them again is saved.
     std::optional<std::size_t> decoded_nan;
     int parts = 0;
-    for (const MosaicSource& s : sources_) {
-        const PixelWindow placed{s.x0, s.y0, s.file_window.width, s.file_window.height};
+    for (const MosaicSource& pending : sources_) {
+        const PixelWindow placed{pending.x0, pending.y0, pending.file_window.width, pending.file_window.height};
         const PixelWindow part = window_intersection(window, placed);
         if (part.empty()) continue;
+        const bool is_input = &pending == &sources_.back();
+        const MosaicSource s = io::parse_vrt_source(pending);
+        if (pending.vrt && same_file(s.path, input_path_)) continue;  // the input supplies its own pixels
         ++parts;
         float* out = d.heights.data() + std::size_t(part.y0 - window.y0) * window.width + (part.x0 - window.x0);
         const int fx = s.file_window.x0 + part.x0 - s.x0, fy = s.file_window.y0 + part.y0 - s.y0;
-        const bool is_input = &s == &sources_.back();
         if (is_input && !input_pixels_.empty()) {
             for (int r = 0; r < part.height; ++r)
                 std::copy_n(input_pixels_.data() + std::size_t(fy + r) * input_.width + fx, part.width,
@@ -186,7 +203,7 @@ Dem DemMosaic::read(const PixelWindow& window) const {
         } else {
             if (!is_input) io::require_regular_file(s.path);  // a VRT's sources are first met here
             std::optional<io::TiffRaster> context_tiff;
-            io::TiffRaster& t = !is_input    ? context_tiff.emplace(io::open_tiff_raster(s.path, s.band))
+            io::TiffRaster& t = !is_input    ? context_tiff.emplace(io::open_tiff_raster(s.path, s.band, &input_.georef))
                                 : input_tiff ? *input_tiff
                                              : input_tiff.emplace(io::open_tiff_raster(s.path, s.band));
             if (!is_input) check_source(t.header, s);
@@ -202,6 +219,12 @@ Dem DemMosaic::read(const PixelWindow& window) const {
     }
     d.nodata_count = decoded_nan && parts == 1 ? *decoded_nan : count_nan(d.heights);
     return d;
+}
+
+std::size_t DemMosaic::sources_meeting(const PixelWindow& window) const {
+    return std::size_t(std::count_if(sources_.begin(), sources_.end(), [&](const MosaicSource& s) {
+        return !window_intersection(window, {s.x0, s.y0, s.file_window.width, s.file_window.height}).empty();
+    }));
 }
 
 double DemMosaic::highest_height() const {

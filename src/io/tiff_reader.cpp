@@ -60,7 +60,7 @@ bool has_tiff_signature(const std::string& path) {
     return false;
 }
 
-TiffRaster open_tiff_raster(const std::string& path, const std::string& band) {
+TiffRaster open_tiff_raster(const std::string& path, const std::string& band, const Georef* like) {
     // The checks run in the order of the messages users know: file, band, sample type, tags.
     TiffRaster r{open_raster(path), {}, 0, {}};
     r.layout = checked_layout(r.tif.get(), path);
@@ -76,7 +76,7 @@ TiffRaster open_tiff_raster(const std::string& path, const std::string& band) {
         throw Error(path + ": unsupported sample type " + sample_type_name(r.layout) +
                     " (expected Int16, UInt16, Int32, UInt32, Float32, Float64 or half)");
 
-    TiffMetadata meta = read_tiff_metadata(r.tif.get(), path);
+    TiffMetadata meta = read_tiff_metadata(r.tif.get(), path, like);
     dem.georef = std::move(meta.georef);
     if (meta.gdal_nodata) dem.nodata = parse_nodata(*meta.gdal_nodata, path);
     return r;

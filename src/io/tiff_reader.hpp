@@ -20,7 +20,8 @@ struct TiffRaster {
     Dem header;       ///< everything but the heights (and nodata_count)
 };
 /// @exception Error  as read_dem, for everything but the pixels.
-TiffRaster open_tiff_raster(const std::string& path, const std::string& band);
+/// like: as read_tiff_metadata's (the GeoKeys' interpretation reused when they are the same).
+TiffRaster open_tiff_raster(const std::string& path, const std::string& band, const Georef* like = nullptr);
 
 /// read_dem's work for a TIFF (see raster.hpp); Dem::format is "tiff". @exception Error
 Dem read_tiff_dem(const std::string& path, const std::string& band);

@@ -2,11 +2,19 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
-#include <cstring>
+#include <cstring>  // memmem (glibc)
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
+#include <string_view>
 #include <sstream>
 
 #include "hillshadow/error.hpp"
@@ -107,6 +115,210 @@ const XMLElement* band_element(const XMLElement* root, const std::string& band, 
     fail(path, "VRT has no band " + band);
 }
 
+
+/// A range of the VRT's text: one element, from its '<' to past its closing '>'.
+struct Span {
+    std::size_t begin = 0, end = 0;
+};
+
+std::string file_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) fail(path, "cannot open the VRT");
+    std::string text(std::size_t(in.tellg()), '\0');
+    in.seekg(0);
+    in.read(text.data(), std::streamsize(text.size()));
+    if (!in) fail(path, "cannot read the VRT");
+    return text;
+}
+
+/// The first `needle` in text[from, to), or npos. glibc's memmem: a 20 000-tile VRT is 5 MB.
+std::size_t find_in(const std::string& text, std::size_t from, std::size_t to, const std::string& needle) {
+    if (from >= to) return std::string::npos;
+    const void* at = memmem(text.data() + from, to - from, needle.data(), needle.size());
+    return at ? std::size_t(static_cast<const char*>(at) - text.data()) : std::string::npos;
+}
+
+/// The elements named `name` inside `within`, in order. An element ends at the first
+/// "</name>" after its start, or at "/>" when its start tag closes itself: the elements
+/// searched for (bands, sources) do not nest in themselves.
+std::vector<Span> elements(const std::string& text, Span within, const std::string& name) {
+    std::vector<Span> found;
+    const std::string open = "<" + name, close = "</" + name + ">";
+    std::size_t at = within.begin;
+    for (;;) {
+        at = find_in(text, at, within.end, open);
+        if (at == std::string::npos) return found;
+        const char after = at + open.size() < text.size() ? text[at + open.size()] : '\0';
+        if (after != '>' && after != '/' && !std::isspace(static_cast<unsigned char>(after))) {
+            at += open.size();  // a longer name that starts alike
+            continue;
+        }
+        const std::size_t tag_end = text.find('>', at);
+        if (tag_end == std::string::npos || tag_end >= within.end) return found;
+        std::size_t end = tag_end + 1;
+        if (text[tag_end - 1] != '/') {
+            const std::size_t c = find_in(text, tag_end, within.end, close);
+            if (c == std::string::npos) return found;
+            end = c + close.size();
+        }
+        found.push_back({at, end});
+        at = end;
+    }
+}
+
+/// The text with the spans (sorted, disjoint) cut out.
+std::string without(const std::string& text, const std::vector<Span>& spans) {
+    std::string out;
+    out.reserve(text.size());
+    std::size_t from = 0;
+    for (const Span& s : spans) {
+        out.append(text, from, s.begin - from);
+        from = s.end;
+    }
+    out.append(text, from, std::string::npos);
+    return out;
+}
+
+/// The position of `band` among the VRTRasterBand children of `root` (document order).
+std::size_t element_index(const XMLElement* root, const XMLElement* band) {
+    std::size_t i = 0;
+    for (const XMLElement* b = root->FirstChildElement("VRTRasterBand"); b && b != band; b = b->NextSiblingElement("VRTRasterBand")) ++i;
+    return i;
+}
+
+/// XML's white space (std::isspace would ask the locale at every character of the scan).
+constexpr bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+/// A number of a rectangle: an integer as gdalbuildvrt writes it, else any decimal number.
+const char* rect_number(const char* p, const char* end, double& value) {
+    long long whole = 0;
+    const auto [after, ec] = std::from_chars(p, end, whole);
+    if (ec == std::errc() && after < end && *after == '"') {
+        value = double(whole);
+        return after;
+    }
+    const auto [after_d, ec_d] = std::from_chars(p, end, value);
+    return ec_d == std::errc() ? after_d : nullptr;
+}
+
+/// The rectangle of a DstRect written exactly as gdalbuildvrt does, ` xOff="0" yOff="0"
+/// xSize="64" ySize="64"`, with integers; nullopt for any other spelling (then read in full).
+std::optional<PixelWindow> usual_dst_rect(const char* p, const char* end) {
+    static constexpr std::array<std::string_view, 4> kKeys = {" xOff=\"", "\" yOff=\"", "\" xSize=\"", "\" ySize=\""};
+    int v[4];
+    for (int i = 0; i < 4; ++i) {
+        const std::string_view key = kKeys[std::size_t(i)];
+        if (std::size_t(end - p) < key.size() || std::memcmp(p, key.data(), key.size()) != 0) return std::nullopt;
+        const auto [after, ec] = std::from_chars(p + key.size(), end, v[i]);
+        if (ec != std::errc() || after >= end || *after != '"') return std::nullopt;
+        p = after;
+    }
+    return PixelWindow{v[0], v[1], v[2], v[3]};
+}
+
+/// A <DstRect .../> start tag's rectangle, text[tag.begin, tag.end) (from '<' to '>'): its
+/// attributes read in one pass, name="number" as gdalbuildvrt writes them.
+PixelWindow dst_rect(const std::string& text, Span tag, const std::string& path) {
+    static constexpr std::array<std::string_view, 4> kNames = {"xOff", "yOff", "xSize", "ySize"};
+    const char* p = text.data() + tag.begin + 8;  // past "<DstRect"
+    const char* const end = text.data() + tag.end;
+    if (const std::optional<PixelWindow> usual = usual_dst_rect(p, end)) return *usual;
+    std::array<std::optional<double>, 4> v;
+    while (p < end) {
+        while (p < end && xml_space(*p)) ++p;
+        const char* name = p;
+        while (p < end && *p != '=' && *p != '/' && !xml_space(*p)) ++p;
+        if (p >= end || *p != '=') break;
+        const std::string_view key(name, std::size_t(p - name));
+        if (++p >= end || *p != '"') fail(path, "VRT rectangle attribute " + std::string(key) + " not in double quotes");
+        ++p;
+        for (std::size_t i = 0; i < kNames.size(); ++i)
+            if (key == kNames[i]) {
+                double value = 0;
+                const char* after = rect_number(p, end, value);
+                if (!after || after >= end || *after != '"') fail(path, "VRT rectangle with a bad " + std::string(key));
+                v[i] = value;
+            }
+        p = static_cast<const char*>(std::memchr(p, '"', std::size_t(end - p)));
+        if (!p) break;
+        ++p;
+    }
+    int out[4];
+    for (std::size_t i = 0; i < kNames.size(); ++i) {
+        if (!v[i]) fail(path, "VRT rectangle without " + std::string(kNames[i]));
+        if (std::abs(*v[i] - std::round(*v[i])) > 1e-6)
+            fail(path, "VRT source placed at a fraction of a pixel: the context must share the input's pixel grid");
+        out[i] = int(std::lround(*v[i]));
+    }
+    return {out[0], out[1], out[2], out[3]};
+}
+
+/// A source element found by the scan, and its DstRect.
+struct ScannedSource {
+    Span span;
+    PixelWindow dst;
+};
+
+/// Whether text at `at` is the tag `name` (followed by white space, '>' or '/').
+bool tag_at(const std::string& text, std::size_t at, std::string_view name) {
+    if (text.compare(at, name.size(), name) != 0) return false;
+    const char after = at + name.size() < text.size() ? text[at + name.size()] : '\0';
+    return after == '>' || after == '/' || xml_space(after);
+}
+
+/// What a tag of a band is to the scan, told by its first letters where they decide
+/// (gdalbuildvrt's tags in a source: SourceFilename, SourceBand, SourceProperties, SrcRect,
+/// DstRect, NODATA, ...), and by the whole name only where they could match.
+enum class Tag { Other, SourceStart, SourceEnd, DstRect };
+Tag tag_kind(const std::string& text, std::size_t at) {
+    const char a = text[at + 1], b = at + 2 < text.size() ? text[at + 2] : '\0';
+    if (a == 'S' && b == 'i') return tag_at(text, at, "<SimpleSource") ? Tag::SourceStart : Tag::Other;
+    if (a == 'C') return tag_at(text, at, "<ComplexSource") ? Tag::SourceStart : Tag::Other;
+    if (a == 'D') return tag_at(text, at, "<DstRect") ? Tag::DstRect : Tag::Other;
+    if (a == '/' && (b == 'C' || (b == 'S' && at + 3 < text.size() && text[at + 3] == 'i')))
+        return tag_at(text, at, "</SimpleSource") || tag_at(text, at, "</ComplexSource") ? Tag::SourceEnd : Tag::Other;
+    return Tag::Other;
+}
+
+/// The <SimpleSource>/<ComplexSource> elements of a band and their <DstRect>s, in one pass
+/// over its tags (memchr from '<' to '<'): every source needs its placement before any is
+/// parsed, and a 20 000-tile VRT must cost little more than reading it.
+/// parse_vrt_source checks the rectangle against tinyxml2's reading of the same element.
+std::vector<ScannedSource> scan_sources(const std::string& text, Span band, const std::string& path) {
+    std::vector<ScannedSource> found;
+    found.reserve((band.end - band.begin) / 256);  // gdalbuildvrt's sources take 250-400 bytes
+    std::optional<ScannedSource> open;
+    bool have_dst = false;
+    PixelWindow dst{};
+    for (std::size_t at = band.begin; at < band.end;) {
+        const void* lt = std::memchr(text.data() + at, '<', band.end - at);
+        if (!lt) break;
+        at = std::size_t(static_cast<const char*>(lt) - text.data());
+        const void* close = std::memchr(text.data() + at, '>', band.end - at);
+        if (!close) fail(path, "VRT with an unterminated tag");
+        const std::size_t gt = std::size_t(static_cast<const char*>(close) - text.data());
+        if (text[at + 1] == '!') fail(path, "VRT with comments or CDATA in a band is not supported (gdalbuildvrt writes neither)");
+        const Tag kind = tag_kind(text, at);
+        if (kind == Tag::SourceStart) {
+            if (open) fail(path, "VRT source inside a source");
+            open = ScannedSource{{at, 0}, {}};
+            have_dst = false;
+        } else if (open && kind == Tag::DstRect) {
+            dst = dst_rect(text, {at, gt}, path);
+            have_dst = true;
+        } else if (open && kind == Tag::SourceEnd) {
+            if (!have_dst) fail(path, "VRT source without SrcRect/DstRect");
+            open->span.end = gt + 1;
+            open->dst = dst;
+            found.push_back(*open);
+            open.reset();
+        }
+        at = gt + 1;
+    }
+    if (open) fail(path, "VRT source without its closing tag");
+    return found;
+}
+
 }  // namespace
 
 bool is_vrt(const std::string& path) {
@@ -119,8 +331,20 @@ bool is_vrt(const std::string& path) {
 }
 
 VrtMosaic read_vrt(const std::string& path, const std::string& band) {
+    auto doc_text = std::make_shared<VrtDocument>(VrtDocument{path, file_text(path)});
+    const std::string& text = doc_text->text;
+    const std::vector<Span> bands = elements(text, {0, text.size()}, "VRTRasterBand");
+    std::vector<std::vector<ScannedSource>> sources_of_band;
+    std::vector<Span> every_source;
+    for (const Span& b : bands) {
+        sources_of_band.push_back(scan_sources(text, b, path));
+        for (const ScannedSource& s : sources_of_band.back()) every_source.push_back(s.span);
+    }
+    // The header: the text without its sources, parsed and checked as a whole.
     tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) fail(path, std::string("not a readable VRT (") + doc.ErrorStr() + ")");
+    const std::string skeleton = without(text, every_source);
+    if (doc.Parse(skeleton.c_str(), skeleton.size()) != tinyxml2::XML_SUCCESS)
+        fail(path, std::string("not a readable VRT (") + doc.ErrorStr() + ")");
     const XMLElement* root = doc.FirstChildElement("VRTDataset");
     if (!root) fail(path, "not a VRT (no VRTDataset element)");
     VrtMosaic m;
@@ -130,11 +354,38 @@ VrtMosaic read_vrt(const std::string& path, const std::string& band) {
     const XMLElement* b = band_element(root, band, path);
     for (const XMLElement* e = b->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string kind = e->Name();
-        if (kind == "SimpleSource" || kind == "ComplexSource") m.sources.push_back(read_source(e, path));
-        else if (kind.size() > 6 && kind.compare(kind.size() - 6, 6, "Source") == 0)
+        if (kind.size() > 6 && kind.compare(kind.size() - 6, 6, "Source") == 0)
             fail(path, "VRT <" + kind + "> is not supported (only Simple/ComplexSource mosaics)");
     }
+    const std::size_t index = element_index(root, b);
+    if (index >= sources_of_band.size()) fail(path, "VRT bands that the scan does not find (malformed XML?)");
+    const std::shared_ptr<const VrtDocument> shared = std::move(doc_text);
+    m.sources.reserve(sources_of_band[index].size());
+    for (const ScannedSource& found : sources_of_band[index]) {
+        MosaicSource& s = m.sources.emplace_back();
+        s.file_window = found.dst;
+        s.x0 = found.dst.x0;
+        s.y0 = found.dst.y0;
+        s.vrt = shared;
+        s.vrt_begin = found.span.begin;
+        s.vrt_end = found.span.end;
+    }
     return m;
+}
+
+MosaicSource parse_vrt_source(const MosaicSource& pending) {
+    if (!pending.vrt) return pending;
+    const std::string& vrt_path = pending.vrt->path;
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(pending.vrt->text.data() + pending.vrt_begin, pending.vrt_end - pending.vrt_begin) != tinyxml2::XML_SUCCESS)
+        fail(vrt_path, std::string("unreadable VRT source (") + doc.ErrorStr() + ")");
+    const MosaicSource parsed = read_source(doc.RootElement(), vrt_path);
+    const PixelWindow dst{parsed.x0, parsed.y0, parsed.file_window.width, parsed.file_window.height};
+    if (!(dst == pending.file_window)) fail(vrt_path, "VRT source '" + parsed.path + "': its DstRect is not the one scanned");
+    MosaicSource s = parsed;
+    s.x0 = pending.x0;
+    s.y0 = pending.y0;
+    return s;
 }
 
 }  // namespace hillshadow::io

@@ -19,3 +19,7 @@ set_tests_properties(cli.tiles_geographic_voids cli.tiles_utm_wedges cli.tiles_u
                      PROPERTIES ENVIRONMENT SERIES_STEP=1h)
 add_test(NAME cli.tiles_pipelines COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/tiles_pipelines.sh ${HS} ${CMAKE_SOURCE_DIR} ${OUT} ${SHARED}/srtm3_eastern_turkey_1000.tif)
 set_tests_properties(cli.tiles_pipelines PROPERTIES SKIP_RETURN_CODE 77)
+
+# One tile's job with a VRT context of 20 000 tiles: the same mask as with its 3x3 neighbours,
+# reading only what its reach meets (tests/cli/vrt_many_tiles.sh).
+add_test(NAME cli.vrt_many_tiles COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/vrt_many_tiles.sh ${HS} ${SAMPLE} ${OUT})

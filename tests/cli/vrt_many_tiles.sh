@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# A job's cost does not grow with the mosaic: one tile's mask with a VRT context of 20 000
+# tiles equals, pixel for pixel, the same job with a 3x3 VRT of its neighbours, reads only
+# the rasters its reach meets (the -v line's "from N of M rasters"), and takes at most 1.5x as
+# long (best of 5, interleaved; the test fails only above 2.5x, a regression to opening or
+# parsing every tile: timings on a shared machine are for scripts/bench-tiles.sh, which reports
+# the ratio against its 1.5x target). The VRT is synthetic: 200 x 100 tiles of 64^2, the job's tile
+# at (100, 50) and every other place filled by one small tile cut from the sample (a VRT may
+# place one file many times), so the test makes two GeoTIFFs, not 20 000.
+# usage: vrt_many_tiles.sh HILLSHADOW SAMPLE_DEM OUT_DIR
+set -euo pipefail
+hs=$1 sample=$2 work=$3/vrt_many_tiles
+rm -rf "$work"; mkdir -p "$work"
+gdal_translate -q -srcwin 160 140 64 64 "$sample" "$work/tile.tif"
+gdal_translate -q -srcwin 0 0 64 64 "$sample" "$work/filler.tif"
+python3 - "$work" <<'PY'
+import json, subprocess, sys
+work = sys.argv[1]
+info = json.loads(subprocess.check_output(["gdalinfo", "-json", f"{work}/tile.tif"]))
+gt, wkt = info["geoTransform"], info["coordinateSystem"]["wkt"]
+T = 64
+
+def vrt(path, cols, rows, at_col, at_row):
+    """A gdalbuildvrt-like VRT of cols x rows tiles with tile.tif at (at_col, at_row)."""
+    x0, y0 = gt[0] - at_col * T * gt[1], gt[3] - at_row * T * gt[5]
+    out = [f'<VRTDataset rasterXSize="{cols * T}" rasterYSize="{rows * T}">',
+           f"  <SRS>{wkt.replace('&', '&amp;').replace('<', '&lt;').replace('>', '&gt;')}</SRS>",
+           f"  <GeoTransform>{x0!r}, {gt[1]!r}, 0, {y0!r}, 0, {gt[5]!r}</GeoTransform>",
+           '  <VRTRasterBand dataType="Int16" band="1">']
+    for r in range(rows):
+        for c in range(cols):
+            name = "tile.tif" if (c, r) == (at_col, at_row) else "filler.tif"
+            out += ['    <ComplexSource>',
+                    f'      <SourceFilename relativeToVRT="1">{name}</SourceFilename>',
+                    '      <SourceBand>1</SourceBand>',
+                    f'      <SrcRect xOff="0" yOff="0" xSize="{T}" ySize="{T}" />',
+                    f'      <DstRect xOff="{c * T}" yOff="{r * T}" xSize="{T}" ySize="{T}" />',
+                    '    </ComplexSource>']
+    out += ["  </VRTRasterBand>", "</VRTDataset>"]
+    open(path, "w").write("\n".join(out) + "\n")
+
+vrt(f"{work}/n3.vrt", 3, 3, 1, 1)
+vrt(f"{work}/all.vrt", 200, 100, 100, 50)
+PY
+light=(--grid-azimuth 135 --altitude 30 --threads 1)
+run() { "$hs" mask "$work/tile.tif" "$work/$1.tif" "${light[@]}" --context "$work/$1.vrt" -v 2>&1 | grep 'context:'; }
+small=$(run n3) big=$(run all)
+echo "3x3:    $small"
+echo "20 000: $big"
+fail=0
+from=$(sed -n 's/.*from \([0-9]*\) of \([0-9]*\) rasters.*/\1 \2/p' <<<"$big")
+read -r met total <<<"$from"
+[ "$total" = 20001 ] || { echo "FAIL: the 20 000-tile VRT gives $total rasters, expected 20001 (the input included)"; fail=1; }
+[ "$met" -le 25 ] || { echo "FAIL: the job meets $met rasters of the 20 000-tile VRT, expected its reach (<= 25)"; fail=1; }
+dump() { gdal_translate -q -of ENVI "$work/$1.tif" "$work/$1.bin" && cat "$work/$1.bin"; }
+cmp -s <(dump n3) <(dump all) || { echo "FAIL: the mask with the 20 000-tile VRT differs from the 3x3 one"; fail=1; }
+# The scan reads DstRect however XML may spell it (attributes reordered, other spacing,
+# decimals), and refuses what it could misread (a comment inside the band).
+sed -E 's|<DstRect xOff="([0-9]+)" yOff="([0-9]+)" xSize="([0-9]+)" ySize="([0-9]+)" />|<DstRect  ySize="\4.0"\n xSize="\3" yOff="\2"   xOff="\1"/>|' \
+  "$work/n3.vrt" >"$work/respelled.vrt"
+run respelled >/dev/null
+cmp -s <(dump n3) <(dump respelled) || { echo "FAIL: the respelled DstRects give another mask"; fail=1; }
+sed 's|<ComplexSource>|<!-- a tile --><ComplexSource>|' "$work/n3.vrt" >"$work/commented.vrt"
+if err=$("$hs" mask "$work/tile.tif" "$work/commented.tif" "${light[@]}" --context "$work/commented.vrt" 2>&1); then
+  echo "FAIL: a VRT with a comment in its band was accepted"; fail=1
+elif ! grep -q "commented.vrt: VRT with comments or CDATA in a band is not supported" <<<"$err"; then
+  echo "FAIL: unexpected error for the commented VRT: $err"; fail=1
+fi
+ratio=$(python3 - "$hs" "$work" "${light[@]}" <<'PY'
+import subprocess, sys, time
+hs, work, light = sys.argv[1], sys.argv[2], sys.argv[3:]
+best = {}
+for _ in range(5):
+    for ctx in ("n3", "all"):
+        t0 = time.perf_counter()
+        subprocess.run([hs, "mask", f"{work}/tile.tif", f"{work}/t_{ctx}.tif", *light, "-q", "--context", f"{work}/{ctx}.vrt"], check=True)
+        best[ctx] = min(best.get(ctx, 1e9), time.perf_counter() - t0)
+print(f"{best['all'] / best['n3']:.2f} {best['n3'] * 1e3:.1f} {best['all'] * 1e3:.1f}")
+PY
+)
+read -r r t3 t20 <<<"$ratio"
+echo "best of 5: 3x3 VRT $t3 ms, 20 000-tile VRT $t20 ms: ${r}x"
+python3 -c "import sys; sys.exit(0 if $r <= 2.5 else 1)" || { echo "FAIL: ${r}x > 2.5x: the job's cost grows with the mosaic"; fail=1; }
+[ $fail -eq 0 ] && echo "ok: the 20 000-tile VRT job equals the 3x3 one, meets $met rasters, ${r}x its time"
+exit $fail
