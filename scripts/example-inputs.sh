@@ -5,6 +5,7 @@
 #   dem.tif       the sample DEM (geographic, Int16 metres)
 #   heights.exr   the same heights as a float OpenEXR with no georeferencing
 #   dem_tiles/    four tiles of it, t_00_00.tif .. t_01_01.tif (scripts/cut-tiles.sh)
+#   dem_tiles.vrt their VRT (gdalbuildvrt), the --context of the tile examples
 #   points.csv    two id,lon,lat,height_above_ground points on it
 #   out/          an empty folder for the examples' outputs
 # usage: scripts/example-inputs.sh DIR [SAMPLE]
@@ -17,4 +18,5 @@ cp "$sample" "$dir/dem.tif"
 oiiotool "$sample" --ch 0 --mulc 32767 -d float -o "$dir/heights.exr"
 rm -rf "$dir/dem_tiles"
 "$here/cut-tiles.sh" "$sample" "$dir/dem_tiles" 202 172 >/dev/null  # t_00_00 .. t_01_01
+(cd "$dir" && gdalbuildvrt -q -overwrite dem_tiles.vrt dem_tiles/*.tif)
 printf 'id,lon,lat,height_above_ground\nridge,-84.25,36.60,0\nvalley,-84.15,36.52,2\n' >"$dir/points.csv"

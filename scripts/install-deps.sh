@@ -21,6 +21,7 @@ packages=(
   proj-bin      # proj -V, projinfo: the convergence oracle and the feet CRS of the geodesy tests
   man-db        # man -l: the man page renders without groff warnings (cli.man_render)
   parallel      # GNU parallel: the README's parallel example (cli.readme_examples)
+  slurm-wlm munge  # a one-node Slurm cluster for scripts/slurm-tiles.sh (cli.slurm_tiles)
   procps        # free: bench.sh names the machine
   python3-matplotlib  # scripts/plot-scale.py: the log-log plot of scripts/bench-scale.sh
   grass-core    # GRASS r.sun: the beam comparison of cli.rsun_compare

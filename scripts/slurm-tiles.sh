@@ -1,26 +1,35 @@
 #!/usr/bin/env bash
-# A Slurm job array over a folder of DEM tiles: one array task per tile, each with the whole
-# folder as --context (seamless shadows), then a mosaic once every task has finished.
+# A Slurm job array over a folder of DEM tiles: one array task per tile, each with the tile
+# folder's VRT as --context (seamless shadows; a job reads only the tiles its reach meets, so
+# its cost does not grow with the folder), then a mosaic once every task has finished.
 #
+#   gdalbuildvrt -q dem_tiles/context.vrt dem_tiles/*.tif     # once, before the array
 #   sbatch --array=0-$(( $(ls dem_tiles/*.tif | wc -l) - 1 )) scripts/slurm-tiles.sh dem_tiles out 2026-06-21
 #   # when the array is done (or chain it: sbatch --dependency=afterok:<array job id> ...):
 #   gdalbuildvrt out/sunhours.vrt out/*_sunhours.tif
 #
+# The defaults below fit a small node (1 core, 2 GB: a day's sun hours of a 1201^2 tile with
+# its context). Bigger tiles need more: override on the command line, which wins over the
+# #SBATCH lines, e.g. `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`
+# for 3601^2 tiles. A task that asks for more than any node has pends forever (squeue's
+# reason: PartitionConfig or Resources).
+# Extra arguments go to `hillshadow series` (e.g. --tz Europe/Vilnius, or a fixed light).
 # Each task writes its products atomically, so a task that is cancelled or runs out of time
 # leaves no partial raster; resubmitting the array skips the tiles already done.
 #SBATCH --job-name=hillshadow-tiles
-#SBATCH --cpus-per-task=4
-#SBATCH --mem=8G
+#SBATCH --cpus-per-task=1
+#SBATCH --mem=2G
 #SBATCH --time=01:00:00
 set -euo pipefail
-tiles_dir=${1:?usage: slurm-tiles.sh TILES_DIR OUT_DIR DATE [series options...]}
-out=${2:?usage: slurm-tiles.sh TILES_DIR OUT_DIR DATE [series options...]}
-date=${3:?usage: slurm-tiles.sh TILES_DIR OUT_DIR DATE [series options...]}
+usage="usage: slurm-tiles.sh TILES_DIR OUT_DIR DATE [series options...]"
+tiles_dir=${1:?$usage} out=${2:?$usage} date=${3:?$usage}
 shift 3
+context=${CONTEXT:-$tiles_dir/context.vrt}
+[ -f "$context" ] || { echo "slurm-tiles.sh: $context not found: build it once with gdalbuildvrt -q $context $tiles_dir/*.tif" >&2; exit 1; }
 tiles=("$tiles_dir"/*.tif)
 tile=${tiles[${SLURM_ARRAY_TASK_ID:?run this with sbatch --array}]}
 product="$out/$(basename "$tile" .tif)_sunhours.tif"
 [ -e "$product" ] && { echo "$product: already done"; exit 0; }
 mkdir -p "$out"
-exec "${HILLSHADOW:-hillshadow}" series "$tile" --date "$date" --step 15m --products sunhours --outdir "$out" \
-  --threads "${SLURM_CPUS_PER_TASK:-0}" -q "$@" --context "${tiles[@]}"
+exec "${HILLSHADOW:-hillshadow}" series "$tile" --date "$date" --step "${STEP:-15m}" --products sunhours --outdir "$out" \
+  --threads "${SLURM_CPUS_PER_TASK:-1}" -q "$@" --context "$context"

@@ -1,7 +1,9 @@
 # Per-tile hours of direct sun for a folder of DEM tiles, then one mosaic: a worked example of
-# hillshadow in a Makefile. Each tile is computed with the whole folder as --context, so
-# terrain beyond a tile's edge casts its shadows into it and the mosaic has no seams; only the
-# part of the neighbours that can shadow the tile is read. Every product is written
+# hillshadow in a Makefile. Each tile is computed with the whole folder as --context, through
+# one VRT of it built once (OUT/context.vrt), so terrain beyond a tile's edge casts its shadows
+# into it and the mosaic has no seams; only the part of the neighbours that can shadow the
+# tile is read, and a job's cost does not grow with the folder (a glob per job would open
+# every tile's header in every job). Every product is written
 # atomically, so an interrupted `make` never leaves a half-written tile that a later run
 # would trust.
 #
@@ -30,8 +32,12 @@ tz_flag := $(if $(TZ),--tz $(TZ))
 .PHONY: all clean
 all: $(OUT)/sunhours.vrt
 
-$(OUT)/%_sunhours.tif: $(TILES)/%.tif $(tiles) | $(OUT)
-	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q --threads $(THREADS) $(SERIES_FLAGS) --context $(tiles)
+$(OUT)/%_sunhours.tif: $(TILES)/%.tif $(OUT)/context.vrt
+	$(HILLSHADOW) series $< --date $(DATE) $(tz_flag) --step $(STEP) --products sunhours --outdir $(OUT) -q --threads $(THREADS) $(SERIES_FLAGS) --context $(OUT)/context.vrt
+
+# The context of every job: any tile may shadow any other, so it depends on them all.
+$(OUT)/context.vrt: $(tiles) | $(OUT)
+	gdalbuildvrt -q -overwrite $@ $^
 
 $(OUT)/sunhours.vrt: $(sunhours)
 	gdalbuildvrt -q -overwrite $@ $^
@@ -40,4 +46,4 @@ $(OUT):
 	mkdir -p $@
 
 clean:
-	rm -f $(sunhours) $(OUT)/sunhours.vrt
+	rm -f $(sunhours) $(OUT)/sunhours.vrt $(OUT)/context.vrt

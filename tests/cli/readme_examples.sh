@@ -3,7 +3,7 @@
 # hillshadow (directly, or through GNU parallel, xargs, ...) is run by bash, with this build's
 # hillshadow first on PATH (no installation needed), each in a fresh directory that holds what
 # the examples name, made by scripts/example-inputs.sh as scripts/demo.sh makes out/examples/
-# (dem.tif, heights.exr, dem_tiles/, points.csv, out/).
+# (dem.tif, heights.exr, dem_tiles/, dem_tiles.vrt, points.csv, out/).
 # Each must exit 0 within 5 minutes. The lines are listed as they run; a failure shows the
 # line and its stderr. A line that needs GNU parallel is not run without it (the test then
 # skips, status 77), unless HILLSHADOW_REQUIRE_TOOLS=1, when that fails.
@@ -55,7 +55,7 @@ for line in "${lines[@]}"; do
   fi
 done
 if [ $failed -gt 0 ]; then
-  echo "FAIL: $failed of ${#lines[@]} README command lines failed (inputs the test provides: dem.tif, heights.exr, points.csv," \
+  echo "FAIL: $failed of ${#lines[@]} README command lines failed (inputs the test provides: dem.tif, heights.exr, points.csv, dem_tiles.vrt," \
        "dem_tiles/*.tif, out/; a README example naming another input needs it added here)"
   exit 1
 fi

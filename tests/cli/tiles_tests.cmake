@@ -23,3 +23,9 @@ set_tests_properties(cli.tiles_pipelines PROPERTIES SKIP_RETURN_CODE 77)
 # One tile's job with a VRT context of 20 000 tiles: the same mask as with its 3x3 neighbours,
 # reading only what its reach meets (tests/cli/vrt_many_tiles.sh).
 add_test(NAME cli.vrt_many_tiles COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/vrt_many_tiles.sh ${HS} ${SAMPLE} ${OUT})
+
+# scripts/slurm-tiles.sh on a one-node Slurm cluster of the test's own: a task cancelled
+# mid-run leaves nothing, a resubmission completes only what is missing, the mosaic equals the
+# whole run (tests/cli/slurm_tiles.sh; needs root and slurm-wlm + munge, 77 without them).
+add_test(NAME cli.slurm_tiles COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/slurm_tiles.sh ${HS} ${CMAKE_SOURCE_DIR} ${SAMPLE} ${OUT})
+set_tests_properties(cli.slurm_tiles PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 300)
