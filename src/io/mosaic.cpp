@@ -148,12 +148,13 @@ void DemMosaic::add_tiff(const std::string& path, const std::string& band) {
 }
 
 void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
-    const io::VrtMosaic vrt = io::read_vrt(path, band);
+    io::VrtMosaic vrt = io::read_vrt(path, band);
     int vx = 0, vy = 0;
     place_on_lattice(*input_.georef.geotransform, vrt.geotransform, path, vx, vy);
     // The sources are parsed and checked when they are read: a continent-wide VRT costs a
     // scan and the tiles that a target's reach meets.
-    for (MosaicSource s : vrt.sources) {
+    sources_.reserve(sources_.size() + vrt.sources.size() + 1);
+    for (MosaicSource& s : vrt.sources) {
         s.x0 += vx;
         s.y0 += vy;
         sources_.push_back(std::move(s));

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <cstring>  // memmem (glibc)
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -131,41 +131,6 @@ std::string file_text(const std::string& path) {
     return text;
 }
 
-/// The first `needle` in text[from, to), or npos. glibc's memmem: a 20 000-tile VRT is 5 MB.
-std::size_t find_in(const std::string& text, std::size_t from, std::size_t to, const std::string& needle) {
-    if (from >= to) return std::string::npos;
-    const void* at = memmem(text.data() + from, to - from, needle.data(), needle.size());
-    return at ? std::size_t(static_cast<const char*>(at) - text.data()) : std::string::npos;
-}
-
-/// The elements named `name` inside `within`, in order. An element ends at the first
-/// "</name>" after its start, or at "/>" when its start tag closes itself: the elements
-/// searched for (bands, sources) do not nest in themselves.
-std::vector<Span> elements(const std::string& text, Span within, const std::string& name) {
-    std::vector<Span> found;
-    const std::string open = "<" + name, close = "</" + name + ">";
-    std::size_t at = within.begin;
-    for (;;) {
-        at = find_in(text, at, within.end, open);
-        if (at == std::string::npos) return found;
-        const char after = at + open.size() < text.size() ? text[at + open.size()] : '\0';
-        if (after != '>' && after != '/' && !std::isspace(static_cast<unsigned char>(after))) {
-            at += open.size();  // a longer name that starts alike
-            continue;
-        }
-        const std::size_t tag_end = text.find('>', at);
-        if (tag_end == std::string::npos || tag_end >= within.end) return found;
-        std::size_t end = tag_end + 1;
-        if (text[tag_end - 1] != '/') {
-            const std::size_t c = find_in(text, tag_end, within.end, close);
-            if (c == std::string::npos) return found;
-            end = c + close.size();
-        }
-        found.push_back({at, end});
-        at = end;
-    }
-}
-
 /// The text with the spans (sorted, disjoint) cut out.
 std::string without(const std::string& text, const std::vector<Span>& spans) {
     std::string out;
@@ -269,9 +234,11 @@ bool tag_at(const std::string& text, std::size_t at, std::string_view name) {
 /// What a tag of a band is to the scan, told by its first letters where they decide
 /// (gdalbuildvrt's tags in a source: SourceFilename, SourceBand, SourceProperties, SrcRect,
 /// DstRect, NODATA, ...), and by the whole name only where they could match.
-enum class Tag { Other, SourceStart, SourceEnd, DstRect };
+enum class Tag { Other, BandStart, BandEnd, SourceStart, SourceEnd, DstRect };
 Tag tag_kind(const std::string& text, std::size_t at) {
     const char a = text[at + 1], b = at + 2 < text.size() ? text[at + 2] : '\0';
+    if (a == 'V') return tag_at(text, at, "<VRTRasterBand") ? Tag::BandStart : Tag::Other;
+    if (a == '/' && b == 'V') return tag_at(text, at, "</VRTRasterBand") ? Tag::BandEnd : Tag::Other;
     if (a == 'S' && b == 'i') return tag_at(text, at, "<SimpleSource") ? Tag::SourceStart : Tag::Other;
     if (a == 'C') return tag_at(text, at, "<ComplexSource") ? Tag::SourceStart : Tag::Other;
     if (a == 'D') return tag_at(text, at, "<DstRect") ? Tag::DstRect : Tag::Other;
@@ -280,43 +247,61 @@ Tag tag_kind(const std::string& text, std::size_t at) {
     return Tag::Other;
 }
 
-/// The <SimpleSource>/<ComplexSource> elements of a band and their <DstRect>s, in one pass
-/// over its tags (memchr from '<' to '<'): every source needs its placement before any is
-/// parsed, and a 20 000-tile VRT must cost little more than reading it.
-/// parse_vrt_source checks the rectangle against tinyxml2's reading of the same element.
-std::vector<ScannedSource> scan_sources(const std::string& text, Span band, const std::string& path) {
-    std::vector<ScannedSource> found;
-    found.reserve((band.end - band.begin) / 256);  // gdalbuildvrt's sources take 250-400 bytes
+/// The <SimpleSource>/<ComplexSource> elements of each <VRTRasterBand>, and their <DstRect>s,
+/// in one pass over the tags of the text (memchr from '<' to '<'): every source needs its
+/// placement before any is parsed, and a 20 000-tile VRT must cost little more than reading
+/// it. parse_vrt_source checks each rectangle against tinyxml2's reading of the element.
+std::vector<std::vector<ScannedSource>> scan_bands(const std::string& text, const std::string& path) {
+    std::vector<std::vector<ScannedSource>> bands;
+    bool in_band = false;
     std::optional<ScannedSource> open;
     bool have_dst = false;
     PixelWindow dst{};
-    for (std::size_t at = band.begin; at < band.end;) {
-        const void* lt = std::memchr(text.data() + at, '<', band.end - at);
+    for (std::size_t at = 0; at < text.size();) {
+        const void* lt = std::memchr(text.data() + at, '<', text.size() - at);
         if (!lt) break;
         at = std::size_t(static_cast<const char*>(lt) - text.data());
-        const void* close = std::memchr(text.data() + at, '>', band.end - at);
+        const void* close = std::memchr(text.data() + at, '>', text.size() - at);
         if (!close) fail(path, "VRT with an unterminated tag");
         const std::size_t gt = std::size_t(static_cast<const char*>(close) - text.data());
-        if (text[at + 1] == '!') fail(path, "VRT with comments or CDATA in a band is not supported (gdalbuildvrt writes neither)");
-        const Tag kind = tag_kind(text, at);
-        if (kind == Tag::SourceStart) {
-            if (open) fail(path, "VRT source inside a source");
-            open = ScannedSource{{at, 0}, {}};
-            have_dst = false;
-        } else if (open && kind == Tag::DstRect) {
-            dst = dst_rect(text, {at, gt}, path);
-            have_dst = true;
-        } else if (open && kind == Tag::SourceEnd) {
-            if (!have_dst) fail(path, "VRT source without SrcRect/DstRect");
-            open->span.end = gt + 1;
-            open->dst = dst;
-            found.push_back(*open);
-            open.reset();
+        if (in_band && text[at + 1] == '!')
+            fail(path, "VRT with comments or CDATA in a band is not supported (gdalbuildvrt writes neither)");
+        switch (tag_kind(text, at)) {
+            case Tag::BandStart:
+                if (in_band) fail(path, "VRT band inside a band");
+                in_band = true;
+                bands.emplace_back().reserve(text.size() / 256);  // gdalbuildvrt's sources take 250-400 bytes
+                break;
+            case Tag::BandEnd:
+                if (open) fail(path, "VRT source without its closing tag");
+                in_band = false;
+                break;
+            case Tag::SourceStart:
+                if (!in_band) break;
+                if (open) fail(path, "VRT source inside a source");
+                open = ScannedSource{{at, 0}, {}};
+                have_dst = false;
+                break;
+            case Tag::DstRect:
+                if (!open) break;
+                dst = dst_rect(text, {at, gt}, path);
+                have_dst = true;
+                break;
+            case Tag::SourceEnd:
+                if (!open) break;
+                if (!have_dst) fail(path, "VRT source without SrcRect/DstRect");
+                open->span.end = gt + 1;
+                open->dst = dst;
+                bands.back().push_back(*open);
+                open.reset();
+                break;
+            case Tag::Other:
+                break;
         }
         at = gt + 1;
     }
-    if (open) fail(path, "VRT source without its closing tag");
-    return found;
+    if (open || in_band) fail(path, "VRT without the closing tag of a band or source");
+    return bands;
 }
 
 }  // namespace
@@ -333,13 +318,10 @@ bool is_vrt(const std::string& path) {
 VrtMosaic read_vrt(const std::string& path, const std::string& band) {
     auto doc_text = std::make_shared<VrtDocument>(VrtDocument{path, file_text(path)});
     const std::string& text = doc_text->text;
-    const std::vector<Span> bands = elements(text, {0, text.size()}, "VRTRasterBand");
-    std::vector<std::vector<ScannedSource>> sources_of_band;
+    const std::vector<std::vector<ScannedSource>> sources_of_band = scan_bands(text, path);
     std::vector<Span> every_source;
-    for (const Span& b : bands) {
-        sources_of_band.push_back(scan_sources(text, b, path));
-        for (const ScannedSource& s : sources_of_band.back()) every_source.push_back(s.span);
-    }
+    for (const auto& band_sources : sources_of_band)
+        for (const ScannedSource& s : band_sources) every_source.push_back(s.span);
     // The header: the text without its sources, parsed and checked as a whole.
     tinyxml2::XMLDocument doc;
     const std::string skeleton = without(text, every_source);

@@ -13,35 +13,9 @@ hs=$1 sample=$2 work=$3/vrt_many_tiles
 rm -rf "$work"; mkdir -p "$work"
 gdal_translate -q -srcwin 160 140 64 64 "$sample" "$work/tile.tif"
 gdal_translate -q -srcwin 0 0 64 64 "$sample" "$work/filler.tif"
-python3 - "$work" <<'PY'
-import json, subprocess, sys
-work = sys.argv[1]
-info = json.loads(subprocess.check_output(["gdalinfo", "-json", f"{work}/tile.tif"]))
-gt, wkt = info["geoTransform"], info["coordinateSystem"]["wkt"]
-T = 64
-
-def vrt(path, cols, rows, at_col, at_row):
-    """A gdalbuildvrt-like VRT of cols x rows tiles with tile.tif at (at_col, at_row)."""
-    x0, y0 = gt[0] - at_col * T * gt[1], gt[3] - at_row * T * gt[5]
-    out = [f'<VRTDataset rasterXSize="{cols * T}" rasterYSize="{rows * T}">',
-           f"  <SRS>{wkt.replace('&', '&amp;').replace('<', '&lt;').replace('>', '&gt;')}</SRS>",
-           f"  <GeoTransform>{x0!r}, {gt[1]!r}, 0, {y0!r}, 0, {gt[5]!r}</GeoTransform>",
-           '  <VRTRasterBand dataType="Int16" band="1">']
-    for r in range(rows):
-        for c in range(cols):
-            name = "tile.tif" if (c, r) == (at_col, at_row) else "filler.tif"
-            out += ['    <ComplexSource>',
-                    f'      <SourceFilename relativeToVRT="1">{name}</SourceFilename>',
-                    '      <SourceBand>1</SourceBand>',
-                    f'      <SrcRect xOff="0" yOff="0" xSize="{T}" ySize="{T}" />',
-                    f'      <DstRect xOff="{c * T}" yOff="{r * T}" xSize="{T}" ySize="{T}" />',
-                    '    </ComplexSource>']
-    out += ["  </VRTRasterBand>", "</VRTDataset>"]
-    open(path, "w").write("\n".join(out) + "\n")
-
-vrt(f"{work}/n3.vrt", 3, 3, 1, 1)
-vrt(f"{work}/all.vrt", 200, 100, 100, 50)
-PY
+vrt=$(dirname "$0")/../../scripts/synthetic-vrt.py
+python3 "$vrt" "$work/tile.tif" "$work/filler.tif" "$work/n3.vrt" 3 3 1 1
+python3 "$vrt" "$work/tile.tif" "$work/filler.tif" "$work/all.vrt" 200 100 100 50
 light=(--grid-azimuth 135 --altitude 30 --threads 1)
 run() { "$hs" mask "$work/tile.tif" "$work/$1.tif" "${light[@]}" --context "$work/$1.vrt" -v 2>&1 | grep 'context:'; }
 small=$(run n3) big=$(run all)
