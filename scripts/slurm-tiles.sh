@@ -8,10 +8,11 @@
 #   # when the array is done (or chain it: sbatch --dependency=afterok:<array job id> ...):
 #   gdalbuildvrt out/sunhours.vrt out/*_sunhours.tif
 #
-# The defaults below fit a small node (1 core, 2 GB: a day's sun hours of a 1201^2 tile with
-# its context). Bigger tiles need more: override on the command line, which wins over the
-# #SBATCH lines, e.g. `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`
-# for 3601^2 tiles. A task that asks for more than any node has pends forever (squeue's
+# The defaults below fit a small node: 1 core and 2 GB hold a day's sun hours of a 3601^2 1"
+# tile with its 3x3 context (1.2 GB measured; 0.5 GB with --max-distance 30000, which a
+# continent-wide mosaic needs: see the README's "A continent on paper"). Override them on the
+# command line, which wins over the #SBATCH lines, e.g.
+# `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`. A task that asks for more than any node has pends forever (squeue's
 # reason: PartitionConfig or Resources).
 # Extra arguments go to `hillshadow series` (e.g. --tz Europe/Vilnius, or a fixed light).
 # Each task writes its products atomically, so a task that is cancelled or runs out of time
