@@ -12,7 +12,10 @@
 # tile with its 3x3 context (1.2 GB measured; 0.5 GB with --max-distance 30000, which a
 # continent-wide mosaic needs: see the README's "A continent on paper"). Override them on the
 # command line, which wins over the #SBATCH lines, e.g.
-# `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`. A task that asks for more than any node has pends forever (squeue's
+# `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`. To size a task,
+# ask one tile's job with --dry-run (no computation): it prints the window the job reads and
+# its peak memory estimate as JSON, e.g.
+#   hillshadow series dem_tiles/t_00_00.tif --date 2026-06-21 --step 15m --products sunhours --context dem_tiles/context.vrt --dry-run A task that asks for more than any node has pends forever (squeue's
 # reason: PartitionConfig or Resources).
 # Extra arguments go to `hillshadow series` (e.g. --tz Europe/Vilnius, or a fixed light).
 # Each task writes its products atomically, so a task that is cancelled or runs out of time

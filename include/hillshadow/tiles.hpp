@@ -128,6 +128,7 @@ public:
     /// against the memory available: by default a mask's (about 20 bytes); a series holds
     /// its products and masks as well.
     void set_peak_bytes_per_pixel(double bytes) { peak_bytes_per_pixel_ = bytes; }
+    double peak_bytes_per_pixel() const { return peak_bytes_per_pixel_; }
 
 private:
     void add_tiff(const std::string& path, const std::string& band);

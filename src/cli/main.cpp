@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/legacy_spellings.hpp"
+#include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/version.hpp"
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
         for (const cli::Command& c : commands)
             if (c.app->parsed()) return c.run();
         return report("error: ", "no command given (see --help)", kExitUsage);
+    } catch (const cli::DryRunFinished&) {
+        return 0;
     } catch (const UsageError& e) {
         return report("error: ", e.what(), kExitUsage);
     } catch (const Error& e) {

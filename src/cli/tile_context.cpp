@@ -78,6 +78,9 @@ void add_tile_options(CLI::App* app, TileOptions& t) {
                     "Ignore terrain farther than this toward the sun beyond the target (an approximation; "
                     "default: none)")
         ->check(positive_number());
+    app->add_flag("--dry-run", t.dry_run,
+                  "Print the window this job would read and its peak memory estimate (one JSON object on "
+                  "stdout), and exit without computing or writing: the figures for a batch job's --mem");
 }
 
 Target open_target(const InputOptions& in, const TileOptions& tiles, std::optional<double> peak_bytes_per_pixel) {
@@ -89,10 +92,32 @@ Target open_target(const InputOptions& in, const TileOptions& tiles, std::option
     return {std::move(mosaic), window, std::move(dem)};
 }
 
+namespace {
+
+std::string json_window(const PixelWindow& w) {
+    return "[" + std::to_string(w.x0) + ", " + std::to_string(w.y0) + ", " + std::to_string(w.width) + ", " +
+           std::to_string(w.height) + "]";
+}
+
+/// --dry-run's report: the most this job reads (the window of the terrain bound, before the
+/// heights read refine it) and the memory its own check would ask for, then the end.
+[[noreturn]] void finish_dry_run(const Target& t, const PixelWindow& read) {
+    const double bytes = double(read.pixel_count()) * t.mosaic.peak_bytes_per_pixel();
+    std::printf("{\"target\": %s, \"read\": %s, \"read_mpx\": %.3f, \"rasters_read\": %zu, \"rasters\": %zu, "
+                "\"peak_memory_bytes\": %.0f, \"peak_memory_mib\": %.1f}\n",
+                json_window(t.window).c_str(), json_window(read).c_str(), double(read.pixel_count()) / 1e6,
+                t.mosaic.sources_meeting(read), t.mosaic.sources().size(), bytes, bytes / (1024.0 * 1024.0));
+    std::fflush(stdout);
+    throw DryRunFinished{};
+}
+
+}  // namespace
+
 ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, const TileOptions& tiles, int margin,
                          bool verbose) {
     const PixelWindow extent = t.mosaic.extent();
     const bool whole_input = t.window == PixelWindow{0, 0, t.mosaic.input().width, t.mosaic.input().height};
+    if (tiles.dry_run && tiles.context.empty() && whole_input) finish_dry_run(t, t.window);
     if (tiles.context.empty() && whole_input) {
         // Nothing around the input: the input is the grid.
         ContextGrid g{std::move(t.dem), {0, 0, t.window.width, t.window.height}};
@@ -107,6 +132,7 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
     double bound = t.mosaic.earth_bound_applies() ? earth_bound : t.mosaic.highest_height();
     PixelWindow read = window_intersection(window_union(reach_window(t.window, lights, tiles, lowest, bound),
                                                         window_grown(t.window, margin)), extent);
+    if (tiles.dry_run) finish_dry_run(t, read);
     Dem region = t.mosaic.read(read);
     double highest = highest_valid(region.heights);
     if (highest > bound) {

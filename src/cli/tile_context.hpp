@@ -21,7 +21,12 @@ struct TileOptions {
     std::vector<int> srcwin;      ///< XOFF YOFF XSIZE YSIZE, or empty
     std::vector<double> projwin;  ///< ULX ULY LRX LRY, or empty
     std::optional<double> max_distance;
+    bool dry_run = false;  ///< --dry-run: report the window and memory, compute nothing
 };
+
+/// Thrown once --dry-run has printed its report: the command ends there, successfully, with
+/// nothing computed or written.
+struct DryRunFinished {};
 void add_tile_options(CLI::App* app, TileOptions& tiles);
 
 /// The input's mosaic and the target cut from it.

@@ -59,6 +59,13 @@ hillshadow_cli_test(sun_below_horizon 0 "warning: the sun is at or below the hor
 hillshadow_cli_test(gdal_spellings 0 "" mask ${SAMPLE} ${OUT}/gdal_spellings.tif -az 110 -alt 8 -of GTiff -co COMPRESS=LZW -co TILED=YES -q)
 hillshadow_cli_test(png_output 0 "" mask ${SAMPLE} ${OUT}/mask.png ${LIGHT} -q)
 hillshadow_cli_test(no_georef_warning 0 "warning: .*no georeferencing" mask ${FIX}/plain_grid.tif ${OUT}/plain.tif ${LIGHT})
+# --dry-run: the window a job reads and its memory estimate, one JSON object, nothing written.
+add_test(NAME cli.dry_run COMMAND ${EXPECT} --status 0 --no-stderr --absent ${OUT}/dry_run.tif
+         --stdout "^\\{\"target\": \\[0, 0, 403, 344\\], \"read\": \\[0, 0, 403, 344\\], \"read_mpx\": 0.139, \"rasters_read\": 1, \"rasters\": 1, \"peak_memory_bytes\": [0-9]+, \"peak_memory_mib\": [0-9.]+\\}$"
+         -- ${HS} mask ${SAMPLE} ${OUT}/dry_run.tif ${LIGHT} --dry-run)
+add_test(NAME cli.dry_run_series COMMAND ${EXPECT} --status 0 --no-stderr --absent ${OUT}/dry_run_series_sunhours.tif
+         --stdout "\"rasters\": 1, \"peak_memory_bytes\": [0-9]+"
+         -- ${HS} series ${SAMPLE} -o ${OUT}/dry_run_series --date 2026-06-21 --step 1h --srcwin 100 100 50 50 --dry-run)
 # -s against the DEM's declared units: gdaldem's geographic scale on metres, a metre grid's on degrees.
 hillshadow_cli_test(scale_degrees_on_metres 0 "warning: -s 111120 contradicts '.*utm.tif': its horizontal unit is the metre and its vertical unit the metre, for which the scale is 1 .*flat" relief ${FIX}/utm.tif ${OUT}/scale_degrees_on_metres.tif --no-cast-shadows -s 111120)
 hillshadow_cli_test(scale_metres_on_degrees 0 "warning: -s 1 contradicts .*horizontal unit is the degree.* the scale is 111120 .*saturated" relief ${SAMPLE} ${OUT}/scale_metres_on_degrees.tif -az 315 -alt 45 -s 1)
