@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # Builds the readers' libFuzzer targets with Clang (AddressSanitizer, UBSan) into build-fuzz/
-# and runs each for SECONDS (default 60): fuzz_tiff (the GeoTIFF reader) and fuzz_oiio (the
-# OpenImageIO reader: OpenEXR, PNG). Seeds: tests/fuzz/corpus/<target> (inputs that once
+# and runs each for SECONDS (default 60): fuzz_tiff (the GeoTIFF reader), fuzz_oiio (the
+# OpenImageIO reader: OpenEXR, PNG) and fuzz_vrt (the VRT mosaics' scan and parse). Seeds: tests/fuzz/corpus/<target> (inputs that once
 # failed, and small crafted files), tests/data, and the shared real DEMs when present
 # (../shared/data/dem, read in place). New interesting inputs collect in build-fuzz/corpus/.
 # A crash, sanitizer report, timeout or out-of-memory fails the run; the input is written to
 # build-fuzz/artifacts/ and belongs in tests/fuzz/corpus/<target>/ once fixed.
-# usage: scripts/fuzz.sh [SECONDS] [TARGET...]     (TARGET: tiff, oiio; default both)
+# usage: scripts/fuzz.sh [SECONDS] [TARGET...]     (TARGET: tiff, oiio, vrt; default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(tiff oiio)
+[ ${#targets[@]} -gt 0 ] || targets=(tiff oiio vrt)
 build=build-fuzz
 if [ ! -f "$build/build.ninja" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
