@@ -10,10 +10,12 @@
 //      YYYY-MM-DDThh:mm[:ss[.fraction]][Z | +hh:mm | -hh:mm | +hhmm | -hhmm]
 //    'T' and 'Z' may be lowercase, the fraction may follow ',' too; offsets up to 18:00.
 //    No leading or trailing blanks, no leap second (:60), no 24:00.
+//  * A time with an offset ('Z' = +00:00) is that instant whatever zone is given: the zone
+//    then only names the local clock (Instant::utc_offset_minutes is the zone's at that
+//    instant). A time without offset is local to the zone.
 //  * Errors: hillshadow::UsageError, one line, naming the --time text or the zone: text that is
-//    not such a time, a local time without offset and without zone, an offset that disagrees
-//    with the zone, a local time that the zone skips or repeats (daylight saving), an unknown
-//    zone.
+//    not such a time, a local time without offset and without zone, a local time that the zone
+//    skips or repeats (daylight saving), an unknown zone.
 #pragma once
 
 #include <string>
@@ -22,12 +24,12 @@ namespace hillshadow {
 
 struct Instant {
     double unix_seconds = 0;     ///< UTC seconds since 1970-01-01T00:00:00Z
-    int utc_offset_minutes = 0;  ///< offset of the local time: the one written, else the zone's
+    int utc_offset_minutes = 0;  ///< offset of the local clock: the zone's when one is given, else the one written
     std::string zone;            ///< the IANA zone used, or "" when none was given
 };
 
-/// Parse a --time value. An explicit offset ('Z' = +00:00) fixes the instant; a local time
-/// without offset needs tz. When both are given they must agree at that instant.
+/// Parse a --time value. An explicit offset ('Z' = +00:00) fixes the instant, with tz or not
+/// (tz then gives the local clock's offset); a local time without offset needs tz.
 /// Messages, for example:
 ///   "--time 2026-06-21T08:30 has no UTC offset: add Z, +hh:mm or --tz ZONE"
 ///   "--time 2026-10-25T03:30 is ambiguous in Europe/Vilnius: 2026-10-25T03:30+03:00 or

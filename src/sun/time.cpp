@@ -211,16 +211,12 @@ Instant parse_time(const std::string& text, const std::string& tz) {
     const long long ls = local_seconds_of(t);
 
     if (t.offset_minutes) {
+        // The written offset fixes the instant, whatever the zone says (measured series come
+        // stamped in UTC); the zone, when given, names the local clock of that instant.
         const double unix_seconds = static_cast<double>(ls - 60LL * *t.offset_minutes) + t.fraction;
-        if (zone) {
-            const date::sys_seconds at{seconds{ls - 60LL * *t.offset_minutes}};
-            const seconds zone_offset = zone->get_info(at).offset;
-            if (zone_offset != seconds{60LL * *t.offset_minutes})
-                throw UsageError("--time " + text + " has offset " + offset_text(*t.offset_minutes) + " but " + tz +
-                                 " is at " + offset_text(rounded_minutes(zone_offset)) +
-                                 " then: drop the offset or --tz, or make them agree");
-        }
-        return {unix_seconds, *t.offset_minutes, tz};
+        if (!zone) return {unix_seconds, *t.offset_minutes, tz};
+        const date::sys_seconds at{seconds{ls - 60LL * *t.offset_minutes}};
+        return {unix_seconds, rounded_minutes(zone->get_info(at).offset), tz};
     }
     if (!zone) throw UsageError("--time " + text + " has no UTC offset: add Z, +hh:mm or --tz ZONE");
 

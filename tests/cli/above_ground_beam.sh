@@ -2,7 +2,8 @@
 # --above-ground and the beam products through the CLI: --above-ground 0 writes the same bytes
 # as no option (mask and series masks); a positive offset never adds shadow; series beam and
 # incidence are written (per day and as range totals), are nodata where the DEM is, and a
-# measured DNI series gives a clear error for a bad row.
+# measured DNI series gives a clear error for a bad row, and is read in UTC stamps as in the
+# zone's own offsets (an offset fixes the instant whatever --tz says).
 # usage: above_ground_beam.sh HILLSHADOW DEM OUT_DIR
 set -euo pipefail
 hs=$1 dem=$2 out=$3/above_ground_beam
@@ -55,3 +56,25 @@ printf 'time,dni\n2026-06-21T06:00-04:00,500\n2026-06-21T12:00-04:00,800\n' > "$
 "$hs" series "$dem" "${day[@]}" --products beam --dni "$out/ok.csv" -o "$out/gap" -q 2> "$out/err" && { echo "FAIL: a 6-hour gap was accepted"; exit 1; }
 grep -q "gap" "$out/err" || { echo "FAIL: unclear message: $(cat "$out/err")"; exit 1; }
 echo "ok: DNI errors: $(head -c 200 "$out/err")"
+# A measured series stamped in UTC, with the day's zone elsewhere: accepted, and the same beam
+# as the rows written in the zone's own offset.
+python3 - "$out" <<'PY'
+import sys
+out = sys.argv[1]
+utc = [f"2026-06-21T{h:02d}:00:00Z,{600 + 10 * h}" for h in range(8, 24)] + \
+      [f"2026-06-22T{h:02d}:00:00Z,{600 + 10 * h}" for h in range(0, 3)]
+local = []
+for row in utc:
+    stamp, dni = row.split(",")
+    day, hour = int(stamp[8:10]), int(stamp[11:13])
+    h = (day - 21) * 24 + hour - 4  # America/New_York in June: UTC-4
+    local.append(f"2026-06-{21 + h // 24:02d}T{h % 24:02d}:00:00-04:00,{dni}")
+open(f"{out}/utc.csv", "w").write("time,dni\n" + "\n".join(utc) + "\n")
+open(f"{out}/local.csv", "w").write("time,dni\n" + "\n".join(local) + "\n")
+PY
+"$hs" series "$dem" "${day[@]}" --products beam --dni "$out/utc.csv" -o "$out/utc" -q || { echo "FAIL: a UTC-stamped DNI series was refused with --tz"; exit 1; }
+"$hs" series "$dem" "${day[@]}" --products beam --dni "$out/local.csv" -o "$out/local" -q
+gdal_translate -q -of XYZ "$out/utc_beam.tif" "$out/utc.xyz"
+gdal_translate -q -of XYZ "$out/local_beam.tif" "$out/local.xyz"
+cmp -s "$out/utc.xyz" "$out/local.xyz" || { echo "FAIL: UTC and local stamps of one series give different beams"; exit 1; }
+echo "ok: a UTC-stamped DNI series with --tz America/New_York equals the same series in local offsets"

@@ -53,13 +53,18 @@ TEST(SunTime, LocalTimeInAZone) {
     EXPECT_EQ(parse_time("2026-06-21T08:30", "UTC").unix_seconds, k20260621T0830Z);
 }
 
-TEST(SunTime, OffsetAndZoneMustAgree) {
+TEST(SunTime, AnOffsetFixesTheInstantWhateverTheZone) {
     const Instant both = parse_time("2026-06-21T11:30+03:00", "Europe/Vilnius");
     EXPECT_EQ(both.unix_seconds, k20260621T0830Z);
     EXPECT_EQ(both.zone, "Europe/Vilnius");
-    EXPECT_EQ(usage_error_of("2026-06-21T08:30Z", "Europe/Vilnius"),
-              "--time 2026-06-21T08:30Z has offset +00:00 but Europe/Vilnius is at +03:00 then: "
-              "drop the offset or --tz, or make them agree");
+    // UTC stamps (measured series) with a zone elsewhere: the same instant, the zone's clock.
+    const Instant utc = parse_time("2026-06-21T08:30Z", "Europe/Vilnius");
+    EXPECT_EQ(utc.unix_seconds, k20260621T0830Z);
+    EXPECT_EQ(utc.utc_offset_minutes, 180);
+    const Instant la = parse_time("2026-06-21T10:00:00Z", "America/Los_Angeles");
+    EXPECT_EQ(la.unix_seconds, k20260621T0830Z + 5400.0);
+    EXPECT_EQ(la.utc_offset_minutes, -420);
+    EXPECT_EQ(format_iso(la.unix_seconds, la.utc_offset_minutes), "2026-06-21T03:00:00-07:00");
     // An offset picks one of the two readings of a repeated hour.
     EXPECT_EQ(parse_time("2026-10-25T03:30+03:00", "Europe/Vilnius").unix_seconds, 1792888200.0);
     EXPECT_EQ(parse_time("2026-10-25T03:30+02:00", "Europe/Vilnius").unix_seconds, 1792891800.0);
