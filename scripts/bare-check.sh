@@ -16,12 +16,16 @@ mirror=${MIRROR:-http://deb.debian.org/debian}
 [ "$(id -u)" -eq 0 ] || { echo "bare-check.sh: run as root (debootstrap, chroot, mounts)" >&2; exit 1; }
 command -v debootstrap >/dev/null ||
   { echo "bare-check.sh: debootstrap not installed (scripts/install-deps.sh installs it)" >&2; exit 1; }
-root=$work/root logs=$work/logs
+root=$(realpath -m "$work/root") logs=$work/logs
 
-# Mounts inside the chroot, undone in reverse order whatever happens (set -e, a signal).
+# Mounts inside the chroot, undone in reverse order whatever happens (set -e, a signal),
+# after the processes still running in it (daemons a killed test left) are ended.
 mounted=()
 undo_mounts() {
-  local i
+  local i pid
+  for pid in $(ls /proc | grep -E '^[0-9]+$'); do
+    if [ "$(readlink "/proc/$pid/root" 2>/dev/null)" = "$root" ]; then kill -9 "$pid" 2>/dev/null || true; fi
+  done
   for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -R "${mounted[i]}" 2>/dev/null || umount -lR "${mounted[i]}" || true; done
   mounted=()
 }

@@ -23,6 +23,7 @@ stop() {
 
 start() {
   [ "$(id -u)" -eq 0 ] || { echo "slurm_cluster.sh: needs root"; exit 1; }
+  stop  # daemons a killed run left behind (a CTest timeout skips the test's EXIT trap)
   rm -rf "$state"
   mkdir -p "$state"/{spool,ctld,log}
   chmod 700 "$state"
@@ -30,7 +31,8 @@ start() {
   # munge: a fresh key; --force because the test's folders are not munge's own.
   dd if=/dev/urandom of="$state/munge.key" bs=1024 count=1 status=none
   chmod 400 "$state/munge.key"
-  munged --force --key-file="$state/munge.key" --socket="$state/munge.socket" --pid-file="$state/munged.pid" \
+  # --origin: the host's name need not resolve (a bare chroot has no /etc/hosts).
+  munged --force --origin=127.0.0.1 --key-file="$state/munge.key" --socket="$state/munge.socket" --pid-file="$state/munged.pid" \
     --log-file="$state/log/munged.log" --seed-file="$state/munged.seed"
   local host cpus mem_mb port
   host=$(hostname -s)
@@ -39,7 +41,7 @@ start() {
   port=$((20000 + RANDOM % 20000))
   cat >"$state/slurm.conf" <<EOF
 ClusterName=hillshadowtest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
@@ -64,18 +66,19 @@ SelectTypeParameters=CR_Core_Memory
 SchedulerParameters=sched_interval=1
 MinJobAge=30
 KillWait=5
-NodeName=$host CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 NodeHostname=$host CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
   export SLURM_CONF=$state/slurm.conf
   slurmctld -i -f "$SLURM_CONF"
   slurmd -f "$SLURM_CONF"
-  for _ in $(seq 100); do
-    if sinfo -h -N -o '%t' 2>/dev/null | grep -qx idle; then
+  # Every client call is bounded: without a controller, sinfo retries for a minute.
+  for _ in $(seq 60); do
+    if timeout 5 sinfo -h -N -o '%t' 2>/dev/null | grep -qx idle; then
       echo "slurm: one-node cluster $host ($cpus cores, $mem_mb MB) up in $state"
       return 0
     fi
-    sleep 0.2
+    sleep 0.5
   done
   echo "slurm_cluster.sh: the node did not come up; the daemons' logs:"
   tail -5 "$state"/log/*.log

@@ -42,22 +42,22 @@ n=$(ls "$work"/tiles/*.tif | wc -l)
 [ "$n" -eq 9 ] || fail "cut-tiles.sh wrote $n tiles, expected 9"
 
 # The array, two tasks at a time; task 4 is cancelled while it runs.
-job=$(sbatch --parsable --array=0-$((n - 1))%2 --output="$work/logs/first_%a.out" \
+job=$(timeout 30 sbatch --parsable --array=0-$((n - 1))%2 --output="$work/logs/first_%a.out" \
   "$src/scripts/slurm-tiles.sh" "$work/tiles" "$work/out" "$date" "${fixed[@]}")
 running=""
 for _ in $(seq 600); do
-  running=$(squeue -h -j "$job" -t R -o '%K' 2>/dev/null | tr '\n' ' ')
+  running=$(timeout 5 squeue -h -j "$job" -t R -o '%K' 2>/dev/null | tr '\n' ' ')
   [[ " $running " == *" 4 "* ]] && break
   sleep 0.05
 done
 [[ " $running " == *" 4 "* ]] || fail "task 4 of job $job was never seen running"
 sleep 0.5  # into its computation
-scancel "${job}_4"
+timeout 30 scancel "${job}_4"
 for _ in $(seq 600); do
-  [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
+  [ -z "$(timeout 5 squeue -h -j "$job" 2>/dev/null)" ] && break
   sleep 0.1
 done
-[ -z "$(squeue -h -j "$job" 2>/dev/null)" ] || fail "job $job did not finish"
+[ -z "$(timeout 5 squeue -h -j "$job" 2>/dev/null)" ] || fail "job $job did not finish"
 [ ! -e "$work/out/t_01_01_sunhours.tif" ] || fail "the cancelled task (t_01_01) left a product"
 leftovers=$(find "$work/out" -name '.*.tmp.*' | wc -l)
 [ "$leftovers" -eq 0 ] || fail "the cancelled task left $leftovers temporary file(s)"
@@ -66,7 +66,7 @@ done_first=$(ls "$work"/out/*_sunhours.tif | wc -l)
 echo "ok: scancel of a running task (t_01_01) left nothing; the 8 other tasks completed"
 
 # Resubmitted: only the missing tile is computed.
-sbatch --wait --quiet --array=0-$((n - 1)) --output="$work/logs/second_%a.out" \
+timeout 120 sbatch --wait --quiet --array=0-$((n - 1)) --output="$work/logs/second_%a.out" \
   "$src/scripts/slurm-tiles.sh" "$work/tiles" "$work/out" "$date" "${fixed[@]}" || fail "the resubmitted array failed"
 skipped=$(grep -l "already done" "$work"/logs/second_*.out | wc -l)
 [ "$skipped" -eq 8 ] || fail "$skipped tasks of the resubmission skipped their tile, expected 8"
