@@ -162,14 +162,24 @@ PendingOutput::PendingOutput(const std::string& target) : target_(target) {
     CleanupSignalsBlocked blocked;
     for (int attempt = 0; attempt < 100; ++attempt) {
         std::string candidate = hidden_name_beside(target, "tmp");
+        // Registered before it is created: the signals are blocked in this thread only, and a
+        // signal sent to the process can run its handler on another (an OpenMP worker) between
+        // the file's creation and its registration, which left the temporary behind
+        // (cli.signals, once under load). A handler that runs before the file exists finds
+        // nothing to remove; the random name makes it someone else's file only by a 1 in 5e10
+        // collision, which O_EXCL then reports.
+        const int slot = register_pending(candidate);
         // 0666 lets the umask decide the final permissions, as for any newly created file.
         const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno == EEXIST) continue;
-        if (fd < 0)
-            throw_errno(target, "cannot create a temporary file in '" + directory_of(target) + "'", errno);
+        const int err = errno;
+        if (fd < 0) {
+            unregister_pending(slot);
+            if (err == EEXIST) continue;
+            throw_errno(target, "cannot create a temporary file in '" + directory_of(target) + "'", err);
+        }
         ::close(fd);
         temp_ = std::move(candidate);
-        slot_ = register_pending(temp_);
+        slot_ = slot;
         return;
     }
     throw Error(target + ": cannot write: no free temporary file name in '" + directory_of(target) + "'");
