@@ -36,6 +36,11 @@ struct GeoTiffTags {
         return key_directory.empty() && pixel_scale.empty() && tiepoints.empty() &&
                transformation.empty();
     }
+    /// The same GeoKeys, verbatim (the tiles of one folder): the same CRS, whatever it is.
+    bool same_geokeys(const GeoTiffTags& o) const {
+        return !key_directory.empty() && key_directory == o.key_directory && double_params == o.double_params &&
+               ascii_params == o.ascii_params;
+    }
 };
 
 /// A reference ellipsoid: equatorial radius a (metres) and flattening f (0 for a sphere).

@@ -155,9 +155,7 @@ TiffMetadata read_tiff_metadata(TIFF* tif, const std::string& path, const Georef
     TiffMetadata meta;
     meta.gdal_nodata = get_ascii(tif, TIFFTAG_GDAL_NODATA);
     meta.georef.tags = read_raw_tags(tif);
-    const GeoTiffTags& t = meta.georef.tags;
-    if (like && !t.key_directory.empty() && t.key_directory == like->tags.key_directory &&
-        t.double_params == like->tags.double_params && t.ascii_params == like->tags.ascii_params) {
+    if (like && meta.georef.tags.same_geokeys(like->tags)) {
         GeoTiffTags own = std::move(meta.georef.tags);
         meta.georef = *like;
         meta.georef.tags = std::move(own);

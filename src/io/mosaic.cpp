@@ -43,10 +43,7 @@ std::vector<std::uint16_t> crs_keys(const GeoTiffTags& t) {
 }
 
 bool same_crs(const Georef& a, const Georef& b) {
-    // The same GeoKeys (the tiles of one folder) are the same CRS, whatever it is: no PROJ.
-    if (!a.tags.key_directory.empty() && a.tags.key_directory == b.tags.key_directory &&
-        a.tags.double_params == b.tags.double_params && a.tags.ascii_params == b.tags.ascii_params)
-        return true;
+    if (a.tags.same_geokeys(b.tags)) return true;  // no PROJ for the tiles of one folder
     // Located CRSs compare as PROJ objects (an EPSG code and its spelled-out GeoKeys agree).
     if (const auto equivalent = equivalent_crs(a, b)) return *equivalent;
     if (a.geographic != b.geographic || a.projected != b.projected) return false;

@@ -115,7 +115,6 @@ const XMLElement* band_element(const XMLElement* root, const std::string& band, 
     fail(path, "VRT has no band " + band);
 }
 
-
 /// A range of the VRT's text: one element, from its '<' to past its closing '>'.
 struct Span {
     std::size_t begin = 0, end = 0;

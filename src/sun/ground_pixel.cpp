@@ -153,21 +153,26 @@ double height_units_per_metre(const Georef& georef) {
     return located.vertical ? 1.0 / located.vertical->si : 1.0;
 }
 
-std::optional<double> implied_scale(const Georef& georef) {
-    const CrsInfo info = crs_info(georef);
+namespace {
+
+std::optional<double> implied_scale_of(const CrsInfo& info) {
     if (!info.horizontal) return std::nullopt;
     const double metres_per_unit = info.horizontal->angular ? kMetresPerDegree : info.horizontal->si;
     return metres_per_unit / info.vertical.si;
 }
 
+}  // namespace
+
+std::optional<double> implied_scale(const Georef& georef) { return implied_scale_of(crs_info(georef)); }
+
 std::optional<std::string> scale_contradiction(const Georef& georef, double scale) {
-    const std::optional<double> implied = implied_scale(georef);
+    const CrsInfo info = crs_info(georef);
+    const std::optional<double> implied = implied_scale_of(info);
     if (!implied || !(scale > 0)) return std::nullopt;
     // A degree is 111120 m: the two kinds of grid differ by that factor, so a scale more than
     // its square root (~333x) away from the implied one belongs to the other kind.
     const double off = std::abs(std::log(scale / *implied));
     if (off <= 0.5 * std::log(kMetresPerDegree)) return std::nullopt;
-    const CrsInfo info = crs_info(georef);
     char implied_text[32];
     std::snprintf(implied_text, sizeof implied_text, "%.6g", *implied);
     return "its horizontal unit is the " + info.horizontal->name + " and its vertical unit the " +
