@@ -44,6 +44,9 @@ struct SunRequest {
     std::optional<double> lat_deg, lon_deg;  ///< the place, both or neither
     std::optional<double> convergence_deg;   ///< overrides the CRS's at the place
     Atmosphere atmosphere;
+    /// Warn when the sun's direction varies across the DEM: the flat model uses one sun for
+    /// every pixel; the real Earth (earth.hpp) gives each its own, and needs no warning.
+    bool warn_of_spread = true;
 };
 
 /// How much the sun's direction differs between the DEM's corners and its centre.

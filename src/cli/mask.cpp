@@ -7,6 +7,7 @@
 #include "cli/common_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/sun_options.hpp"
+#include "hillshadow/earth.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
@@ -15,19 +16,47 @@ namespace hillshadow::cli {
 
 namespace {
 
+/// The mask on the real Earth: one frame per lattice block (hillshadow/earth.hpp).
+std::vector<std::uint8_t> earth_mask(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
+                                     const ShadowOptions& options) {
+    const EarthModel model = earth_model(o.sun);
+    const double max_distance = o.tiles.max_distance.value_or(0.0);
+    const Georef georef = in.target.mosaic.input().georef;
+    const PixelWindow target = in.target.window;
+    const double lowest = lowest_valid(in.target.dem.heights);
+    const auto frames_for = [&](double highest) {
+        return earth_frames(georef, target, sun, model, in.light, lowest, highest, max_distance);
+    };
+    const ContextGrid g = context_grid(
+        in.target, [&](double, double highest) { return earth_frames_region(frames_for(highest)); }, o.tiles, 0,
+        o.sun.verbose);
+    const std::vector<EarthFrame> frames = frames_for(highest_valid(g.grid.heights));
+    if (o.sun.verbose) report_frames(frames);
+    std::vector<std::uint8_t> mask;
+    earth_shadow_mask(g.grid.heights, g.grid.width, g.grid.height, g.x0, g.y0, g.target, frames, options, mask);
+    return mask;
+}
+
 int run_mask(const ShadingCommandOptions& o, double above_ground) {
     ShadingInput in = prepare_shading(o, /*default_light=*/false);
+    Progress progress(o.engine.quiet);
+    ShadowOptions options = shadow_options(o.engine);
+    options.progress = progress.callback();
+    options.above_ground = above_ground;
+    if (const std::optional<EarthSun> sun = earth_sun(in.target, in.sun, o.sun, o.input, o.light)) {
+        std::vector<std::uint8_t> mask = earth_mask(o, in, *sun, options);
+        progress.finish();
+        const OutputRaster raster =
+            OutputRaster::byte_band(in.target.window.width, in.target.window.height, std::move(mask), kMaskNodata);
+        write_raster(o.output.path, raster, in.target.dem.georef, write_options(o.output));
+        return 0;
+    }
     const CanonicalLight light = canonical_light(in.light);
     if (o.sun.verbose)
         std::fprintf(stderr, "hillshadow: light vector: Lu %.9f, s %.9f per step, octant%s%s%s\n", light.Lu, light.s,
                      light.octant.transpose ? " transpose" : "", light.octant.flip_u ? " flip-u" : "",
                      light.octant.flip_v ? " flip-v" : "");
     const ContextGrid g = context_grid(in.target, {in.light}, o.tiles, 0, o.sun.verbose);
-
-    Progress progress(o.engine.quiet);
-    ShadowOptions options = shadow_options(o.engine);
-    options.progress = progress.callback();
-    options.above_ground = above_ground;
     std::vector<std::uint8_t> mask;
     ShadowEngine(g.grid.heights, g.grid.width, g.grid.height, options).compute(light, g.target, mask);
     progress.finish();

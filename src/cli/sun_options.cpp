@@ -1,8 +1,10 @@
 #include "cli/sun_options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
+#include "hillshadow/geodesy.hpp"
 #include "hillshadow/time.hpp"
 
 namespace hillshadow::cli {
@@ -22,6 +24,12 @@ void add_place_options(CLI::App* app, SunOptions& sun) {
         ->check(CLI::Range(-273.0, 6000.0));
     app->add_option("--delta-t", sun.delta_t_s, "TT - UT in seconds (default: the Espenak-Meeus model for the year)");
     app->add_flag("-v,--verbose", sun.verbose, "Report the sun, the light vector and the context read on stderr");
+    app->add_flag("--flat-earth", sun.flat_earth,
+                  "A flat Earth under one sun, the DEM centre's (the previous model; gdaldem's geometry)");
+    app->add_option("--refraction-coefficient", sun.refraction_coefficient,
+                    "Terrestrial refraction coefficient K of the sun's ray near the ground (0 = a straight ray)")
+        ->capture_default_str()
+        ->check(CLI::Range(-1.0, 0.99));
     lat->needs(lon);
     lon->needs(lat);
 }
@@ -80,7 +88,42 @@ SunRequest sun_request(const SunOptions& sun) {
     r.lon_deg = sun.lon;
     r.convergence_deg = sun.convergence;
     r.atmosphere = atmosphere_of(sun);
+    r.warn_of_spread = sun.flat_earth;
     return r;
+}
+
+void report_frames(const std::vector<EarthFrame>& frames) {
+    double lo = 90, hi = -90, az_lo = 360, az_hi = 0;
+    for (const EarthFrame& f : frames) {
+        lo = std::min(lo, f.light.altitude_deg);
+        hi = std::max(hi, f.light.altitude_deg);
+        az_lo = std::min(az_lo, f.light.azimuth_deg);
+        az_hi = std::max(az_hi, f.light.azimuth_deg);
+    }
+    std::fprintf(stderr,
+                 "hillshadow: real Earth: %zu frames; local sun altitude %.6f .. %.6f deg, grid azimuth %.6f .. %.6f deg\n",
+                 frames.size(), lo, hi, az_lo, az_hi);
+}
+
+EarthModel earth_model(const SunOptions& sun) { return {sun.flat_earth, sun.refraction_coefficient}; }
+
+std::optional<EarthSun> earth_sun(const Target& target, const ResolvedSun& resolved, const SunOptions& sun,
+                                  const InputOptions& input, const LightOptions& light) {
+    const Dem& dem = target.mosaic.input();
+    if (sun.flat_earth || light.scale || input.force_pixel_size || !dem.georef.geotransform ||
+        !crs_info(dem.georef).located)
+        return std::nullopt;
+    EarthSun e;
+    e.atmosphere = atmosphere_of(sun);
+    e.unix_seconds = resolved.unix_seconds;
+    if (e.unix_seconds) return e;
+    const DemGeodesy centre = dem_geodesy(dem);
+    e.place = sun.lat && sun.lon ? GeoPoint{*sun.lat, *sun.lon} : centre.center;
+    e.true_azimuth_deg = resolved.true_azimuth_deg
+                             ? *resolved.true_azimuth_deg
+                             : resolved.grid_azimuth_deg + resolved.convergence_deg.value_or(centre.convergence_deg);
+    e.altitude_deg = resolved.altitude_deg;
+    return e;
 }
 
 Atmosphere atmosphere_of(const SunOptions& sun) { return {sun.pressure_mbar, sun.temperature_c, sun.delta_t_s}; }

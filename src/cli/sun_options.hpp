@@ -11,6 +11,7 @@
 
 #include "cli/common_options.hpp"
 #include "cli/tile_context.hpp"
+#include "hillshadow/earth.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/sun.hpp"
 #include "hillshadow/sun_resolution.hpp"
@@ -27,6 +28,8 @@ struct SunOptions {
     double temperature_c = 15.0;
     std::optional<double> delta_t_s;
     bool verbose = false;
+    bool flat_earth = false;              ///< --flat-earth
+    double refraction_coefficient = 0.0;  ///< --refraction-coefficient K
 };
 
 /// Registers the options: --azimuth (true north) and --grid-azimuth (grid north, gdaldem's -az);
@@ -44,6 +47,18 @@ Atmosphere atmosphere_of(const SunOptions& sun);
 /// the sun's spread over the DEM and the resolved direction on stderr.
 ResolvedSun resolve_sun(const Dem& dem, const std::string& path, const SunOptions& sun,
                         const EngineOptions& engine, bool with_default);
+
+/// The real Earth's model of the options.
+EarthModel earth_model(const SunOptions& sun);
+
+/// The real Earth's sun for a target under the resolved sun, or nullopt where the model is
+/// flat: --flat-earth, a DEM whose CRS is not located, or gdaldem's units (-s, a forced
+/// --pixel-size). A fixed light is seen from --lat/--lon, else from the input's centre.
+std::optional<EarthSun> earth_sun(const Target& target, const ResolvedSun& resolved, const SunOptions& sun,
+                                  const InputOptions& input, const LightOptions& light);
+
+/// -v: the frames' count and the sun's range over them, on stderr.
+void report_frames(const std::vector<EarthFrame>& frames);
 
 /// --above-ground METRES (mask, series, points): query points that far above the terrain.
 void add_above_ground_option(CLI::App* app, double& metres);

@@ -31,20 +31,6 @@ PixelWindow requested_window(const Dem& input, const std::string& path, const Ti
     return w;
 }
 
-double lowest_valid(const std::vector<float>& h) {
-    double lowest = std::numeric_limits<double>::infinity();
-    for (float v : h)
-        if (v < lowest) lowest = v;  // NaN compares false
-    return lowest;
-}
-
-double highest_valid(const std::vector<float>& h) {
-    double highest = -std::numeric_limits<double>::infinity();
-    for (float v : h)
-        if (v > highest) highest = v;
-    return highest;
-}
-
 /// The union of the windows every light needs, for terrain up to `highest`.
 PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParams>& lights, const TileOptions& t,
                          double lowest, double highest) {
@@ -58,6 +44,20 @@ PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParam
 }
 
 }  // namespace
+
+double lowest_valid(const std::vector<float>& h) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (float v : h)
+        if (v < lowest) lowest = v;  // NaN compares false
+    return lowest;
+}
+
+double highest_valid(const std::vector<float>& h) {
+    double highest = -std::numeric_limits<double>::infinity();
+    for (float v : h)
+        if (v > highest) highest = v;
+    return highest;
+}
 
 void add_tile_options(CLI::App* app, TileOptions& t) {
     app->add_option("--context", t.context,
@@ -115,6 +115,13 @@ std::string json_window(const PixelWindow& w) {
 
 ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, const TileOptions& tiles, int margin,
                          bool verbose) {
+    const PixelWindow target = t.window;
+    return context_grid(
+        t, [&](double lowest, double highest) { return reach_window(target, lights, tiles, lowest, highest); }, tiles,
+        margin, verbose);
+}
+
+ContextGrid context_grid(Target& t, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose) {
     const PixelWindow extent = t.mosaic.extent();
     const bool whole_input = t.window == PixelWindow{0, 0, t.mosaic.input().width, t.mosaic.input().height};
     if (tiles.dry_run && tiles.context.empty() && whole_input) finish_dry_run(t, t.window);
@@ -130,7 +137,7 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
     // In the heights' own unit (feet for a DEM whose vertical CRS says so).
     const double earth_bound = kHighestTerrainM * height_units_per_metre(t.mosaic.input().georef);
     double bound = t.mosaic.earth_bound_applies() ? earth_bound : t.mosaic.highest_height();
-    PixelWindow read = window_intersection(window_union(reach_window(t.window, lights, tiles, lowest, bound),
+    PixelWindow read = window_intersection(window_union(reach(lowest, bound),
                                                         window_grown(t.window, margin)), extent);
     if (tiles.dry_run) finish_dry_run(t, read);
     Dem region = t.mosaic.read(read);
@@ -140,7 +147,7 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
         if (verbose)
             std::fprintf(stderr, "hillshadow: context: a height of %.2f exceeds the %.0f bound: bounding by the whole context's maximum %.2f\n",
                          highest, earth_bound, bound);
-        read = window_intersection(window_union(reach_window(t.window, lights, tiles, lowest, bound),
+        read = window_intersection(window_union(reach(lowest, bound),
                                                 window_grown(t.window, margin)), extent);
         region = t.mosaic.read(read);
         highest = highest_valid(region.heights);
@@ -149,7 +156,7 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
     // maximum of the window read needs (the terrain beyond the window is under the bound,
     // which the window read already accounts for).
     const PixelWindow need = window_intersection(
-        window_union(reach_window(t.window, lights, tiles, lowest, highest), window_grown(t.window, margin)), read);
+        window_union(reach(lowest, highest), window_grown(t.window, margin)), read);
     if (verbose)
         std::fprintf(stderr,
                      "hillshadow: context: target %s, read %s (%.1f Mpx, from %zu of %zu rasters), computed on %s "
@@ -170,6 +177,8 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
         g.grid.georef = georef_of_window(t.mosaic.input().georef, need);
     }
     g.target = {t.window.x0 - need.x0, t.window.y0 - need.y0, t.window.width, t.window.height};
+    g.x0 = need.x0;
+    g.y0 = need.y0;
     return g;
 }
 

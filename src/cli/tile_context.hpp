@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,7 +48,13 @@ Target open_target(const InputOptions& in, const TileOptions& tiles,
 struct ContextGrid {
     Dem grid;
     PixelWindow target;  ///< relative to grid
+    int x0 = 0, y0 = 0;  ///< the grid's pixel (0, 0) in the input grid
 };
+
+/// The window (input grid) that a target needs read for terrain between a lowest target
+/// height and a highest terrain height: the union of the lights' reaches, or the real Earth's
+/// frames' regions.
+using ReachWindow = std::function<PixelWindow(double lowest, double highest)>;
 
 /// The grid for these lights (every above-horizon light of a series, the four of a
 /// multidirectional relief), `margin` pixels of neighbours around the target as well (the
@@ -55,5 +62,11 @@ struct ContextGrid {
 /// target.dem (target.dem.heights is then empty). -v reports the windows.
 ContextGrid context_grid(Target& target, const std::vector<LightParams>& lights, const TileOptions& tiles, int margin,
                          bool verbose);
+/// The same for any reach (the real Earth's frames).
+ContextGrid context_grid(Target& target, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose);
+
+/// The lowest and highest valid (non-NaN) heights; +inf / -inf when there is none.
+double lowest_valid(const std::vector<float>& h);
+double highest_valid(const std::vector<float>& h);
 
 }  // namespace hillshadow::cli

@@ -15,4 +15,5 @@ list(APPEND HILLSHADOW_SOURCES
   src/sun/time.cpp
   src/sun/irradiance.cpp
   src/sun/sun_resolution.cpp
+  src/sun/earth_frames.cpp
 )

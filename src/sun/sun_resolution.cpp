@@ -75,7 +75,7 @@ ResolvedSun sun_from_time(const Dem& dem, const std::string& path, const SunRequ
     r.grid_azimuth_deg = grid_azimuth_from_true(p.azimuth_deg, r.convergence_deg.value_or(0.0));
     if (geo) {
         r.spread = sun_spread(dem, *request.unix_seconds, request.atmosphere);
-        warn_of_spread(*r.spread, warnings);
+        if (request.warn_of_spread) warn_of_spread(*r.spread, warnings);
     }
     return r;
 }

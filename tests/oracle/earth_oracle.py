@@ -323,6 +323,8 @@ def parse():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--refraction", type=float, default=0.0, help="coefficient K (0.13 typical)")
     p.add_argument("--flat", action="store_true", help="hillshadow's flat model (validation)")
+    p.add_argument("--engine-flat", action="store_true",
+                   help="the real-Earth oracle against hillshadow --flat-earth (the old model: must disagree)")
     p.add_argument("--local-sun", action="store_true",
                    help="diagnostic: the sun at (az, alt) in EVERY pixel's own frame (curvature only)")
     p.add_argument("--sampler", choices=["auto", "step", "grid"], default="auto",
@@ -361,8 +363,13 @@ def main():
     with tempfile.TemporaryDirectory(prefix="earth_oracle_") as tmp:
         mask_path = os.path.join(tmp, "mask.tif")
         t0 = time.time()
-        sh([args.hillshadow, "mask", args.dem, mask_path, "--azimuth", repr(args.azimuth),
-            "--altitude", repr(args.altitude), "-q"])
+        engine = [args.hillshadow, "mask", args.dem, mask_path, "--azimuth", repr(args.azimuth),
+                  "--altitude", repr(args.altitude), "-q"]
+        if args.flat or args.engine_flat:
+            engine.append("--flat-earth")
+        elif args.refraction:
+            engine += ["--refraction-coefficient", repr(args.refraction)]
+        sh(engine)
         t_hs = time.time() - t0
         mask = read_raster(mask_path, "Byte", tmp)
         dem = Dem(args.dem, tmp)

@@ -1,0 +1,65 @@
+// The real Earth in the SMap's flat frame: lattice, lowering, reach (core/earth_frame.hpp).
+//
+// Derivation of the lowering (include/hillshadow/earth.hpp states the definition). Put the
+// frame's tangent plane at the anchor A; a point of the ellipsoid at ground offset (E, Nn) from
+// A lies below that plane by
+//     drop = E^2 / (2 N) + Nn^2 / (2 M) + O(D^4 / R^3)
+// (Euler: the normal sections' curvatures are 1/M north-south and 1/N east-west at A; a
+// principal-axis quadratic form, so any direction's curvature is between them). Terrain of
+// height h there stands h - drop above the plane. A straight ray from P (height w above its
+// own surface point, lowered to w - drop(P)) toward a sun whose elevation at A is alpha_A is a
+// straight line of slope tan(alpha_A) in the plane, wherever P is: the sun's direction is one
+// vector, and the plane is A's. Measured from P's own horizon instead, the same line rises
+// d tan(alpha_P) + d^2 / 2R over P's surface at distance d, with alpha_P = alpha_A + x / R
+// for P at x toward the sun: expanding drop(P + d) - drop(P) = d^2 / 2R + d x / R shows the
+// two descriptions are one. So the SMap, which needs one slope and one height field, is
+// exact for the lowered heights; only the parabola, the grid's mapping onto the plane and a
+// sun direction that is not one vector (refraction) are approximations (man, EXACTNESS).
+// Refraction with coefficient K bends the ray toward the ground with curvature K / R; over
+// the plane that is the same as an Earth of radius R / (1 - K), so drop scales by (1 - K).
+#include "core/earth_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hillshadow::core {
+
+int frame_block_pixels(double pixel_m) {
+    if (!(pixel_m > 0) || !std::isfinite(pixel_m)) return 512;
+    const double exponent = std::round(std::log2(kFrameBlockM / pixel_m));
+    return int(std::clamp(std::exp2(exponent), 64.0, 65536.0));
+}
+
+std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
+                                  std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop) {
+    std::vector<float> out(region.pixel_count());
+#pragma omp parallel for schedule(static) if (region.height > 64)
+    for (int r = 0; r < region.height; ++r) {
+        const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
+        const float* from = h.data() + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
+        float* to = out.data() + std::size_t(r) * std::size_t(region.width);
+        for (int c = 0; c < region.width; ++c) {
+            const double dc = double(std::int64_t(region.x0 + c) - anchor_col);
+            to[c] = float(double(from[c]) - drop.at(dc, dr));
+        }
+    }
+    return out;
+}
+
+double curved_reach_m(double rise, double slope, double lambda, double lambda_max, double rho) {
+    const double rhs = std::max(0.0, rise) + lambda_max * rho * rho + std::max(0.0, slope) * rho;
+    if (rhs <= 0) return rho;
+    double D;
+    if (lambda > 0) {
+        const double b = std::max(0.0, slope);
+        D = (-b + std::sqrt(b * b + 4.0 * lambda * rhs)) / (2.0 * lambda);
+    } else if (slope > 0) {
+        D = rhs / slope;
+    } else {
+        return std::numeric_limits<double>::infinity();
+    }
+    return D + rho;
+}
+
+}  // namespace hillshadow::core

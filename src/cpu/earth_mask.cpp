@@ -1,0 +1,57 @@
+// hillshadow::earth_shadow_mask: one SMap run per frame of the real Earth (earth.hpp), each on
+// its region's heights lowered by the frame's drop, its block's pixels written into the mask.
+#include <algorithm>
+#include <string>
+
+#include "core/earth_frame.hpp"
+#include "hillshadow/earth.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/tiles.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y0 + dy, w.width, w.height}; }
+
+/// One frame's part of the mask: its block's pixels, computed on its lowered region.
+void frame_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                const EarthFrame& f, const ShadowOptions& options, std::vector<std::uint8_t>& out) {
+    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+    const PixelWindow region = window_intersection(window_union(moved(f.region, -grid_x0, -grid_y0), block),
+                                                   PixelWindow{0, 0, width, height});
+    if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
+    const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+    const std::vector<float> lowered = core::lowered_region(heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
+                                                            std::int64_t(f.anchor_row) - grid_y0, drop);
+    ShadowEngine engine(lowered, region.width, region.height, options);
+    engine.compute(f.canonical, moved(block, -region.x0, -region.y0), out);
+}
+
+}  // namespace
+
+void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                       const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
+                       std::vector<std::uint8_t>& mask) {
+    mask.assign(target.pixel_count(), kMaskNodata);
+    std::size_t done = 0, total = 0;
+    for (const EarthFrame& f : frames) total += f.block.pixel_count();
+    std::vector<std::uint8_t> part;
+    for (const EarthFrame& f : frames) {
+        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+        if (!target.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the target");
+        ShadowOptions o = options;
+        if (options.progress)
+            o.progress = [&, n = f.block.pixel_count()](double x) {
+                options.progress((double(done) + x * double(n)) / double(std::max<std::size_t>(total, 1)));
+            };
+        frame_mask(heights, width, height, grid_x0, grid_y0, f, o, part);
+        for (int r = 0; r < block.height; ++r)
+            std::copy_n(part.data() + std::size_t(r) * block.width, block.width,
+                        mask.data() + std::size_t(block.y0 - target.y0 + r) * target.width + (block.x0 - target.x0));
+        done += f.block.pixel_count();
+    }
+    if (options.progress) options.progress(1.0);
+}
+
+}  // namespace hillshadow
