@@ -75,6 +75,19 @@ compare_whole "relief -compute_edges (VRT context)" relief -az 120 -alt 6 -compu
 run_tiles "relief" list relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
 compare_whole "relief -multidirectional, no -compute_edges (tile list)" relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
 
+# The real Earth (no forced pixel size): each tile's frames are the whole run's, the lattice being
+# anchored to the CRS; the sun from the clock at each frame's anchor (a low one, mid-morning and
+# evening on the equinox, in the DEM's own solar time), or a fixed direction seen from one place.
+lon=$(gdalinfo -json "$out/src.tif" | python3 -c 'import json,sys
+c=json.load(sys.stdin)["wgs84Extent"]["coordinates"][0]; print(sum(p[0] for p in c[:4]) / 4)')
+for solar in 6.4 10 17.6; do
+  when=$(python3 -c "import sys; m=round(($solar - $lon / 15) * 60); print('2026-03-20T%02d:%02dZ' % (m // 60, m % 60))")
+  run_tiles "mask real Earth --time $when" list mask --time "$when"
+  compare_whole "mask real Earth --time $when (tile list)" mask --time "$when"
+done
+run_tiles "mask real Earth fixed light" vrt mask --azimuth 100 --altitude 3 --lat 44 --lon 5
+compare_whole "mask real Earth --azimuth 100 --altitude 3 seen from 44 N 5 E (VRT context)" mask --azimuth 100 --altitude 3 --lat 44 --lon 5
+
 # series: every product of a day (about 30 lights, sunrise and sunset included).
 sun=(--date 2026-06-21 --step "${SERIES_STEP:-30m}" --lat 44.2 --lon 5.3 --convergence 0.7 "${fixed[@]}" --products masks,sunhours,firstlight,lastlight)
 "$hs" series "$out/whole.tif" -o "$out/whole_day" "${sun[@]}" -q

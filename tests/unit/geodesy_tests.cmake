@@ -5,4 +5,5 @@ hillshadow_add_unit_test(hillshadow_geodesy_tests
   tests/unit/test_geodesy_projections.cpp
   tests/unit/test_geodesy_dems.cpp
   tests/unit/test_geodesy_proj.cpp
+  tests/unit/test_earth.cpp
 )
