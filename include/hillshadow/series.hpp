@@ -23,6 +23,7 @@
 #include <functional>
 #include <vector>
 
+#include "hillshadow/earth.hpp"
 #include "hillshadow/light.hpp"
 #include "hillshadow/shadow.hpp"
 
@@ -36,6 +37,10 @@ struct SeriesSample {
     double grid_azimuth_deg = 0;   ///< the sun's direction (beam, incidence)
     double altitude_deg = 0;
     double dni_wm2 = 0;            ///< direct normal irradiance at that instant (beam, incidence)
+    /// The real Earth (earth.hpp): the frames of the target at that instant, whose masks
+    /// replace `light`'s; the grid's pixel (0, 0) is (grid_x0, grid_y0) of their input grid.
+    std::vector<EarthFrame> frames;
+    int grid_x0 = 0, grid_y0 = 0;
 };
 
 /// Sample instants from .. to (inclusive when it falls on the grid) and their weights.

@@ -222,6 +222,58 @@ std::vector<LightParams> lights_above_horizon(const std::vector<DayPlan>& days) 
     return out;
 }
 
+/// The real Earth's part of a series: the frames of the target at each instant.
+struct EarthSeries {
+    EarthSun sun;
+    EarthModel model;
+    Georef georef;
+    PixelWindow target;
+    LightParams base;
+    double max_distance = 0;
+
+    std::vector<EarthFrame> frames_at(double unix_seconds, double lowest, double highest) const {
+        EarthSun at = sun;
+        at.unix_seconds = unix_seconds;
+        return earth_frames(georef, target, at, model, base, lowest, highest, max_distance);
+    }
+    /// What every sample's frames can reach.
+    PixelWindow region(const std::vector<DayPlan>& days, double lowest, double highest) const {
+        PixelWindow w;
+        for (const DayPlan& d : days)
+            for (const SeriesSample& s : d.samples)
+                w = window_union(w, earth_frames_region(frames_at(s.unix_seconds, lowest, highest)));
+        return w;
+    }
+};
+
+/// The real Earth for this series, or nullopt where the model is flat (as mask's earth_sun).
+std::optional<EarthSeries> earth_series(const Target& target, const SeriesOptions& o, const SunContext& sun) {
+    ResolvedSun clock;
+    clock.unix_seconds = 0.0;
+    const std::optional<EarthSun> e = earth_sun(target, clock, o.sun, o.input, o.light);
+    if (!e) return std::nullopt;
+    return EarthSeries{*e, earth_model(o.sun), target.mosaic.input().georef, target.window, sun.base,
+                       o.tiles.max_distance.value_or(0.0)};
+}
+
+/// The places whose sunrise and sunset bound the real Earth's default window: the corners of
+/// the input's mosaic, grown by a lattice block (the frames' anchors lie within it).
+std::vector<GeoPoint> window_places(const Target& target) {
+    const Dem& input = target.mosaic.input();
+    const int grow = earth_lattice(input.georef).block;
+    const PixelWindow e = window_grown(target.mosaic.extent(), grow);
+    std::vector<GeoPoint> places;
+    for (double c : {double(e.x0), e.x0 + 0.5 * e.width, double(e.x0 + e.width)})
+        for (double r : {double(e.y0), e.y0 + 0.5 * e.height, double(e.y0 + e.height)}) {
+            try {
+                places.push_back(pixel_to_geographic(input, c, r));
+            } catch (const Error&) {
+                // Outside the projection's domain: the other places bound the window.
+            }
+        }
+    return places;
+}
+
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
     if (!o.date_range.empty()) return parse_date_range(o.date_range);
     const auto d = parse_date(o.date);
@@ -269,7 +321,9 @@ int run_series_command(const SeriesOptions& o) {
     prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
     Target target =
         open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, dates.size() > 1));
-    const SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
+    SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
+    const std::optional<EarthSeries> earth = earth_series(target, o, sun);
+    if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(target);
     std::vector<DayPlan> days;
     int total = 0;
     for (const CivilDate& d : dates) {
@@ -283,7 +337,21 @@ int run_series_command(const SeriesOptions& o) {
         w.products.ground = sun.base;
     }
     // The surface normals of the target's edge pixels need their neighbours: one pixel more.
-    const ContextGrid grid = context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
+    const double lowest = lowest_valid(target.dem.heights);
+    const ContextGrid grid =
+        earth ? context_grid(
+                    target, [&](double, double highest) { return earth->region(days, lowest, highest); }, o.tiles,
+                    beam ? 1 : 0, o.sun.verbose)
+              : context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
+    if (earth) {
+        const double highest = highest_valid(grid.grid.heights);
+        for (DayPlan& d : days)
+            for (SeriesSample& s : d.samples) {
+                s.frames = earth->frames_at(s.unix_seconds, lowest, highest);
+                s.grid_x0 = grid.x0;
+                s.grid_y0 = grid.y0;
+            }
+    }
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;
     BeamTotals totals;

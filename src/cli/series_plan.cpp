@@ -148,25 +148,71 @@ std::string iso_date(const CivilDate& d) {
     return buf;
 }
 
+namespace {
+
+/// Sunrise to sunset of a date at a place: the whole day on a polar day, nothing (from = to =
+/// midnight) on a polar night. Far from the zone's meridian (e.g. a UTC day in the Americas) the
+/// day's sunset can precede its sunrise: the window then ends at the next sunset.
+struct SunWindow {
+    double from = 0, to = 0;
+    SunEvents::Kind kind = SunEvents::Kind::Normal;
+};
+SunWindow sun_window(const CivilDate& date, const SunContext& sun, SolarInput place) {
+    const double midnight = local_instant(date, 0, sun.tz), next_midnight = local_instant(date, 24 * 60, sun.tz);
+    place.unix_seconds = midnight;
+    const SunEvents events = sun_events(date.year, date.month, date.day, offset_at(midnight + 43200, sun.tz) / 60.0, place);
+    SunWindow w{events.sunrise_unix.value_or(midnight), events.sunset_unix.value_or(next_midnight), events.kind};
+    if (events.sunset_unix && w.to < w.from) {
+        const CivilDate next = next_day(date);
+        place.unix_seconds = next_midnight;
+        const SunEvents after =
+            sun_events(next.year, next.month, next.day, offset_at(next_midnight + 43200, sun.tz) / 60.0, place);
+        w.to = after.sunset_unix.value_or(next_midnight + 86400.0);
+    }
+    if (events.kind == SunEvents::Kind::PolarNight) w.to = w.from = midnight;
+    return w;
+}
+
+/// The real Earth's default window: from a step before the earliest sunrise to a step after the
+/// latest sunset over the window places, on the grid of steps from local midnight. Every tile
+/// of a mosaic (the same places) gets the same samples, and the first and last are dark
+/// everywhere, so that their partial weights never count.
+SunWindow earth_window(const CivilDate& date, const SunContext& sun, double step_seconds) {
+    const double midnight = local_instant(date, 0, sun.tz);
+    SunWindow hull{INFINITY, -INFINITY, SunEvents::Kind::PolarNight};
+    for (const GeoPoint& p : sun.window_places) {
+        SolarInput at = place_of(sun, midnight);
+        at.latitude_deg = p.lat_deg;
+        at.longitude_deg = p.lon_deg;
+        at.elevation_m = 0;
+        const SunWindow w = sun_window(date, sun, at);
+        if (w.kind == SunEvents::Kind::PolarNight) continue;
+        if (w.kind == SunEvents::Kind::PolarDay) hull.kind = w.kind;
+        else if (hull.kind == SunEvents::Kind::PolarNight) hull.kind = SunEvents::Kind::Normal;
+        hull.from = std::min(hull.from, w.from);
+        hull.to = std::max(hull.to, w.to);
+    }
+    if (hull.kind == SunEvents::Kind::PolarNight) return {midnight, midnight, hull.kind};
+    if (hull.kind == SunEvents::Kind::PolarDay) return {midnight, local_instant(date, 24 * 60, sun.tz), hull.kind};
+    hull.from = midnight + (std::floor((hull.from - midnight) / step_seconds) - 1.0) * step_seconds;
+    hull.to = midnight + (std::ceil((hull.to - midnight) / step_seconds) + 1.0) * step_seconds;
+    return hull;
+}
+
+}  // namespace
+
 DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, const std::optional<int>& to_minutes,
                  double step_seconds, const SunContext& sun) {
     DayPlan day;
     day.date = date;
-    const double midnight = local_instant(date, 0, sun.tz), next_midnight = local_instant(date, 24 * 60, sun.tz);
-    const SunEvents events = sun_events(date.year, date.month, date.day, offset_at(midnight + 43200, sun.tz) / 60.0,
-                                        place_of(sun, midnight));
-    day.from_unix = from_minutes ? local_instant(date, *from_minutes, sun.tz)
-                                 : events.sunrise_unix.value_or(midnight);
-    day.to_unix = to_minutes ? local_instant(date, *to_minutes, sun.tz) : events.sunset_unix.value_or(next_midnight);
-    if (!to_minutes && events.sunset_unix && day.to_unix < day.from_unix) {
-        // Far from the zone's meridian (e.g. a UTC day in the Americas) the day's sunset can
-        // precede its sunrise: the window then ends at the next sunset.
-        const CivilDate next = next_day(date);
-        const SunEvents after = sun_events(next.year, next.month, next.day, offset_at(next_midnight + 43200, sun.tz) / 60.0,
-                                           place_of(sun, next_midnight));
-        day.to_unix = after.sunset_unix.value_or(next_midnight + 86400.0);
-    }
-    day.window_note = from_minutes || to_minutes ? "given window" : "sunrise to sunset at the DEM centre";
+    const bool earth = !sun.window_places.empty() && !from_minutes && !to_minutes;
+    const SunWindow events = earth ? earth_window(date, sun, step_seconds)
+                                   : sun_window(date, sun, place_of(sun, local_instant(date, 0, sun.tz)));
+    day.from_unix = from_minutes ? local_instant(date, *from_minutes, sun.tz) : events.from;
+    day.to_unix = to_minutes ? local_instant(date, *to_minutes, sun.tz) : events.to;
+    day.window_note = from_minutes || to_minutes ? "given window"
+                      : earth ? "sunrise to sunset over the DEM's mosaic, a step more each side"
+                              : "sunrise to sunset at the DEM centre";
     if (!from_minutes && !to_minutes && events.kind == SunEvents::Kind::PolarNight) {
         day.window_note = "polar night: the sun does not rise";
         return day;

@@ -53,6 +53,9 @@ struct SunContext {
     double pressure_mbar = 1013.25, temperature_c = 15;
     std::optional<double> delta_t_s;  ///< TT - UT; nullopt = the model's
     std::string tz;    ///< "" = UTC
+    /// The real Earth: the places whose sunrise and sunset bound a default window (the
+    /// corners of the input's mosaic grown by a lattice block); empty for the flat model.
+    std::vector<GeoPoint> window_places;
 };
 
 struct DayPlan {

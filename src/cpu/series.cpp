@@ -227,7 +227,11 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     std::vector<BatchedSample> batch;
     for (int k = 0; k < total; ++k) {
         std::vector<std::uint8_t>& mask = masks[batch.size()];
-        engine.compute(samples[k].light, target, mask);
+        const SeriesSample& s = samples[k];
+        if (!s.frames.empty())
+            earth_shadow_mask(heights, width, height, s.grid_x0, s.grid_y0, target, s.frames, quiet, mask);
+        else
+            engine.compute(s.light, target, mask);
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);
         if (beam) batch.push_back(batched(mask, samples[k]));

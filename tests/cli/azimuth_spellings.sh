@@ -18,7 +18,8 @@ for spelling in "--az 110 --altitude 8" "--azimuth 110 --alt 8"; do
   else echo "ok: $word is refused: $(cat "$out/err")"; fi
 done
 pixels() { gdal_translate -q -of XYZ "$out/$1.tif" "$out/$1.xyz"; }
-run() { local name=$1; shift; "$hs" mask "$dem" "$out/$name.tif" -q "$@"; pixels "$name"; }
+# The flat model: its one light is what a spelling and a convergence turn into a grid azimuth.
+run() { local name=$1; shift; "$hs" mask "$dem" "$out/$name.tif" -q --flat-earth "$@"; pixels "$name"; }
 run gdal -az 110 -alt 8
 run grid --grid-azimuth 110 --altitude 8
 run true_c0 --azimuth 110 --altitude 8 --convergence 0

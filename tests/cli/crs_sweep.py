@@ -167,15 +167,15 @@ def light_of_mask(stderr):
 
 
 def commands_agree(hs, path, case, work, label):
-    """mask --time, series (one sample at the same instant) and sun --dem."""
+    """mask --time, series (one sample at the same instant) and sun --dem: the one sun of the flat model."""
     mask = os.path.join(work, "mask.tif")
-    r = run([hs, "mask", path, mask, "--time", case.time, "-v"])
+    r = run([hs, "mask", path, mask, "--time", case.time, "-v", "--flat-earth"])
     m_az, m_conv, m_lu, m_s = light_of_mask(r.stderr)
     sun = json.loads(run([hs, "sun", "--dem", path, "--time", case.time, "--json"]).stdout)
     date, clock = case.time[:10], case.time[11:16]
     prefix = os.path.join(work, "series")
     run([hs, "series", path, "--date", date, "--from", clock, "--to", clock, "--step", "1h",
-         "--products", "masks", "-o", prefix, "-q"])
+         "--products", "masks", "-o", prefix, "-q", "--flat-earth"])
     band = os.path.join(work, "band1.tif")
     run(["gdal_translate", "-q", "-b", "1", prefix + "_masks.tif", band])
     ok = True
@@ -270,8 +270,8 @@ def feet(hs, shared, work):
     differing = 0
     for time in ("2026-06-21T14:00Z", "2026-12-21T16:00Z", "2026-03-20T23:30Z"):
         mm, mf = os.path.join(work, "mask_m.tif"), os.path.join(work, "mask_ft.tif")
-        lm = light_of_mask(run([hs, "mask", metres, mm, "--time", time, "-v"]).stderr)
-        lf = light_of_mask(run([hs, "mask", ft, mf, "--time", time, "-v"]).stderr)
+        lm = light_of_mask(run([hs, "mask", metres, mm, "--time", time, "-v", "--flat-earth"]).stderr)
+        lf = light_of_mask(run([hs, "mask", ft, mf, "--time", time, "-v", "--flat-earth"]).stderr)
         if abs(lf[3] / lm[3] - k) > 1e-8:
             fail(f"{time}: ray rise s {lf[3]} ft vs {lm[3]} m per step: not 3937/1200 times")
         if not same_pixels(mm, mf, work):
