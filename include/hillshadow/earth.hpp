@@ -42,6 +42,7 @@
 
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/light.hpp"
+#include "hillshadow/points_types.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
 #include "hillshadow/sun_resolution.hpp"
@@ -101,5 +102,15 @@ PixelWindow earth_frames_region(const std::vector<EarthFrame>& frames);
 void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask);
+
+/// Shadow states of points (points.hpp's conventions, in the grid's pixel coordinates) under
+/// frames covering them (earth_frames of the grid's window): each point in the frame of the
+/// block holding its nearest pixel, on that frame's lowered heights; a point at a pixel centre
+/// gets earth_shadow_mask's answer. status: each point's, from a PointShadowEngine of the
+/// whole grid (not Ok: kMaskNodata).
+void earth_point_states(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                        const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
+                        const std::vector<EarthFrame>& frames, const ShadowOptions& options, PointEngine engine,
+                        std::vector<std::uint8_t>& states);
 
 }  // namespace hillshadow

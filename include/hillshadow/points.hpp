@@ -24,19 +24,13 @@
 #include <vector>
 
 #include "hillshadow/light.hpp"
+#include "hillshadow/points_types.hpp"
 #include "hillshadow/series.hpp"
 #include "hillshadow/shadow.hpp"
 
 namespace hillshadow {
 
-struct GroundPoint {
-    double col = 0, row = 0;   ///< original pixel coordinates, pixel centres at integers
-    double above_ground = 0;   ///< height above the terrain, >= 0
-};
 
-enum class PointStatus { Ok, Outside, Nodata };
-
-enum class PointEngine { Auto, RayCast, SMap };
 /// Measured, not guessed: a day at 1-hour steps over a 2048^2 fBm (2 cores), the ray cast took
 /// 4.3 s of CPU for 100 000 points against 7.9 s for the SMap engine, and 9.5 s against 6.6 s
 /// for 300 000 points; 64 puts the switch at 131 072 points there, between the two.

@@ -43,7 +43,7 @@ int run_mask(const ShadingCommandOptions& o, double above_ground) {
     ShadowOptions options = shadow_options(o.engine);
     options.progress = progress.callback();
     options.above_ground = above_ground;
-    if (const std::optional<EarthSun> sun = earth_sun(in.target, in.sun, o.sun, o.input, o.light)) {
+    if (const std::optional<EarthSun> sun = earth_sun(in.target.mosaic.input(), in.sun, o.sun, o.input, o.light)) {
         std::vector<std::uint8_t> mask = earth_mask(o, in, *sun, options);
         progress.finish();
         const OutputRaster raster =

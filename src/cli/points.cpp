@@ -168,10 +168,19 @@ std::string run_instant(const PointsOptions& o, const Dem& dem, const PointFile&
                         const std::vector<PlacedPoint>& placed) {
     const ResolvedSun sun = resolve_sun(dem, o.input.path, o.sun, o.engine, /*with_default=*/false);
     const LightParams lp = resolve_light(dem, o.input, o.light, o.engine, sun.grid_azimuth_deg, sun.altitude_deg);
-    PointShadowEngine engine(dem.heights, dem.width, dem.height, ground_points(placed), shadow_options(o.engine),
+    const std::vector<GroundPoint> ground = ground_points(placed);
+    PointShadowEngine engine(dem.heights, dem.width, dem.height, ground, shadow_options(o.engine),
                              point_engine(o.engine_name));
     std::vector<std::uint8_t> states;
-    engine.compute(canonical_light(lp), states);
+    if (const std::optional<EarthSun> earth = earth_sun(dem, sun, o.sun, o.input, o.light)) {
+        const std::vector<EarthFrame> frames =
+            earth_frames(dem.georef, {0, 0, dem.width, dem.height}, *earth, earth_model(o.sun), lp,
+                         lowest_valid(dem.heights), highest_valid(dem.heights));
+        earth_point_states(dem.heights, dem.width, dem.height, 0, 0, ground, engine.status(), frames,
+                           shadow_options(o.engine), engine.engine(), states);
+    } else {
+        engine.compute(canonical_light(lp), states);
+    }
     Table table(o.format == "jsonl");
     for (std::size_t i = 0; i < placed.size(); ++i) {
         Row row = point_cells(file.points[i], placed[i], engine.status()[i]);
@@ -207,8 +216,20 @@ std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
 /// --date / --date-range: per point and day, sun hours, first and last light, beam.
 std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& file,
                      const std::vector<PlacedPoint>& placed) {
-    const SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
-    const std::vector<DayPlan> days = plan_days(o, sun);
+    SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
+    ResolvedSun clock;
+    clock.unix_seconds = 0.0;
+    const std::optional<EarthSun> earth = earth_sun(dem, clock, o.sun, o.input, o.light);
+    if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(dem, {0, 0, dem.width, dem.height});
+    std::vector<DayPlan> days = plan_days(o, sun);
+    if (earth)
+        for (DayPlan& d : days)
+            for (SeriesSample& s : d.samples) {
+                EarthSun at = *earth;
+                at.unix_seconds = s.unix_seconds;
+                s.frames = earth_frames(dem.georef, {0, 0, dem.width, dem.height}, at, earth_model(o.sun), sun.base,
+                                        lowest_valid(dem.heights), highest_valid(dem.heights));
+            }
     if (o.timeline && days.size() > 1 && o.format == "csv")
         throw UsageError("--timeline with --date-range: use --format jsonl (each day has its own samples)");
     const std::vector<GroundPoint> ground = ground_points(placed);

@@ -250,28 +250,10 @@ struct EarthSeries {
 std::optional<EarthSeries> earth_series(const Target& target, const SeriesOptions& o, const SunContext& sun) {
     ResolvedSun clock;
     clock.unix_seconds = 0.0;
-    const std::optional<EarthSun> e = earth_sun(target, clock, o.sun, o.input, o.light);
+    const std::optional<EarthSun> e = earth_sun(target.mosaic.input(), clock, o.sun, o.input, o.light);
     if (!e) return std::nullopt;
     return EarthSeries{*e, earth_model(o.sun), target.mosaic.input().georef, target.window, sun.base,
                        o.tiles.max_distance.value_or(0.0)};
-}
-
-/// The places whose sunrise and sunset bound the real Earth's default window: the corners of
-/// the input's mosaic, grown by a lattice block (the frames' anchors lie within it).
-std::vector<GeoPoint> window_places(const Target& target) {
-    const Dem& input = target.mosaic.input();
-    const int grow = earth_lattice(input.georef).block;
-    const PixelWindow e = window_grown(target.mosaic.extent(), grow);
-    std::vector<GeoPoint> places;
-    for (double c : {double(e.x0), e.x0 + 0.5 * e.width, double(e.x0 + e.width)})
-        for (double r : {double(e.y0), e.y0 + 0.5 * e.height, double(e.y0 + e.height)}) {
-            try {
-                places.push_back(pixel_to_geographic(input, c, r));
-            } catch (const Error&) {
-                // Outside the projection's domain: the other places bound the window.
-            }
-        }
-    return places;
 }
 
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
@@ -323,7 +305,7 @@ int run_series_command(const SeriesOptions& o) {
         open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, dates.size() > 1));
     SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
     const std::optional<EarthSeries> earth = earth_series(target, o, sun);
-    if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(target);
+    if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(target.mosaic.input(), target.mosaic.extent());
     std::vector<DayPlan> days;
     int total = 0;
     for (const CivilDate& d : dates) {

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <regex>
 
+#include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
+#include "hillshadow/tiles.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/irradiance.hpp"
 #include "hillshadow/sun.hpp"
@@ -268,6 +270,20 @@ SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptio
         std::fprintf(stderr, "hillshadow: %s at lat %.6f lon %.6f, convergence %.6f deg, pixel size %.6f x %.6f\n",
                      command, c.lat, c.lon, c.convergence_deg, c.base.pixel_size_x, c.base.pixel_size_y);
     return c;
+}
+
+std::vector<GeoPoint> window_places(const Dem& input, const PixelWindow& extent) {
+    const PixelWindow e = window_grown(extent, earth_lattice(input.georef).block);
+    std::vector<GeoPoint> places;
+    for (double c : {double(e.x0), e.x0 + 0.5 * e.width, double(e.x0 + e.width)})
+        for (double r : {double(e.y0), e.y0 + 0.5 * e.height, double(e.y0 + e.height)}) {
+            try {
+                places.push_back(pixel_to_geographic(input, c, r));
+            } catch (const Error&) {
+                // Outside the projection's domain: the other places bound the window.
+            }
+        }
+    return places;
 }
 
 void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,

@@ -78,6 +78,11 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
 SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptions& sun, const LightOptions& light,
                        const EngineOptions& engine, const std::string& tz, const char* command);
 
+/// The places whose sunrise and sunset bound the real Earth's default window: the corners,
+/// edge middles and centre of `extent` (the input's mosaic, input grid) grown by a lattice
+/// block (the frames' anchors lie within it).
+std::vector<GeoPoint> window_places(const Dem& input, const PixelWindow& extent);
+
 /// The DNI of every sample: the measured series of a --dni CSV (when dni_csv is not empty), else
 /// the ESRA clear sky with this Linke turbidity at elevation_m; 0 with the sun below the horizon.
 void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,

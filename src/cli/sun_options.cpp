@@ -107,9 +107,8 @@ void report_frames(const std::vector<EarthFrame>& frames) {
 
 EarthModel earth_model(const SunOptions& sun) { return {sun.flat_earth, sun.refraction_coefficient}; }
 
-std::optional<EarthSun> earth_sun(const Target& target, const ResolvedSun& resolved, const SunOptions& sun,
+std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
                                   const InputOptions& input, const LightOptions& light) {
-    const Dem& dem = target.mosaic.input();
     if (sun.flat_earth || light.scale || input.force_pixel_size || !dem.georef.geotransform ||
         !crs_info(dem.georef).located)
         return std::nullopt;

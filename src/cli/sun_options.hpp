@@ -54,7 +54,7 @@ EarthModel earth_model(const SunOptions& sun);
 /// The real Earth's sun for a target under the resolved sun, or nullopt where the model is
 /// flat: --flat-earth, a DEM whose CRS is not located, or gdaldem's units (-s, a forced
 /// --pixel-size). A fixed light is seen from --lat/--lon, else from the input's centre.
-std::optional<EarthSun> earth_sun(const Target& target, const ResolvedSun& resolved, const SunOptions& sun,
+std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
                                   const InputOptions& input, const LightOptions& light);
 
 /// -v: the frames' count and the sun's range over them, on stderr.

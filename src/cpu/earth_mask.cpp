@@ -1,11 +1,13 @@
 // hillshadow::earth_shadow_mask: one SMap run per frame of the real Earth (earth.hpp), each on
 // its region's heights lowered by the frame's drop, its block's pixels written into the mask.
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/earth_frame.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
+#include "hillshadow/points.hpp"
 #include "hillshadow/tiles.hpp"
 
 namespace hillshadow {
@@ -52,6 +54,36 @@ void earth_shadow_mask(const std::vector<float>& heights, int width, int height,
         done += f.block.pixel_count();
     }
     if (options.progress) options.progress(1.0);
+}
+
+void earth_point_states(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                        const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
+                        const std::vector<EarthFrame>& frames, const ShadowOptions& options, PointEngine engine,
+                        std::vector<std::uint8_t>& states) {
+    states.assign(points.size(), kMaskNodata);
+    std::vector<std::uint8_t> part;
+    for (const EarthFrame& f : frames) {
+        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+        std::vector<std::size_t> mine;
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (status[i] == PointStatus::Ok &&
+                block.contains({int(std::lround(points[i].col)), int(std::lround(points[i].row)), 1, 1}))
+                mine.push_back(i);
+        if (mine.empty()) continue;
+        // A pixel more on every side: a point up to half a pixel beyond the block's centres
+        // interpolates its ground from the cells there, as in the whole grid.
+        const PixelWindow region = window_intersection(
+            window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), 1), PixelWindow{0, 0, width, height});
+        const std::vector<float> lowered =
+            core::lowered_region(heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
+                                 std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+        std::vector<GroundPoint> local;
+        for (std::size_t i : mine)
+            local.push_back({points[i].col - region.x0, points[i].row - region.y0, points[i].above_ground});
+        PointShadowEngine e(lowered, region.width, region.height, local, options, engine);
+        e.compute(f.canonical, part);
+        for (std::size_t k = 0; k < mine.size(); ++k) states[mine[k]] = part[k];
+    }
 }
 
 }  // namespace hillshadow

@@ -11,6 +11,7 @@
 #include "core/ray.hpp"
 #include "core/smap.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/irradiance.hpp"
 #include "sun/surface_normal.hpp"
@@ -228,7 +229,11 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     PointSeriesResult out;
     std::vector<std::uint8_t> states;
     for (const SeriesSample& s : samples) {
-        e.compute(s.light, states);
+        if (!s.frames.empty())
+            earth_point_states(heights, width, height, s.grid_x0, s.grid_y0, points, e.status(), s.frames, options,
+                               e.engine(), states);
+        else
+            e.compute(s.light, states);
         if (timeline) out.timeline.insert(out.timeline.end(), states.begin(), states.end());
         double sun[3];
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
