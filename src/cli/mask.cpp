@@ -16,27 +16,6 @@ namespace hillshadow::cli {
 
 namespace {
 
-/// The mask on the real Earth: one frame per lattice block (hillshadow/earth.hpp).
-std::vector<std::uint8_t> earth_mask(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
-                                     const ShadowOptions& options) {
-    const EarthModel model = earth_model(o.sun);
-    const double max_distance = o.tiles.max_distance.value_or(0.0);
-    const Georef georef = in.target.mosaic.input().georef;
-    const PixelWindow target = in.target.window;
-    const double lowest = lowest_valid(in.target.dem.heights);
-    const auto frames_for = [&](double highest) {
-        return earth_frames(georef, target, sun, model, in.light, lowest, highest, max_distance);
-    };
-    const ContextGrid g = context_grid(
-        in.target, [&](double, double highest) { return earth_frames_region(frames_for(highest)); }, o.tiles, 0,
-        o.sun.verbose);
-    const std::vector<EarthFrame> frames = frames_for(highest_valid(g.grid.heights));
-    if (o.sun.verbose) report_frames(frames);
-    std::vector<std::uint8_t> mask;
-    earth_shadow_mask(g.grid.heights, g.grid.width, g.grid.height, g.x0, g.y0, g.target, frames, options, mask);
-    return mask;
-}
-
 int run_mask(const ShadingCommandOptions& o, double above_ground) {
     ShadingInput in = prepare_shading(o, /*default_light=*/false);
     Progress progress(o.engine.quiet);
@@ -44,7 +23,7 @@ int run_mask(const ShadingCommandOptions& o, double above_ground) {
     options.progress = progress.callback();
     options.above_ground = above_ground;
     if (const std::optional<EarthSun> sun = earth_sun(in.target.mosaic.input(), in.sun, o.sun, o.input, o.light)) {
-        std::vector<std::uint8_t> mask = earth_mask(o, in, *sun, options);
+        std::vector<std::uint8_t> mask = std::move(earth_cast_shadows(o, in, *sun, options, 0).mask);
         progress.finish();
         const OutputRaster raster =
             OutputRaster::byte_band(in.target.window.width, in.target.window.height, std::move(mask), kMaskNodata);

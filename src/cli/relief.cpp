@@ -89,18 +89,20 @@ std::vector<std::vector<std::uint8_t>> cast_shadows(const ContextGrid& g, const 
     return masks;
 }
 
-/// The shading of the target: gdaldem's 3x3 window takes the target's edge pixels' neighbours
-/// from the context, so a tile's edges shade as the same pixels of the whole mosaic do.
+/// The shading of `target` (a window of the grid): gdaldem's 3x3 window takes the target's edge
+/// pixels' neighbours from the grid around it, so a tile's edges shade as the same pixels of the
+/// whole mosaic do.
 template <typename T, typename Shade>
-std::vector<T> shade_target(const ContextGrid& g, const std::vector<std::vector<std::uint8_t>>& masks, Shade&& shade) {
-    const PixelWindow all{0, 0, g.grid.width, g.grid.height};
-    const PixelWindow area = window_intersection(window_grown(g.target, 1), all);
-    const PixelWindow target_in_area{g.target.x0 - area.x0, g.target.y0 - area.y0, g.target.width, g.target.height};
+std::vector<T> shade_target(const std::vector<float>& grid, int gw, int gh, const PixelWindow& target,
+                            const std::vector<std::vector<std::uint8_t>>& masks, Shade&& shade) {
+    const PixelWindow all{0, 0, gw, gh};
+    const PixelWindow area = window_intersection(window_grown(target, 1), all);
+    const PixelWindow target_in_area{target.x0 - area.x0, target.y0 - area.y0, target.width, target.height};
     // The masks cover the target; the neighbours around it are shaded and then cut away.
     std::vector<std::vector<std::uint8_t>> area_masks;
     std::vector<const std::uint8_t*> shadows;
     for (const auto& m : masks) {
-        if (area == g.target) {
+        if (area == target) {
             shadows.push_back(m.data());
             continue;
         }
@@ -108,23 +110,54 @@ std::vector<T> shade_target(const ContextGrid& g, const std::vector<std::vector<
         paste_grid(m, target_in_area, area_masks.back(), area.width);
         shadows.push_back(area_masks.back().data());
     }
-    const std::vector<float> heights = area == all ? std::vector<float>() : crop_grid(g.grid.heights, g.grid.width, area);
-    std::vector<T> shaded = shade(area == all ? g.grid.heights : heights, area.width, area.height, shadows);
-    return area == g.target ? shaded : crop_grid(shaded, area.width, target_in_area);
+    const std::vector<float> heights = area == all ? std::vector<float>() : crop_grid(grid, gw, area);
+    std::vector<T> shaded = shade(area == all ? grid : heights, area.width, area.height, shadows);
+    return area == target ? shaded : crop_grid(shaded, area.width, target_in_area);
+}
+
+/// The relief of `target` (a window of the grid): float shading in 0..1 for EXR, else gdaldem's
+/// Byte 1..255 with 0 = nodata.
+OutputRaster relief_of(const std::vector<float>& grid, int gw, int gh, const PixelWindow& target, const ReliefOptions& o,
+                       const HillshadeParams& p, const std::vector<std::vector<std::uint8_t>>& masks) {
+    const int w = target.width, h = target.height;
+    if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR)
+        return OutputRaster::floats(w, h, shade_target<float>(grid, gw, gh, target, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
+                                        return hillshade_float(heights, aw, ah, p, s, o.shadow_strength);
+                                    }));
+    return OutputRaster::byte_band(w, h, shade_target<std::uint8_t>(grid, gw, gh, target, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
+                                       return hillshade_byte(heights, aw, ah, p, s, o.shadow_strength);
+                                   }),
+                                   0);
 }
 
 OutputRaster relief_raster(const ContextGrid& g, const ReliefOptions& o, const HillshadeParams& p,
                            const std::vector<std::vector<std::uint8_t>>& masks) {
-    const int w = g.target.width, h = g.target.height;
-    if (resolve_output_format(o.output.format, o.output.path) == OutputFormat::EXR)  // shading in 0..1
-        return OutputRaster::floats(w, h, shade_target<float>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
-                                        return hillshade_float(heights, aw, ah, p, s, o.shadow_strength);
-                                    }));
-    // gdaldem's Byte: 1..255, 0 = nodata.
-    return OutputRaster::byte_band(w, h, shade_target<std::uint8_t>(g, masks, [&](const auto& heights, int aw, int ah, const auto& s) {
-                                       return hillshade_byte(heights, aw, ah, p, s, o.shadow_strength);
-                                   }),
-                                   0);
+    return relief_of(g.grid.heights, g.grid.width, g.grid.height, g.target, o, p, masks);
+}
+
+/// The relief on the real Earth: each frame's block shaded under its own sun (the frame
+/// anchor's), with the real Earth's cast shadows, so that a block shades the same in a tile
+/// and in its mosaic. ground_metres: the shading's resolutions are ground metres (a geographic
+/// DEM), which are the frame's too.
+OutputRaster earth_relief(const EarthShadows& e, const ReliefOptions& o, const HillshadeParams& p, bool ground_metres) {
+    const ContextGrid& g = e.grid;
+    OutputRaster out = relief_raster(g, o, p, {e.mask});  // every pixel is then overwritten
+    for (const EarthFrame& f : e.frames) {
+        const PixelWindow block{f.block.x0 - g.x0, f.block.y0 - g.y0, f.block.width, f.block.height};
+        const PixelWindow in_target{block.x0 - g.target.x0, block.y0 - g.target.y0, block.width, block.height};
+        HillshadeParams pf = p;
+        pf.azimuth_deg = f.light.azimuth_deg;
+        pf.altitude_deg = f.light.altitude_deg;
+        if (ground_metres) {
+            pf.ewres = f.light.pixel_size_x;
+            pf.nsres = -f.light.pixel_size_y;
+        }
+        const OutputRaster part =
+            relief_of(g.grid.heights, g.grid.width, g.grid.height, block, o, pf, {crop_grid(e.mask, g.target.width, in_target)});
+        if (!out.bands_u8.empty()) paste_grid(part.bands_u8[0], in_target, out.bands_u8[0], g.target.width);
+        else paste_grid(part.bands_f32[0], in_target, out.bands_f32[0], g.target.width);
+    }
+    return out;
 }
 
 int run_relief(const ReliefOptions& o) {
@@ -134,8 +167,20 @@ int run_relief(const ReliefOptions& o) {
     ShadingInput in = prepare_shading(o, /*default_light=*/true, peak);
     const HillshadeParams params = shading_params(in.target.dem, o, in.sun, in.light);
     const std::vector<LightParams> lights = lights_of(o, params, in.light);
-    const ContextGrid g = context_grid(in.target, lights, o.tiles, /*margin=*/1, o.sun.verbose);
     Progress progress(o.engine.quiet);
+    // A sun from the clock: the real Earth's shadows and each frame's own sun for the shading;
+    // a fixed light stays gdaldem's geometry.
+    const std::optional<EarthSun> earth =
+        in.sun.unix_seconds && lights.size() == 1 ? earth_sun(in.target.mosaic.input(), in.sun, o.sun, o.input, o.light)
+                                                  : std::nullopt;
+    if (earth) {
+        const EarthShadows shadows = earth_cast_shadows(o, in, *earth, shadow_options(o.engine), /*margin=*/1);
+        const OutputRaster raster = earth_relief(shadows, o, params, in.target.dem.georef.geographic);
+        progress.finish();
+        write_raster(o.output.path, raster, in.target.dem.georef, write_options(o.output));
+        return 0;
+    }
+    const ContextGrid g = context_grid(in.target, lights, o.tiles, /*margin=*/1, o.sun.verbose);
     const auto masks = cast_shadows(g, o, lights, progress);
     const OutputRaster raster = relief_raster(g, o, params, masks);
     progress.finish();

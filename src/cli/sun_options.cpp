@@ -92,6 +92,27 @@ SunRequest sun_request(const SunOptions& sun) {
     return r;
 }
 
+EarthShadows earth_cast_shadows(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
+                                const ShadowOptions& options, int margin) {
+    const EarthModel model = earth_model(o.sun);
+    const double max_distance = o.tiles.max_distance.value_or(0.0);
+    const Georef georef = in.target.mosaic.input().georef;
+    const PixelWindow target = in.target.window;
+    const double lowest = lowest_valid(in.target.dem.heights);
+    const auto frames_for = [&](double highest) {
+        return earth_frames(georef, target, sun, model, in.light, lowest, highest, max_distance);
+    };
+    EarthShadows r;
+    r.grid = context_grid(
+        in.target, [&](double, double highest) { return earth_frames_region(frames_for(highest)); }, o.tiles, margin,
+        o.sun.verbose);
+    r.frames = frames_for(highest_valid(r.grid.grid.heights));
+    if (o.sun.verbose) report_frames(r.frames);
+    const ContextGrid& g = r.grid;
+    earth_shadow_mask(g.grid.heights, g.grid.width, g.grid.height, g.x0, g.y0, g.target, r.frames, options, r.mask);
+    return r;
+}
+
 void report_frames(const std::vector<EarthFrame>& frames) {
     double lo = 90, hi = -90, az_lo = 360, az_hi = 0;
     for (const EarthFrame& f : frames) {

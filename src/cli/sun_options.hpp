@@ -57,6 +57,18 @@ EarthModel earth_model(const SunOptions& sun);
 std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
                                   const InputOptions& input, const LightOptions& light);
 
+/// The cast shadows of a shading command's target on the real Earth: the grid read around it
+/// (its frames' regions, `margin` pixels more around the target) and the target's mask.
+struct EarthShadows {
+    ContextGrid grid;
+    std::vector<std::uint8_t> mask;
+    std::vector<EarthFrame> frames;
+};
+struct ShadingCommandOptions;
+struct ShadingInput;
+EarthShadows earth_cast_shadows(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
+                                const ShadowOptions& options, int margin);
+
 /// -v: the frames' count and the sun's range over them, on stderr.
 void report_frames(const std::vector<EarthFrame>& frames);
 

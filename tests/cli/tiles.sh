@@ -85,6 +85,8 @@ for solar in 6.4 10 17.6; do
   run_tiles "mask real Earth --time $when" list mask --time "$when"
   compare_whole "mask real Earth --time $when (tile list)" mask --time "$when"
 done
+run_tiles "relief real Earth" vrt relief --time "$when" -compute_edges
+compare_whole "relief --time $when, the real Earth's cast shadows (VRT context)" relief --time "$when" -compute_edges
 run_tiles "mask real Earth fixed light" vrt mask --azimuth 100 --altitude 3 --lat 44 --lon 5
 compare_whole "mask real Earth --azimuth 100 --altitude 3 seen from 44 N 5 E (VRT context)" mask --azimuth 100 --altitude 3 --lat 44 --lon 5
 

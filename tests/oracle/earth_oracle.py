@@ -332,6 +332,8 @@ def parse():
     p.add_argument("--step-px", type=float, default=0.25, help="step, in smaller ground pixels")
     p.add_argument("--tie", type=float, default=0.5, help="tie tolerance on |clearance|, m")
     p.add_argument("--max-disagree-beyond-tie", type=int, help="exit 1 above this many")
+    p.add_argument("--min-disagree-beyond-tie", type=int,
+                   help="exit 1 below this many (a model the oracle must refute, e.g. --engine-flat)")
     p.add_argument("--json", action="store_true")
     p.add_argument("--row", action="store_true", help="one Markdown table row (scripts/earth-gap.sh)")
     p.add_argument("--dump", help="write cols, rows, min clearance, mask values to this .npz")
@@ -416,8 +418,9 @@ def main():
     else:
         for k, v in res.items():
             print(f"{k:24s} {v}")
-    lim = args.max_disagree_beyond_tie
-    sys.exit(1 if lim is not None and res["disagree_beyond_tie"] > lim else 0)
+    lim, least = args.max_disagree_beyond_tie, args.min_disagree_beyond_tie
+    beyond = res["disagree_beyond_tie"]
+    sys.exit(1 if (lim is not None and beyond > lim) or (least is not None and beyond < least) else 0)
 
 
 if __name__ == "__main__":
