@@ -82,6 +82,20 @@ for az in 315 330 150 100 60; do
   echo "     az $az: gdaldem $g_s s, mask $m_s s: $(python3 -c "print(f'{$m_s / $g_s:.2f}x')")"
 done
 
+# The real Earth (the default for these located DEMs) against its own --flat-earth run.
+echo "   the real Earth against --flat-earth (best of 5, interleaved; targets <= 1.15x):"
+for dem in "$fbm" $largest; do
+  for alt in 5 15; do
+    { read -r f_s _; read -r e_s _; } < <(scripts/measure.py 5 $hs mask "$dem" "$work/flat.tif" -az 100 -alt $alt -q --flat-earth \
+      :: $hs mask "$dem" "$work/earth.tif" -az 100 -alt $alt -q)
+    echo "     $(basename "$dem") mask az 100 alt $alt: flat $f_s s, real Earth $e_s s ($($hs mask "$dem" "$work/earth.tif" -az 100 -alt $alt -q -v 2>&1 | grep -o '[0-9]* frames')): $(python3 -c "print(f'{$e_s / $f_s:.2f}x')")"
+  done
+done
+day=(--date 2026-06-21 --tz America/Chicago --step 30m --products sunhours,firstlight,lastlight -q)
+{ read -r f_s _; read -r e_s _; } < <(scripts/measure.py 2 $hs series "$fbm" "${day[@]}" -o "$work/flat_day" --flat-earth \
+  :: $hs series "$fbm" "${day[@]}" -o "$work/earth_day")
+echo "     $(basename "$fbm") a day at 30-minute steps: flat $f_s s, real Earth $e_s s: $(python3 -c "print(f'{$e_s / $f_s:.2f}x')")"
+
 fbm_pixels=$((2048 * 2048))
 echo
 echo "== 3. relief on $(basename "$fbm") (best of 5, runs interleaved): ratio to gdaldem hillshade with the same light"

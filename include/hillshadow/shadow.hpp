@@ -16,6 +16,12 @@
 //   anywhere in a larger grid gives bit-identical samples, so a tile computed with its
 //   surroundings as context equals the same pixels of the whole mosaic's run.
 //
+// The real Earth (include/hillshadow/earth.hpp, the command line's default for located DEMs)
+// is this same definition run in frames: per block of a lattice anchored to the CRS, the
+// heights lowered by the Earth's curvature below the block's tangent plane and the light of the
+// sun's local direction at the block's anchor. --flat-earth is this definition on the raw
+// heights under one light.
+//
 // Conventions: masks are row-major in the original raster's layout; threads = 0 uses the
 // default (set_default_threads: every core unless changed); progress callbacks receive a
 // fraction in [0, 1] from the calling thread.
