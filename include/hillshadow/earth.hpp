@@ -15,7 +15,8 @@
 //   the ellipsoid's meridian and prime-vertical radii at A (Euler: the normal section's
 //   curvature), K the refraction coefficient, z the exaggeration. A pixel of the block is in
 //   shadow when the reference ray cast of shadow.hpp, with the light of alpha_A and the grid
-//   azimuth at A, on the lowered heights h~, says so. A ray that leaves the block keeps its
+//   azimuth at A, on the lowered heights h~, says so, or when the sun is below the pixel's own
+//   horizon (core::sun_above_horizon: the flat model's altitude <= 0, per pixel). A ray that leaves the block keeps its
 //   block's frame: rays are parallel in it, as the sun's are in Earth-centred coordinates.
 //
 // Why this is the real Earth (derivation, core/earth_frame.cpp): on a sphere of radius R the

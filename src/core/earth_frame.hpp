@@ -24,6 +24,20 @@ struct DropForm {
     double at(double dc, double dr) const { return cc * dc * dc + 2.0 * cr * dc * dr + rr * dr * dr; }
 };
 
+/// Whether the sun stands above the horizon of a point at offset (dc, dr) from the anchor: the
+/// ray, rising s per step of (sx, sy) pixels toward the light, climbs faster than the point's own
+/// tangent plane, which in the lowered frame falls by the drop's gradient there:
+///     s > -grad drop . (sx, sy) = -2 (cc dc sx + cr (dc sy + dr sx) + rr dr sy).
+/// The real Earth's counterpart of the flat model's "altitude <= 0: shadow", pixel by pixel.
+inline bool sun_above_horizon(const DropForm& d, double dc, double dr, double sx, double sy, double s) {
+    return s + 2.0 * (d.cc * dc * sx + d.cr * (dc * sy + dr * sx) + d.rr * dr * sy) > 0.0;
+}
+
+/// The step toward the light, in original pixels (columns, rows), of one canonical v-step.
+struct PixelStep {
+    double dx = 0, dy = 0;
+};
+
 /// The heights of `region` (a window inside the width-wide grid `h`) lowered by the drop
 /// around the anchor (grid coordinates): h~ = float(h - drop(c - anchor_col, r - anchor_row)).
 /// Offsets are integers, so the same cell and anchor give the same h~ in any grid that holds

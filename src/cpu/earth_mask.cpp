@@ -16,6 +16,27 @@ namespace {
 
 PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y0 + dy, w.width, w.height}; }
 
+/// One canonical v-step toward the light in original pixels: (u, v) moves by (-Lu, -1), undone
+/// through the octant's flips and transposition (light.hpp).
+core::PixelStep light_step(const CanonicalLight& l) {
+    const double du = l.octant.flip_u ? l.Lu : -l.Lu, dv = l.octant.flip_v ? 1.0 : -1.0;
+    return l.octant.transpose ? core::PixelStep{dv, du} : core::PixelStep{du, dv};
+}
+
+/// Shadow wherever the sun is below the pixel's own horizon (core::sun_above_horizon): near
+/// sunrise a frame's anchor may see the sun while pixels of its block do not.
+void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input, std::vector<std::uint8_t>& part) {
+    if (f.canonical.below_horizon) return;
+    const core::PixelStep st = light_step(f.canonical);
+    const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+    for (int r = 0; r < block_in_input.height; ++r)
+        for (int c = 0; c < block_in_input.width; ++c) {
+            std::uint8_t& m = part[std::size_t(r) * block_in_input.width + c];
+            const double dc = double(block_in_input.x0 + c) - f.anchor_col, dr = double(block_in_input.y0 + r) - f.anchor_row;
+            if (m == kMaskLit && !core::sun_above_horizon(drop, dc, dr, st.dx, st.dy, f.canonical.s)) m = kMaskShadow;
+        }
+}
+
 /// One frame's part of the mask: its block's pixels, computed on its lowered region.
 void frame_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                 const EarthFrame& f, const ShadowOptions& options, std::vector<std::uint8_t>& out) {
@@ -28,6 +49,7 @@ void frame_mask(const std::vector<float>& heights, int width, int height, int gr
                                                             std::int64_t(f.anchor_row) - grid_y0, drop);
     ShadowEngine engine(lowered, region.width, region.height, options);
     engine.compute(f.canonical, moved(block, -region.x0, -region.y0), out);
+    shade_below_horizon(f, f.block, out);
 }
 
 }  // namespace
@@ -82,7 +104,14 @@ void earth_point_states(const std::vector<float>& heights, int width, int height
             local.push_back({points[i].col - region.x0, points[i].row - region.y0, points[i].above_ground});
         PointShadowEngine e(lowered, region.width, region.height, local, options, engine);
         e.compute(f.canonical, part);
-        for (std::size_t k = 0; k < mine.size(); ++k) states[mine[k]] = part[k];
+        const core::PixelStep st = light_step(f.canonical);
+        const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+        for (std::size_t k = 0; k < mine.size(); ++k) {
+            const GroundPoint& p = points[mine[k]];
+            const double dc = p.col + grid_x0 - f.anchor_col, dr = p.row + grid_y0 - f.anchor_row;
+            const bool up = f.canonical.below_horizon || core::sun_above_horizon(drop, dc, dr, st.dx, st.dy, f.canonical.s);
+            states[mine[k]] = part[k] == kMaskLit && !up ? kMaskShadow : part[k];
+        }
     }
 }
 
