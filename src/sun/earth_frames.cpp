@@ -181,10 +181,15 @@ EarthFrame frame_of(const sun::Crs& crs, const std::array<double, 6>& gt, const 
     f.region = f.block;
     if (f.canonical.below_horizon) return f;
     const double slope = std::tan(f.light.altitude_deg * kDeg) * units_per_m / base.z_factor;
-    double reach = core::curved_reach_m(highest - lowest, slope, k / std::max(p.M, p.N), k / std::min(p.M, p.N),
-                                        farthest_m(p, b.part, a.col, a.row));
-    if (max_distance_m > 0) reach = std::min(reach, max_distance_m + farthest_m(p, b.part, a.col, a.row));
-    f.region = shadow_context_window(b.part, f.canonical, steps_for_distance(f.light, f.canonical, reach));
+    const double rho = farthest_m(p, b.part, a.col, a.row), lambda_max = k / std::min(p.M, p.N);
+    double reach = core::curved_reach_m(highest - lowest, slope, k / std::max(p.M, p.N), lambda_max, rho);
+    // The flat bound in the lowered frame, from the pixel itself: no lowered cell is above the
+    // highest terrain, no pixel of the part is lowered by more than lambda_max rho^2. Tighter
+    // than the curved one for a high sun over a block much larger than the part.
+    if (slope > 0) reach = std::min(reach, (std::max(0.0, highest - lowest) + lambda_max * rho * rho) / slope);
+    if (max_distance_m > 0) reach = std::min(reach, max_distance_m + rho);
+    // One step more than the distance: a sample at the bound itself is a tie the ray cast may round either way.
+    f.region = shadow_context_window(b.part, f.canonical, steps_for_distance(f.light, f.canonical, reach) + 1);
     return f;
 }
 

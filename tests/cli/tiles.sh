@@ -81,7 +81,7 @@ compare_whole "relief -multidirectional, no -compute_edges (tile list)" relief -
 lon=$(gdalinfo -json "$out/src.tif" | python3 -c 'import json,sys
 c=json.load(sys.stdin)["wgs84Extent"]["coordinates"][0]; print(sum(p[0] for p in c[:4]) / 4)')
 for solar in 6.4 10 17.6; do
-  when=$(python3 -c "import sys; m=round(($solar - $lon / 15) * 60); print('2026-03-20T%02d:%02dZ' % (m // 60, m % 60))")
+  when=$(python3 -c "import sys; m=round(($solar - $lon / 15) * 60) % 1440; print('2026-03-20T%02d:%02dZ' % (m // 60, m % 60))")
   run_tiles "mask real Earth --time $when" list mask --time "$when"
   compare_whole "mask real Earth --time $when (tile list)" mask --time "$when"
 done
