@@ -38,6 +38,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -103,6 +104,28 @@ PixelWindow earth_frames_region(const std::vector<EarthFrame>& frames);
 void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask);
+
+/// earth_shadow_mask for many instants on one grid (a day series): keeps each block's lowered
+/// heights and its ShadowEngine (canonical copy, SMap buffers) while the block's frame keeps
+/// its anchor and region, as a day's frames do away from sunrise and sunset when their regions
+/// are the day's union. The heights must outlive it. Same results as earth_shadow_mask.
+class EarthShadowEngine {
+public:
+    /// @exception Error  the grid does not match its size.
+    EarthShadowEngine(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                      const ShadowOptions& options);
+    ~EarthShadowEngine();
+    EarthShadowEngine(const EarthShadowEngine&) = delete;
+    EarthShadowEngine& operator=(const EarthShadowEngine&) = delete;
+
+    void compute(const std::vector<EarthFrame>& frames, const PixelWindow& target, std::vector<std::uint8_t>& mask);
+
+private:
+    struct Cached;  // a block's lowered region and engine (src/cpu/earth_mask.cpp)
+    struct State;
+    Cached& cached(const EarthFrame& f, const ShadowOptions& options);
+    std::unique_ptr<State> state_;
+};
 
 /// Shadow states of points (points.hpp's conventions, in the grid's pixel coordinates) under
 /// frames covering them (earth_frames of the grid's window): each point in the frame of the

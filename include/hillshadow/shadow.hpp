@@ -82,6 +82,9 @@ public:
     ShadowEngine(const ShadowEngine&) = delete;
     ShadowEngine& operator=(const ShadowEngine&) = delete;
 
+    /// Replaces the progress callback of the computations that follow (may be empty).
+    void set_progress(std::function<void(double)> progress);
+
     /// The mask for one light, written into mask (resized to width*height).
     void compute(const CanonicalLight& light, std::vector<std::uint8_t>& mask);
 

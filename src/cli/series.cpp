@@ -327,12 +327,23 @@ int run_series_command(const SeriesOptions& o) {
               : context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
     if (earth) {
         const double highest = highest_valid(grid.grid.heights);
+        std::map<std::pair<int, int>, PixelWindow> reach;  // each block's region over the run
         for (DayPlan& d : days)
             for (SeriesSample& s : d.samples) {
                 s.frames = earth->frames_at(s.unix_seconds, lowest, highest);
                 s.grid_x0 = grid.x0;
                 s.grid_y0 = grid.y0;
+                for (const EarthFrame& f : s.frames) {
+                    PixelWindow& r = reach[{f.block.x0, f.block.y0}];
+                    r = window_union(r, f.region);
+                }
             }
+        // One region per block for the whole run (it holds every sample's reach, so no answer
+        // changes): the block's lowered heights and engine then serve every sample whose
+        // frame keeps its anchor (EarthShadowEngine).
+        for (DayPlan& d : days)
+            for (SeriesSample& s : d.samples)
+                for (EarthFrame& f : s.frames) f.region = reach[{f.block.x0, f.block.y0}];
     }
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;

@@ -29,8 +29,11 @@ struct DropForm {
 /// tangent plane, which in the lowered frame falls by the drop's gradient there:
 ///     s > -grad drop . (sx, sy) = -2 (cc dc sx + cr (dc sy + dr sx) + rr dr sy).
 /// The real Earth's counterpart of the flat model's "altitude <= 0: shadow", pixel by pixel.
+inline double horizon_clearance(const DropForm& d, double dc, double dr, double sx, double sy, double s) {
+    return s + 2.0 * (d.cc * dc * sx + d.cr * (dc * sy + dr * sx) + d.rr * dr * sy);
+}
 inline bool sun_above_horizon(const DropForm& d, double dc, double dr, double sx, double sy, double s) {
-    return s + 2.0 * (d.cc * dc * sx + d.cr * (dc * sy + dr * sx) + d.rr * dr * sy) > 0.0;
+    return horizon_clearance(d, dc, dr, sx, sy, s) > 0.0;
 }
 
 /// The step toward the light, in original pixels (columns, rows), of one canonical v-step.

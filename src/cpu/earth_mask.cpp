@@ -2,6 +2,8 @@
 // its region's heights lowered by the frame's drop, its block's pixels written into the mask.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "core/earth_frame.hpp"
@@ -29,6 +31,15 @@ void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input,
     if (f.canonical.below_horizon) return;
     const core::PixelStep st = light_step(f.canonical);
     const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+    // The clearance is linear in the pixel's offset: when the block's four corners clear by far
+    // more than rounding, every pixel of it does, whatever part of the block a run holds.
+    bool all_up = true;
+    for (int r : {0, block_in_input.height - 1})
+        for (int c : {0, block_in_input.width - 1})
+            all_up = all_up && core::horizon_clearance(drop, double(block_in_input.x0 + c) - f.anchor_col,
+                                                       double(block_in_input.y0 + r) - f.anchor_row, st.dx, st.dy,
+                                                       f.canonical.s) > 1e-9 * f.canonical.s;
+    if (all_up) return;
     for (int r = 0; r < block_in_input.height; ++r)
         for (int c = 0; c < block_in_input.width; ++c) {
             std::uint8_t& m = part[std::size_t(r) * block_in_input.width + c];
@@ -37,45 +48,85 @@ void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input,
         }
 }
 
-/// One frame's part of the mask: its block's pixels, computed on its lowered region.
-void frame_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
-                const EarthFrame& f, const ShadowOptions& options, std::vector<std::uint8_t>& out) {
-    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
-    const PixelWindow region = window_intersection(window_union(moved(f.region, -grid_x0, -grid_y0), block),
-                                                   PixelWindow{0, 0, width, height});
-    if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
-    const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
-    const std::vector<float> lowered = core::lowered_region(heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
-                                                            std::int64_t(f.anchor_row) - grid_y0, drop);
-    ShadowEngine engine(lowered, region.width, region.height, options);
-    engine.compute(f.canonical, moved(block, -region.x0, -region.y0), out);
-    shade_below_horizon(f, f.block, out);
-}
-
 }  // namespace
 
-void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
-                       const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
-                       std::vector<std::uint8_t>& mask) {
+/// A block's lowered region and its engine, kept while the block's anchor and region stay.
+struct EarthShadowEngine::Cached {
+    int anchor_col = 0, anchor_row = 0;
+    PixelWindow region;  ///< grid coordinates
+    std::vector<float> lowered;
+    std::unique_ptr<ShadowEngine> engine;
+};
+
+struct EarthShadowEngine::State {
+    const std::vector<float>& heights;
+    int width, height, grid_x0, grid_y0;
+    ShadowOptions options;
+    std::map<std::pair<int, int>, Cached> blocks;  ///< by the block's origin (input grid)
+};
+
+
+
+EarthShadowEngine::EarthShadowEngine(const std::vector<float>& heights, int width, int height, int grid_x0,
+                                     int grid_y0, const ShadowOptions& options)
+    : state_(std::make_unique<State>(State{heights, width, height, grid_x0, grid_y0, options, {}})) {
+    if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
+        throw Error("earth_shadow_mask: the height grid does not match its size");
+}
+
+EarthShadowEngine::~EarthShadowEngine() = default;
+
+/// The block's lowered region and engine for this frame: the cached ones when the frame has
+/// the same anchor and region (a day's samples away from sunrise), else new ones.
+EarthShadowEngine::Cached& EarthShadowEngine::cached(const EarthFrame& f, const ShadowOptions& options) {
+    State& st = *state_;
+    const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
+    const PixelWindow region = window_intersection(window_union(moved(f.region, -st.grid_x0, -st.grid_y0), block),
+                                                   PixelWindow{0, 0, st.width, st.height});
+    if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
+    Cached& c = st.blocks[{f.block.x0, f.block.y0}];
+    if (c.engine && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
+    c.engine.reset();
+    c.anchor_col = f.anchor_col;
+    c.anchor_row = f.anchor_row;
+    c.region = region;
+    c.lowered = core::lowered_region(st.heights, st.width, region, std::int64_t(f.anchor_col) - st.grid_x0,
+                                     std::int64_t(f.anchor_row) - st.grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+    c.engine = std::make_unique<ShadowEngine>(c.lowered, c.region.width, c.region.height, options);
+    return c;
+}
+
+void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const PixelWindow& target,
+                                std::vector<std::uint8_t>& mask) {
+    State& st = *state_;
     mask.assign(target.pixel_count(), kMaskNodata);
     std::size_t done = 0, total = 0;
     for (const EarthFrame& f : frames) total += f.block.pixel_count();
     std::vector<std::uint8_t> part;
     for (const EarthFrame& f : frames) {
-        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+        const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
         if (!target.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the target");
-        ShadowOptions o = options;
-        if (options.progress)
+        ShadowOptions o = st.options;
+        if (st.options.progress)
             o.progress = [&, n = f.block.pixel_count()](double x) {
-                options.progress((double(done) + x * double(n)) / double(std::max<std::size_t>(total, 1)));
+                st.options.progress((double(done) + x * double(n)) / double(std::max<std::size_t>(total, 1)));
             };
-        frame_mask(heights, width, height, grid_x0, grid_y0, f, o, part);
+        Cached& c = cached(f, o);
+        c.engine->set_progress(o.progress);
+        c.engine->compute(f.canonical, moved(block, -c.region.x0, -c.region.y0), part);
+        shade_below_horizon(f, f.block, part);
         for (int r = 0; r < block.height; ++r)
             std::copy_n(part.data() + std::size_t(r) * block.width, block.width,
                         mask.data() + std::size_t(block.y0 - target.y0 + r) * target.width + (block.x0 - target.x0));
         done += f.block.pixel_count();
     }
-    if (options.progress) options.progress(1.0);
+    if (st.options.progress) st.options.progress(1.0);
+}
+
+void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                       const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
+                       std::vector<std::uint8_t>& mask) {
+    EarthShadowEngine(heights, width, height, grid_x0, grid_y0, options).compute(frames, target, mask);
 }
 
 void earth_point_states(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "hillshadow/error.hpp"
@@ -222,15 +223,17 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     ShadowOptions quiet = options;
     quiet.progress = nullptr;  // progress is per sample here
     ShadowEngine engine(heights, width, height, quiet);
+    std::unique_ptr<EarthShadowEngine> earth;  // for samples with frames (the real Earth)
     const int total = int(samples.size());
     std::vector<std::vector<std::uint8_t>> masks(beam ? kBeamBatch : 1);
     std::vector<BatchedSample> batch;
     for (int k = 0; k < total; ++k) {
         std::vector<std::uint8_t>& mask = masks[batch.size()];
         const SeriesSample& s = samples[k];
-        if (!s.frames.empty())
-            earth_shadow_mask(heights, width, height, s.grid_x0, s.grid_y0, target, s.frames, quiet, mask);
-        else
+        if (!s.frames.empty()) {
+            if (!earth) earth = std::make_unique<EarthShadowEngine>(heights, width, height, s.grid_x0, s.grid_y0, quiet);
+            earth->compute(s.frames, target, mask);
+        } else
             engine.compute(s.light, target, mask);
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);

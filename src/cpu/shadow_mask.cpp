@@ -62,6 +62,8 @@ ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int hei
 
 ShadowEngine::~ShadowEngine() { delete state_; }
 
+void ShadowEngine::set_progress(std::function<void(double)> progress) { state_->options.progress = std::move(progress); }
+
 void ShadowEngine::compute(const CanonicalLight& light, std::vector<std::uint8_t>& mask) {
     compute(light, PixelWindow{0, 0, state_->width, state_->height}, mask);
 }
