@@ -92,9 +92,11 @@ for dem in "$fbm" $largest; do
   done
 done
 day=(--date 2026-06-21 --tz America/Chicago --step 30m --products sunhours,firstlight,lastlight -q)
-{ read -r f_s _; read -r e_s _; } < <(scripts/measure.py 2 $hs series "$fbm" "${day[@]}" -o "$work/flat_day" --flat-earth \
-  :: $hs series "$fbm" "${day[@]}" -o "$work/earth_day")
-echo "     $(basename "$fbm") a day at 30-minute steps: flat $f_s s, real Earth $e_s s: $(python3 -c "print(f'{$e_s / $f_s:.2f}x')")"
+for dem in "$fbm" $largest; do
+  { read -r f_s _; read -r e_s _; } < <(scripts/measure.py 2 $hs series "$dem" "${day[@]}" -o "$work/flat_day" --flat-earth \
+    :: $hs series "$dem" "${day[@]}" -o "$work/earth_day")
+  echo "     $(basename "$dem") a day at 30-minute steps: flat $f_s s, real Earth $e_s s: $(python3 -c "print(f'{$e_s / $f_s:.2f}x')")"
+done
 
 fbm_pixels=$((2048 * 2048))
 echo

@@ -246,6 +246,9 @@ struct EarthSeries {
     }
 };
 
+/// The grid's pixels in the input grid.
+PixelWindow grid_window(const ContextGrid& g) { return {g.x0, g.y0, g.grid.width, g.grid.height}; }
+
 /// The real Earth for this series, or nullopt where the model is flat (as mask's earth_sun).
 std::optional<EarthSeries> earth_series(const Target& target, const SeriesOptions& o, const SunContext& sun) {
     ResolvedSun clock;
@@ -327,23 +330,31 @@ int run_series_command(const SeriesOptions& o) {
               : context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
     if (earth) {
         const double highest = highest_valid(grid.grid.heights);
-        std::map<std::pair<int, int>, PixelWindow> reach;  // each block's region over the run
+        // Each block's region over the run, and the largest of a single sample.
+        std::map<std::pair<int, int>, std::pair<PixelWindow, std::size_t>> reach;
         for (DayPlan& d : days)
             for (SeriesSample& s : d.samples) {
                 s.frames = earth->frames_at(s.unix_seconds, lowest, highest);
                 s.grid_x0 = grid.x0;
                 s.grid_y0 = grid.y0;
                 for (const EarthFrame& f : s.frames) {
-                    PixelWindow& r = reach[{f.block.x0, f.block.y0}];
+                    auto& [r, largest] = reach[{f.block.x0, f.block.y0}];
                     r = window_union(r, f.region);
+                    largest = std::max(largest, window_intersection(f.region, grid_window(grid)).pixel_count());
                 }
             }
-        // One region per block for the whole run (it holds every sample's reach, so no answer
-        // changes): the block's lowered heights and engine then serve every sample whose
-        // frame keeps its anchor (EarthShadowEngine).
+        // One region per block for the whole run where it costs little more than a sample's
+        // (it holds every sample's reach, so no answer changes): the block's lowered heights
+        // and engine then serve every sample whose frame keeps its anchor (EarthShadowEngine).
+        // Where the sun's path makes the union much larger (small blocks, long reaches), each
+        // sample keeps its own region: an SMap over the union would cost more than the copies.
         for (DayPlan& d : days)
             for (SeriesSample& s : d.samples)
-                for (EarthFrame& f : s.frames) f.region = reach[{f.block.x0, f.block.y0}];
+                for (EarthFrame& f : s.frames) {
+                    const auto& [r, largest] = reach[{f.block.x0, f.block.y0}];
+                    if (double(window_intersection(r, grid_window(grid)).pixel_count()) <= 1.25 * double(largest))
+                        f.region = r;
+                }
     }
     SeriesProgress progress(o.engine.quiet, total);
     int done = 0;
