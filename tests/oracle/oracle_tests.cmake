@@ -42,3 +42,11 @@ foreach(dem ventoux_srtm3_utm31n_90m srtm3_N42E001_pyrenees_voids srtm1_N48W125_
            --azimuth 100 --altitude 3 --sampler grid --samples 10000 --tie 0.5 --engine-flat --min-disagree-beyond-tie 20)
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Refraction (--refraction-coefficient 0.13, the oracle's ray bent with the same K): a frame gives
+# its pixels the sun alt_A + (1 - K) x / R where theirs is alt_A + x / R (man, EXACTNESS), so a
+# few more pixels pass the tie: at most 15 of 10 000 on the UTM DEM at 3 deg (6 measured).
+add_test(NAME oracle.earth_refraction_ventoux_az100_alt3 COMMAND python3 ${ORACLE} --hillshadow ${HS}
+         --dem ${HILLSHADOW_SHARED_DEM_DIR}/ventoux_srtm3_utm31n_90m.tif --azimuth 100 --altitude 3 --sampler grid
+         --samples 10000 --tie 0.5 --refraction 0.13 --max-disagree-beyond-tie 15)
+set_tests_properties(oracle.earth_refraction_ventoux_az100_alt3 PROPERTIES SKIP_RETURN_CODE 77)
