@@ -82,6 +82,9 @@ struct EarthFrame {
     int anchor_col = 0, anchor_row = 0;  ///< A, input grid (may lie outside the raster)
     double drop_cc = 0, drop_cr = 0, drop_rr = 0;  ///< drop = cc dc^2 + 2 cr dc dr + rr dr^2 (raw height units)
     LightParams light;     ///< the local sun at A, ground pixel sizes at A
+    /// Ground pixel sizes at the block's centre, whatever the sun: the surface normals of the
+    /// block's pixels (beam, incidence) use them.
+    double block_pixel_x = 1, block_pixel_y = 1;
     CanonicalLight canonical;
 };
 

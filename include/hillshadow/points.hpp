@@ -63,7 +63,9 @@ private:
 
 /// run_series for points: per point the same products (as doubles holding the same float
 /// values the series rasters hold at a pixel centre: sun hours summed in float), NaN unless Ok.
-/// beam uses the surface normal of the point's nearest pixel. timeline, when asked for, holds
+/// beam uses the surface normal of the point's nearest pixel. earth: for samples with frames (the
+/// real Earth), the DNI of series.hpp's SeriesProducts, so that a point at a pixel centre gets
+/// the raster's beam. timeline, when asked for, holds
 /// samples.size() rows of points.size() states.
 struct PointSeriesResult {
     std::vector<double> sunhours, firstlight, lastlight, beam;
@@ -72,6 +74,6 @@ struct PointSeriesResult {
 PointSeriesResult run_point_series(const std::vector<float>& heights, int width, int height,
                                    const std::vector<GroundPoint>& points, const std::vector<SeriesSample>& samples,
                                    const LightParams& ground, const ShadowOptions& options, PointEngine engine,
-                                   bool timeline);
+                                   bool timeline, const SeriesProducts* earth = nullptr);
 
 }  // namespace hillshadow

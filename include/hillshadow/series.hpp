@@ -14,6 +14,9 @@
 //  * beam: direct-beam energy on the terrain surface, Wh/m^2: the sum over the sunlit samples
 //    of dni_wm2 * max(0, cos theta) * weight_hours, theta the angle between the sample's sun
 //    (grid_azimuth_deg, altitude_deg) and the surface normal (irradiance.hpp, surface_normals).
+//    On the real Earth (samples with frames) the sun is each pixel's frame's, the normals use the
+//    ground pixel sizes at its block's centre, and the DNI is SeriesProducts::dni_at at the
+//    pixel's own height (linear between whole metres).
 //    incidence: the DNI-weighted mean of max(0, cos theta) over the sunlit samples,
 //    beam / sum(dni_wm2 * weight_hours); NaN where never lit (or the DNI is 0 throughout).
 //  * Errors: hillshadow::UsageError for an empty or inverted window or a step <= 0.
@@ -57,6 +60,11 @@ struct SeriesProducts {
     bool beam = false;
     bool incidence = false;
     LightParams ground;  ///< pixel sizes, -z, -s of the surface normals (beam, incidence)
+    /// The real Earth (samples with frames): the DNI (W/m^2) at a sample's instant for a sun at
+    /// altitude_deg seen from height_m metres above sea level, and the metres per height unit.
+    /// Each pixel then gets its frame's sun and the DNI at its own height (earth_beam.hpp).
+    std::function<double(const SeriesSample&, double altitude_deg, double height_m)> dni_at;
+    double metres_per_height_unit = 1.0;
 };
 
 struct SeriesResult {

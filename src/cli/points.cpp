@@ -16,6 +16,7 @@
 #include "cli/sun_options.hpp"
 #include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
+#include "hillshadow/geodesy.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/points_io.hpp"
 #include "io/atomic_file.hpp"
@@ -222,6 +223,12 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     const std::optional<EarthSun> earth = earth_sun(dem, clock, o.sun, o.input, o.light);
     if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(dem, {0, 0, dem.width, dem.height});
     std::vector<DayPlan> days = plan_days(o, sun);
+    SeriesProducts earth_products;  // the real Earth's beam: each point's frame and height
+    earth_products.ground = sun.base;
+    if (earth) {
+        earth_products.dni_at = earth_dni(o.dni, o.linke, o.sun.tz);
+        earth_products.metres_per_height_unit = 1.0 / height_units_per_metre(dem.georef);
+    }
     if (earth)
         for (DayPlan& d : days)
             for (SeriesSample& s : d.samples) {
@@ -238,8 +245,9 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     const std::size_t n = placed.size();
     for (const DayPlan& day : days) {
         if (day.samples.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + ")");
-        const PointSeriesResult r = run_point_series(dem.heights, dem.width, dem.height, ground, day.samples, sun.base,
-                                                     shadow_options(o.engine), point_engine(o.engine_name), o.timeline);
+        const PointSeriesResult r =
+            run_point_series(dem.heights, dem.width, dem.height, ground, day.samples, sun.base, shadow_options(o.engine),
+                             point_engine(o.engine_name), o.timeline, earth ? &earth_products : nullptr);
         for (std::size_t i = 0; i < n; ++i) {
             Row row = point_cells(file.points[i], placed[i], probe.status()[i]);
             row.push_back(text_cell("date", iso_date(day.date)));

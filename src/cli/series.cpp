@@ -320,6 +320,10 @@ int run_series_command(const SeriesOptions& o) {
     if (beam) {
         set_dni(days, o.dni, o.linke, o.tz, sun.elevation_m);
         w.products.ground = sun.base;
+        if (earth) {
+            w.products.dni_at = earth_dni(o.dni, o.linke, o.tz);
+            w.products.metres_per_height_unit = 1.0 / height_units_per_metre(target.mosaic.input().georef);
+        }
     }
     // The surface normals of the target's edge pixels need their neighbours: one pixel more.
     const double lowest = lowest_valid(target.dem.heights);

@@ -11,6 +11,7 @@
 #include "core/ray.hpp"
 #include "core/smap.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "cpu/earth_beam.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/irradiance.hpp"
@@ -213,7 +214,7 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
 PointSeriesResult run_point_series(const std::vector<float>& heights, int width, int height,
                                    const std::vector<GroundPoint>& points, const std::vector<SeriesSample>& samples,
                                    const LightParams& ground, const ShadowOptions& options, PointEngine engine,
-                                   bool timeline) {
+                                   bool timeline, const SeriesProducts* earth) {
     PointShadowEngine e(heights, width, height, points, options, engine);
     const std::size_t n = points.size();
     std::vector<float> hours(n, 0.0f), first(n, float(kNaN)), last(n, float(kNaN));
@@ -222,9 +223,20 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     // series' formula (sun/surface_normal.hpp), so that a pixel centre gets the raster's beam.
     const sun::SurfaceNormal normal(heights, width, height, ground);
     std::vector<double> normals(3 * n, kNaN);
+    // The real Earth: each point in its block's frame (the blocks are every sample's).
+    const bool frames = earth && !samples.empty() && !samples.front().frames.empty();
+    const auto frame_of = [&](const SeriesSample& s, std::size_t i) -> const EarthFrame* {
+        const int col = int(std::round(points[i].col)) + s.grid_x0, row = int(std::round(points[i].row)) + s.grid_y0;
+        for (const EarthFrame& f : s.frames)
+            if (f.block.contains({col, row, 1, 1})) return &f;
+        return nullptr;
+    };
     for (std::size_t i = 0; i < n; ++i) {
         if (e.status()[i] != PointStatus::Ok) continue;
-        normal.at(int(std::round(points[i].row)), int(std::round(points[i].col)), normals.data() + 3 * i);
+        const int row = int(std::round(points[i].row)), col = int(std::round(points[i].col));
+        const EarthFrame* f = frames ? frame_of(samples.front(), i) : nullptr;
+        if (f) cpu::block_normal(heights, width, height, *f, ground, col, row, normals.data() + 3 * i);
+        else normal.at(row, col, normals.data() + 3 * i);
     }
     PointSeriesResult out;
     std::vector<std::uint8_t> states;
@@ -245,6 +257,19 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
             if (std::isnan(first[i])) first[i] = clock;
             last[i] = clock;
             const double* nv = normals.data() + 3 * i;
+            if (frames) {
+                // As cpu::EarthBeam does for the raster's pixel.
+                const EarthFrame* f = frame_of(s, i);
+                if (!f) continue;
+                const double z = e.ground_height()[i] * earth->metres_per_height_unit;
+                const double fe = cpu::beam_energy(s, *f, *earth, z);
+                if (!(fe > 0)) continue;
+                double fs[3];
+                sun_vector(f->light.azimuth_deg, f->light.altitude_deg, fs);
+                const double c = nv[0] * fs[0] + nv[1] * fs[1] + nv[2] * fs[2];
+                beam[i] += fe * (c > 0 ? c : 0.0);
+                continue;
+            }
             const double c = nv[0] * sun[0] + nv[1] * sun[1] + nv[2] * sun[2];
             if (s.dni_wm2 > 0 && c > 0) beam[i] += energy * c;
         }

@@ -12,6 +12,7 @@
 #include "hillshadow/irradiance.hpp"
 #include "core/buffer.hpp"
 #include "core/smap.hpp"
+#include "cpu/earth_beam.hpp"
 #include "sun/surface_normal.hpp"
 
 namespace hillshadow {
@@ -214,9 +215,16 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     if (products.firstlight) r.firstlight.assign(n, kNaN);
     if (products.lastlight) r.lastlight.assign(n, kNaN);
     const bool beam = products.beam || products.incidence;
+    // The real Earth's samples carry frames: each pixel's sun and DNI are its frame's (EarthBeam).
+    const bool earth_beam = beam && !samples.empty() && !samples.front().frames.empty();
     std::optional<ChunkedNormals> normals;
+    std::optional<cpu::EarthBeam> earth_sums;
     if (beam) {
-        normals.emplace(heights, width, height, target, products.ground);
+        if (earth_beam)
+            earth_sums.emplace(heights, width, height, samples.front().grid_x0, samples.front().grid_y0, target,
+                               samples.front().frames, products);
+        else
+            normals.emplace(heights, width, height, target, products.ground);
         r.beam_sum.assign(n, 0.0);
         if (products.incidence) r.normal_sum.assign(n, 0.0);
     }
@@ -237,8 +245,9 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
             engine.compute(s.light, target, mask);
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);
-        if (beam) batch.push_back(batched(mask, samples[k]));
-        if (beam && (batch.size() == masks.size() || k + 1 == total)) {
+        if (earth_beam) earth_sums->add(s, mask, r);
+        if (beam && !earth_beam) batch.push_back(batched(mask, samples[k]));
+        if (beam && !earth_beam && (batch.size() == masks.size() || k + 1 == total)) {
             accumulate_beam(batch, *normals, r);
             batch.clear();
         }

@@ -3,6 +3,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/cpu/cpu_backend.cpp
   src/cpu/shadow_mask.cpp
   src/cpu/earth_mask.cpp
+  src/cpu/earth_beam.cpp
   src/cpu/series.cpp
   src/cpu/points.cpp
 )

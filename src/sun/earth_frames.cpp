@@ -126,11 +126,14 @@ struct Anchor {
     std::int64_t col, row;
     AnchorPlace place;
     LocalSun sun;
+    double centre_px = 1, centre_py = 1;  ///< ground pixel sizes at the block's centre
 };
 Anchor choose_anchor(const sun::Crs& crs, const std::array<double, 6>& gt, const Block& b, const EarthSun& sun) {
     Anchor a{b.c0 + b.size / 2, b.r0 + b.size / 2, {}, {}};
     a.place = anchor_place(crs, gt, a.col, a.row);
     a.sun = local_sun(sun, a.place.at);
+    a.centre_px = std::hypot(a.place.gx_e, a.place.gx_n);
+    a.centre_py = std::hypot(a.place.gy_e, a.place.gy_n);
     const double half = 0.5 * b.size * std::hypot(std::hypot(a.place.gx_e, a.place.gx_n), std::hypot(a.place.gy_e, a.place.gy_n));
     if (a.sun.elevation_deg * kDeg > 2.0 * half / std::min(a.place.M, a.place.N)) return a;
     const PixelDirection d = pixel_direction(a.place, a.sun.azimuth_deg);
@@ -165,6 +168,8 @@ EarthFrame frame_of(const sun::Crs& crs, const std::array<double, 6>& gt, const 
     f.block = b.part;
     f.anchor_col = int(a.col);
     f.anchor_row = int(a.row);
+    f.block_pixel_x = a.centre_px;
+    f.block_pixel_y = a.centre_py;
     const PixelDirection d = pixel_direction(p, a.sun.azimuth_deg);
     f.light = base;
     f.light.pixel_size_x = std::hypot(p.gx_e, p.gx_n);

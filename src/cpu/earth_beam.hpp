@@ -1,0 +1,61 @@
+// The real Earth's beam and incidence sums of a series (series.hpp): each pixel under its
+// frame's sun, its normal from the ground pixel sizes at its block's centre, the DNI at its own
+// height. Shared by the raster series and the points, which must agree bit for bit.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "hillshadow/earth.hpp"
+#include "hillshadow/series.hpp"
+
+namespace hillshadow::cpu {
+
+/// The energy (Wh/m^2 along the beam) a sample brings at a height: the DNI at whole metres,
+/// times the sample's weight, linear between them, so that the value at a height depends on
+/// nothing but the height, the sample and the frame.
+class BeamEnergy {
+public:
+    /// Nodes from floor(lowest_m) to ceil(highest_m) + 1.
+    BeamEnergy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double lowest_m, double highest_m);
+    bool any() const { return any_; }
+    double at(double height_m) const {
+        const double node = std::floor(height_m);
+        const std::size_t j = std::size_t(node - first_);
+        return table_[j] + (height_m - node) * (table_[j + 1] - table_[j]);
+    }
+
+private:
+    double first_ = 0;
+    std::vector<double> table_;
+    bool any_ = false;
+};
+
+/// The energy at one height, as BeamEnergy computes it (for points, one height each).
+double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double height_m);
+
+/// The surface normal of a pixel (col, row of the grid) with the ground pixel sizes at its
+/// block's centre (`f`, the frame of its block).
+void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,
+                  const LightParams& ground, int col, int row, double out[3]);
+
+/// Adds one sample's lit pixels of `target` (a window of the grid whose pixel (0, 0) is
+/// (grid_x0, grid_y0) of the input grid) to beam_sum and normal_sum.
+class EarthBeam {
+public:
+    /// frames: any sample's (the blocks are the same for every sample).
+    EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+              const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products);
+    void add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r) const;
+
+private:
+    const std::vector<float>& heights_;
+    int width_, grid_x0_, grid_y0_;
+    PixelWindow target_;
+    const SeriesProducts& products_;
+    std::vector<double> normals_;  ///< 3 per target pixel
+    double lowest_m_ = 0, highest_m_ = 0;
+};
+
+}  // namespace hillshadow::cpu
