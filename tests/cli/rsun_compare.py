@@ -6,12 +6,14 @@ Reads OUT_DIR/*.f32 (raw native Float32 on the grid of OUT_DIR/dem.tif), prints 
 lines and exits 1 when a bound below is broken. Plain Python, no numpy.
 
 The differences that come from the models, largest first (figures: the June solstice run):
- 1. Air-mass height. ESRA's m carries exp(-z / 8434.5): r.sun takes each pixel's height,
-    hillshadow the DEM centre pixel's for the whole DEM. Up to about +-4% over 240..1900 m;
-    predicted from ESRA itself (e_at below) and removed where a line says so.
+ 1. Air-mass height. ESRA's m carries exp(-z / 8434.5): r.sun takes each pixel's height, and
+    so does hillshadow on the real Earth (its default; linear between whole metres). Under
+    --flat-earth hillshadow takes the DEM centre pixel's for the whole DEM, up to about +-4% over
+    240..1900 m, which e_at below predicts from ESRA itself: this run is the real Earth's, so
+    the term is 0 and the lines "term 1 removed" show the raw figures.
  2. Terrain shadows. r.sun marches each ray in one-cell steps and takes the height of the
     nearest cell (no interpolation), with the Earth's curvature; hillshadow's test is exact on
-    linearly interpolated cross-sections of a flat Earth. At grazing sun r.sun shadows more: a
+    linearly interpolated cross-sections (on the real Earth's frames). At grazing sun r.sun shadows more: a
     pixel in a small gully is shadowed by its raised east neighbour while the sun is between
     north-east and east, the ray being rounded onto that cell.
  3. Refraction. hillshadow uses the refracted elevation for everything (window from the
@@ -23,7 +25,8 @@ The differences that come from the models, largest first (figures: the June sols
  5. Sun position and time steps. r.sun: one declination for the whole day (its formula),
     local solar time, each pixel's own latitude, a sample at the middle of every 3-minute bin
     of the solar clock from its sunrise to its sunset. hillshadow: the solar position algorithm
-    at every sample, one sun (the DEM centre's) for all pixels, samples from sunrise. At a
+    at every sample at each frame's anchor (blocks of 46 km), samples on the step grid from a
+    step before sunrise. At a
     solstice with 3-minute steps, well under 0.1%: refraction alone predicts the +0.07% that
     level ground shows.
  6. The same in both: the solar constant 1367 W/m2, ESRA's eccentricity correction (r.sun's
@@ -131,6 +134,11 @@ def e_at(height):  # E(z), linear between heights 50 m apart
 
 
 e_centre = e_at(z_centre)
+# The real Earth: each pixel's own air mass in both tools, so there is no term 1 to remove.
+PER_PIXEL_HEIGHT = True
+if PER_PIXEL_HEIGHT:
+    e_at = lambda height: 1.0  # noqa: E731
+    e_centre = 1.0
 
 
 def rel(k, hs=hb, rs=rb):  # hillshadow / r.sun - 1
@@ -162,8 +170,8 @@ only_rs = [k for k in valid if k in open_hs and k not in open_rs]
 neither = [k for k in valid if k not in open_hs and k not in open_rs]
 one_air_mass = [k for k in both if abs(z[k] - z_centre) <= 100]
 heights = [z[k] for k in valid]
-print("rsun: %d pixels compared (%dx%d grid less a 2-pixel edge); air-mass height: hillshadow %.0f m (centre "
-      "pixel), r.sun each pixel's (%.0f .. %.0f m)" % (n, W, H, z_centre, min(heights), max(heights)))
+print("rsun: %d pixels compared (%dx%d grid less a 2-pixel edge); air-mass height: each pixel's in both "
+      "(%.0f .. %.0f m)" % (n, W, H, min(heights), max(heights)))
 print("rsun: longest sunlit time: hillshadow %.3f h (refracted sun), r.sun %.3f h (geometric sun)"
       % (max(hh[k] for k in valid), max(ri[k] for k in valid)))
 line("left out, slopes tilted poleward beyond the colatitude (r.sun 8.2 defect), term 1 removed",
