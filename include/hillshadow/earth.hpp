@@ -127,6 +127,11 @@ private:
     struct Cached;  // a block's lowered region and engine (src/cpu/earth_mask.cpp)
     struct State;
     Cached& cached(const EarthFrame& f, const ShadowOptions& options);
+    Cached& prepare(Cached& c, const EarthFrame& f, const ShadowOptions& options);
+    void frame_into(Cached& c, const EarthFrame& f, const PixelWindow& target, std::vector<std::uint8_t>& part,
+                    std::vector<std::uint8_t>& mask) const;
+    void compute_in_parallel(const std::vector<EarthFrame>& frames, const PixelWindow& target,
+                             std::vector<std::uint8_t>& mask, int team);
     std::unique_ptr<State> state_;
 };
 

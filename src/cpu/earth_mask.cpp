@@ -1,12 +1,16 @@
 // hillshadow::earth_shadow_mask: one SMap run per frame of the real Earth (earth.hpp), each on
 // its region's heights lowered by the frame's drop, its block's pixels written into the mask.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "core/earth_frame.hpp"
+#include "cpu/cpu_backend.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/points.hpp"
@@ -79,12 +83,15 @@ EarthShadowEngine::~EarthShadowEngine() = default;
 /// The block's lowered region and engine for this frame: the cached ones when the frame has
 /// the same anchor and region (a day's samples away from sunrise), else new ones.
 EarthShadowEngine::Cached& EarthShadowEngine::cached(const EarthFrame& f, const ShadowOptions& options) {
-    State& st = *state_;
+    return prepare(state_->blocks[{f.block.x0, f.block.y0}], f, options);
+}
+
+EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFrame& f, const ShadowOptions& options) {
+    const State& st = *state_;
     const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
     const PixelWindow region = window_intersection(window_union(moved(f.region, -st.grid_x0, -st.grid_y0), block),
                                                    PixelWindow{0, 0, st.width, st.height});
     if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
-    Cached& c = st.blocks[{f.block.x0, f.block.y0}];
     if (c.engine && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
     c.engine.reset();
     c.anchor_col = f.anchor_col;
@@ -96,16 +103,34 @@ EarthShadowEngine::Cached& EarthShadowEngine::cached(const EarthFrame& f, const 
     return c;
 }
 
+/// One frame's block of the mask: its engine's answer, the sun's own horizon applied.
+void EarthShadowEngine::frame_into(Cached& c, const EarthFrame& f, const PixelWindow& target,
+                                   std::vector<std::uint8_t>& part, std::vector<std::uint8_t>& mask) const {
+    const State& st = *state_;
+    const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
+    c.engine->compute(f.canonical, moved(block, -c.region.x0, -c.region.y0), part);
+    shade_below_horizon(f, f.block, part);
+    for (int r = 0; r < block.height; ++r)
+        std::copy_n(part.data() + std::size_t(r) * block.width, block.width,
+                    mask.data() + std::size_t(block.y0 - target.y0 + r) * target.width + (block.x0 - target.x0));
+}
+
 void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const PixelWindow& target,
                                 std::vector<std::uint8_t>& mask) {
     State& st = *state_;
     mask.assign(target.pixel_count(), kMaskNodata);
-    std::size_t done = 0, total = 0;
-    for (const EarthFrame& f : frames) total += f.block.pixel_count();
+    std::size_t total = 0;
+    for (const EarthFrame& f : frames) {
+        if (!target.contains(moved(f.block, -st.grid_x0, -st.grid_y0)))
+            throw Error("earth_shadow_mask: a frame's block is not inside the target");
+        total += f.block.pixel_count();
+    }
+    const int team = cpu::resolve_threads(st.options.threads);
+    const bool cpu_backend = st.options.backend != Backend::Vulkan && st.options.backend != Backend::Auto;
+    if (cpu_backend && team > 1 && frames.size() >= std::size_t(2 * team)) return compute_in_parallel(frames, target, mask, team);
+    std::size_t done = 0;
     std::vector<std::uint8_t> part;
     for (const EarthFrame& f : frames) {
-        const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
-        if (!target.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the target");
         ShadowOptions o = st.options;
         if (st.options.progress)
             o.progress = [&, n = f.block.pixel_count()](double x) {
@@ -113,13 +138,46 @@ void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const Pix
             };
         Cached& c = cached(f, o);
         c.engine->set_progress(o.progress);
-        c.engine->compute(f.canonical, moved(block, -c.region.x0, -c.region.y0), part);
-        shade_below_horizon(f, f.block, part);
-        for (int r = 0; r < block.height; ++r)
-            std::copy_n(part.data() + std::size_t(r) * block.width, block.width,
-                        mask.data() + std::size_t(block.y0 - target.y0 + r) * target.width + (block.x0 - target.x0));
+        frame_into(c, f, target, part, mask);
         done += f.block.pixel_count();
     }
+    if (st.options.progress) st.options.progress(1.0);
+}
+
+/// Many frames (small blocks, a wide DEM): a frame per thread, each engine on one thread, which
+/// keeps both cores busy where the frames' own passes are too small to share (their fork and
+/// join cost more than their work). Each frame writes its own block of the mask; progress is
+/// reported by the calling thread, after each of its frames.
+void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frames, const PixelWindow& target,
+                                            std::vector<std::uint8_t>& mask, int team) {
+    State& st = *state_;
+    std::vector<Cached*> slots;
+    for (const EarthFrame& f : frames) slots.push_back(&st.blocks[{f.block.x0, f.block.y0}]);  // inserted here, once
+    ShadowOptions one = st.options;
+    one.threads = 1;
+    one.progress = nullptr;
+    std::exception_ptr failure;
+    std::size_t done = 0;
+#pragma omp parallel num_threads(team)
+    {
+        std::vector<std::uint8_t> part;
+#pragma omp for schedule(dynamic, 1)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(frames.size()); ++k) {
+            try {
+                Cached& c = prepare(*slots[std::size_t(k)], frames[std::size_t(k)], one);
+                c.engine->set_progress(nullptr);
+                frame_into(c, frames[std::size_t(k)], target, part, mask);
+            } catch (...) {
+#pragma omp critical(earth_frames_failure)
+                if (!failure) failure = std::current_exception();
+            }
+            if (omp_get_thread_num() == 0 && st.options.progress) {
+                done += 1;
+                st.options.progress(double(done) / double(frames.size() + 1));
+            }
+        }
+    }
+    if (failure) std::rethrow_exception(failure);
     if (st.options.progress) st.options.progress(1.0);
 }
 
