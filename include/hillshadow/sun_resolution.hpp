@@ -9,9 +9,10 @@
 //  * The place: --lat/--lon when given, else the centre pixel of the DEM (geodesy.hpp's
 //    conventions). The observer height for SPA is the centre pixel's height in metres
 //    (centre_height_m).
-//  * The model is a flat Earth under one sun: the place's sun direction holds for every pixel.
-//    sun_spread says how much the sun's direction differs between the DEM's corners and its
-//    centre, which is what that model leaves out.
+//  * This is the flat model's sun (--flat-earth): the place's sun direction holds for every
+//    pixel. sun_spread says how much the sun's direction differs between the DEM's corners and
+//    its centre, which is what that model leaves out and the real Earth (earth.hpp) puts in: a
+//    real-Earth run takes its sun per frame from EarthSun and earth_frames, not from here.
 //  * Warnings (no CRS, the sun at or below the horizon, the sun varying over the DEM) are
 //    returned as text, one line each, for the caller to show or not.
 //  * Errors: hillshadow::UsageError when the request lacks what the DEM needs (no place for a
