@@ -218,9 +218,8 @@ std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
 std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& file,
                      const std::vector<PlacedPoint>& placed) {
     SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
-    ResolvedSun clock;
-    clock.unix_seconds = 0.0;
-    const std::optional<EarthSun> earth = earth_sun(dem, clock, o.sun, o.input, o.light);
+    const std::optional<EarthDays> earth =
+        earth_days(dem, {0, 0, dem.width, dem.height}, o.sun, o.input, o.light, sun.base, std::nullopt);
     if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(dem, {0, 0, dem.width, dem.height});
     std::vector<DayPlan> days = plan_days(o, sun);
     SeriesProducts earth_products;  // the real Earth's beam: each point's frame and height
@@ -229,14 +228,11 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
         earth_products.dni_at = earth_dni(o.dni, o.linke, o.sun.tz);
         earth_products.metres_per_height_unit = 1.0 / height_units_per_metre(dem.georef);
     }
-    if (earth)
+    if (earth) {
+        const double lowest = lowest_valid(dem.heights), highest = highest_valid(dem.heights);
         for (DayPlan& d : days)
-            for (SeriesSample& s : d.samples) {
-                EarthSun at = *earth;
-                at.unix_seconds = s.unix_seconds;
-                s.frames = earth_frames(dem.georef, {0, 0, dem.width, dem.height}, at, earth_model(o.sun), sun.base,
-                                        lowest_valid(dem.heights), highest_valid(dem.heights));
-            }
+            for (SeriesSample& s : d.samples) s.frames = earth->frames_at(s.unix_seconds, lowest, highest);
+    }
     if (o.timeline && days.size() > 1 && o.format == "csv")
         throw UsageError("--timeline with --date-range: use --format jsonl (each day has its own samples)");
     const std::vector<GroundPoint> ground = ground_points(placed);

@@ -222,42 +222,8 @@ std::vector<LightParams> lights_above_horizon(const std::vector<DayPlan>& days) 
     return out;
 }
 
-/// The real Earth's part of a series: the frames of the target at each instant.
-struct EarthSeries {
-    EarthSun sun;
-    EarthModel model;
-    Georef georef;
-    PixelWindow target;
-    LightParams base;
-    double max_distance = 0;
-
-    std::vector<EarthFrame> frames_at(double unix_seconds, double lowest, double highest) const {
-        EarthSun at = sun;
-        at.unix_seconds = unix_seconds;
-        return earth_frames(georef, target, at, model, base, lowest, highest, max_distance);
-    }
-    /// What every sample's frames can reach.
-    PixelWindow region(const std::vector<DayPlan>& days, double lowest, double highest) const {
-        PixelWindow w;
-        for (const DayPlan& d : days)
-            for (const SeriesSample& s : d.samples)
-                w = window_union(w, earth_frames_region(frames_at(s.unix_seconds, lowest, highest)));
-        return w;
-    }
-};
-
 /// The grid's pixels in the input grid.
 PixelWindow grid_window(const ContextGrid& g) { return {g.x0, g.y0, g.grid.width, g.grid.height}; }
-
-/// The real Earth for this series, or nullopt where the model is flat (as mask's earth_sun).
-std::optional<EarthSeries> earth_series(const Target& target, const SeriesOptions& o, const SunContext& sun) {
-    ResolvedSun clock;
-    clock.unix_seconds = 0.0;
-    const std::optional<EarthSun> e = earth_sun(target.mosaic.input(), clock, o.sun, o.input, o.light);
-    if (!e) return std::nullopt;
-    return EarthSeries{*e, earth_model(o.sun), target.mosaic.input().georef, target.window, sun.base,
-                       o.tiles.max_distance.value_or(0.0)};
-}
 
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
     if (!o.date_range.empty()) return parse_date_range(o.date_range);
@@ -307,7 +273,8 @@ int run_series_command(const SeriesOptions& o) {
     Target target =
         open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, dates.size() > 1));
     SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
-    const std::optional<EarthSeries> earth = earth_series(target, o, sun);
+    const std::optional<EarthDays> earth =
+        earth_days(target.mosaic.input(), target.window, o.sun, o.input, o.light, sun.base, o.tiles.max_distance);
     if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(target.mosaic.input(), target.mosaic.extent());
     std::vector<DayPlan> days;
     int total = 0;

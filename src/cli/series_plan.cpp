@@ -272,6 +272,28 @@ SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptio
     return c;
 }
 
+std::vector<EarthFrame> EarthDays::frames_at(double unix_seconds, double lowest, double highest) const {
+    EarthSun at = sun;
+    at.unix_seconds = unix_seconds;
+    return earth_frames(georef, target, at, model, base, lowest, highest, max_distance);
+}
+
+PixelWindow EarthDays::region(const std::vector<DayPlan>& days, double lowest, double highest) const {
+    PixelWindow w;
+    for (const DayPlan& d : days)
+        for (const SeriesSample& s : d.samples)
+            w = window_union(w, earth_frames_region(frames_at(s.unix_seconds, lowest, highest)));
+    return w;
+}
+
+std::optional<EarthDays> earth_days(const Dem& input, const PixelWindow& target, const SunOptions& sun,
+                                    const InputOptions& in, const LightOptions& light, const LightParams& base,
+                                    std::optional<double> max_distance) {
+    const std::optional<EarthSun> clock = earth_clock_sun(input, sun, in, light);
+    if (!clock) return std::nullopt;
+    return EarthDays{*clock, earth_model(sun), input.georef, target, base, max_distance.value_or(0.0)};
+}
+
 std::vector<GeoPoint> window_places(const Dem& input, const PixelWindow& extent) {
     const PixelWindow e = window_grown(extent, earth_lattice(input.georef).block);
     std::vector<GeoPoint> places;

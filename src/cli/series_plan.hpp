@@ -80,6 +80,26 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
 SunContext sun_context(const Dem& dem, const InputOptions& input, const SunOptions& sun, const LightOptions& light,
                        const EngineOptions& engine, const std::string& tz, const char* command);
 
+/// The real Earth's part of a day run (series, points): the frames of the target at each
+/// instant (hillshadow/earth.hpp).
+struct EarthDays {
+    EarthSun sun;  ///< the clock's: unix_seconds is set per instant
+    EarthModel model;
+    Georef georef;
+    PixelWindow target;  ///< input grid
+    LightParams base;
+    double max_distance = 0;
+
+    std::vector<EarthFrame> frames_at(double unix_seconds, double lowest, double highest) const;
+    /// What every sample's frames can reach.
+    PixelWindow region(const std::vector<DayPlan>& days, double lowest, double highest) const;
+};
+/// The real Earth of a day run over `target` of `input`, or nullopt where the model is flat
+/// (earth_clock_sun).
+std::optional<EarthDays> earth_days(const Dem& input, const PixelWindow& target, const SunOptions& sun,
+                                    const InputOptions& in, const LightOptions& light, const LightParams& base,
+                                    std::optional<double> max_distance);
+
 /// The places whose sunrise and sunset bound the real Earth's default window: the corners,
 /// edge middles and centre of `extent` (the input's mosaic, input grid) grown by a lattice
 /// block (the frames' anchors lie within it).

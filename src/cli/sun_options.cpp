@@ -128,13 +128,22 @@ void report_frames(const std::vector<EarthFrame>& frames) {
 
 EarthModel earth_model(const SunOptions& sun) { return {sun.flat_earth, sun.refraction_coefficient}; }
 
-std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
-                                  const InputOptions& input, const LightOptions& light) {
+std::optional<EarthSun> earth_clock_sun(const Dem& dem, const SunOptions& sun, const InputOptions& input,
+                                        const LightOptions& light) {
     if (sun.flat_earth || light.scale || input.force_pixel_size || !dem.georef.geotransform ||
         !crs_info(dem.georef).located)
         return std::nullopt;
     EarthSun e;
     e.atmosphere = atmosphere_of(sun);
+    e.unix_seconds = 0.0;
+    return e;
+}
+
+std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
+                                  const InputOptions& input, const LightOptions& light) {
+    std::optional<EarthSun> clock = earth_clock_sun(dem, sun, input, light);
+    if (!clock) return std::nullopt;
+    EarthSun e = *clock;
     e.unix_seconds = resolved.unix_seconds;
     if (e.unix_seconds) return e;
     const DemGeodesy centre = dem_geodesy(dem);

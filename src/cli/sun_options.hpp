@@ -56,6 +56,10 @@ EarthModel earth_model(const SunOptions& sun);
 /// --pixel-size). A fixed light is seen from --lat/--lon, else from the input's centre.
 std::optional<EarthSun> earth_sun(const Dem& dem, const ResolvedSun& resolved, const SunOptions& sun,
                                   const InputOptions& input, const LightOptions& light);
+/// The same for a run whose instants come from the clock (series, points over days): the sun
+/// of each instant is set per sample (EarthSun::unix_seconds); nullopt where the model is flat.
+std::optional<EarthSun> earth_clock_sun(const Dem& dem, const SunOptions& sun, const InputOptions& input,
+                                        const LightOptions& light);
 
 /// The cast shadows of a shading command's target on the real Earth: the grid read around it
 /// (its frames' regions, `margin` pixels more around the target) and the target's mask.

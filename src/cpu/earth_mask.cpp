@@ -22,6 +22,8 @@ namespace {
 
 PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y0 + dy, w.width, w.height}; }
 
+core::DropForm drop_of(const EarthFrame& f) { return {f.drop_cc, f.drop_cr, f.drop_rr}; }
+
 /// One canonical v-step toward the light in original pixels: (u, v) moves by (-Lu, -1), undone
 /// through the octant's flips and transposition (light.hpp).
 core::PixelStep light_step(const CanonicalLight& l) {
@@ -34,7 +36,7 @@ core::PixelStep light_step(const CanonicalLight& l) {
 void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input, std::vector<std::uint8_t>& part) {
     if (f.canonical.below_horizon) return;
     const core::PixelStep st = light_step(f.canonical);
-    const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+    const core::DropForm drop = drop_of(f);
     // The clearance is linear in the pixel's offset: when the block's four corners clear by far
     // more than rounding, every pixel of it does, whatever part of the block a run holds.
     bool all_up = true;
@@ -98,7 +100,7 @@ EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFram
     c.anchor_row = f.anchor_row;
     c.region = region;
     c.lowered = core::lowered_region(st.heights, st.width, region, std::int64_t(f.anchor_col) - st.grid_x0,
-                                     std::int64_t(f.anchor_row) - st.grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+                                     std::int64_t(f.anchor_row) - st.grid_y0, drop_of(f));
     c.engine = std::make_unique<ShadowEngine>(c.lowered, c.region.width, c.region.height, options);
     return c;
 }
@@ -207,14 +209,14 @@ void earth_point_states(const std::vector<float>& heights, int width, int height
             window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), 1), PixelWindow{0, 0, width, height});
         const std::vector<float> lowered =
             core::lowered_region(heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
-                                 std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+                                 std::int64_t(f.anchor_row) - grid_y0, drop_of(f));
         std::vector<GroundPoint> local;
         for (std::size_t i : mine)
             local.push_back({points[i].col - region.x0, points[i].row - region.y0, points[i].above_ground});
         PointShadowEngine e(lowered, region.width, region.height, local, options, engine);
         e.compute(f.canonical, part);
         const core::PixelStep st = light_step(f.canonical);
-        const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+        const core::DropForm drop = drop_of(f);
         for (std::size_t k = 0; k < mine.size(); ++k) {
             const GroundPoint& p = points[mine[k]];
             const double dc = p.col + grid_x0 - f.anchor_col, dr = p.row + grid_y0 - f.anchor_row;

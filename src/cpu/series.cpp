@@ -230,8 +230,10 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     }
     ShadowOptions quiet = options;
     quiet.progress = nullptr;  // progress is per sample here
-    ShadowEngine engine(heights, width, height, quiet);
-    std::unique_ptr<EarthShadowEngine> earth;  // for samples with frames (the real Earth)
+    // Built when a sample first needs one: the flat model's engine (which may open a Vulkan
+    // device), or the real Earth's for samples with frames.
+    std::unique_ptr<ShadowEngine> engine;
+    std::unique_ptr<EarthShadowEngine> earth;
     const int total = int(samples.size());
     std::vector<std::vector<std::uint8_t>> masks(beam ? kBeamBatch : 1);
     std::vector<BatchedSample> batch;
@@ -241,8 +243,10 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         if (!s.frames.empty()) {
             if (!earth) earth = std::make_unique<EarthShadowEngine>(heights, width, height, s.grid_x0, s.grid_y0, quiet);
             earth->compute(s.frames, target, mask);
-        } else
-            engine.compute(s.light, target, mask);
+        } else {
+            if (!engine) engine = std::make_unique<ShadowEngine>(heights, width, height, quiet);
+            engine->compute(s.light, target, mask);
+        }
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);
         if (earth_beam) earth_sums->add(s, mask, r);
