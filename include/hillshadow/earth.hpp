@@ -65,6 +65,9 @@ struct EarthSun {
     Atmosphere atmosphere;
     double true_azimuth_deg = 0, altitude_deg = 0;  ///< a fixed direction (no instant)
     GeoPoint place;                                   ///< where it is seen so
+    /// The fixed direction's true azimuth and altitude hold at every frame's anchor (a
+    /// horizon's direction, horizon.hpp), instead of one Earth-centred direction.
+    bool local_direction = false;
 };
 
 /// The lattice of frame blocks of a DEM's pixel grid.

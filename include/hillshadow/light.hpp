@@ -46,4 +46,10 @@ struct CanonicalLight {
 ///            or scale not > 0.
 CanonicalLight canonical_light(const LightParams& params);
 
+/// The ground length of one canonical v-step of `light` (made from params), horizontal units.
+double canonical_ground_step(const LightParams& params, const CanonicalLight& light);
+/// The ray's rise per v-step at an altitude in (0, 90]: canonical_light's s, the same
+/// arithmetic, for a direction whose ground step is known (horizon.hpp searches altitudes so).
+double canonical_rise(const LightParams& params, double ground_step, double altitude_deg);
+
 }  // namespace hillshadow

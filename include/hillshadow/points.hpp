@@ -39,6 +39,17 @@ inline constexpr double kRayCastFactor = 64.0;
 /// The engine Auto picks for this work (requested, unless Auto).
 PointEngine choose_point_engine(std::size_t points, int width, int height, PointEngine requested);
 
+/// Points placed on a grid (the conventions above): clamped into the centres' hull, each
+/// one's status, the terrain height under it and its query height (NaN unless Ok).
+/// @exception Error  the grid does not match its size, a negative or non-finite height.
+struct PlacedPoints {
+    std::vector<GroundPoint> points;
+    std::vector<PointStatus> status;
+    std::vector<double> ground, w;
+};
+PlacedPoints place_points(const std::vector<float>& heights, int width, int height,
+                          const std::vector<GroundPoint>& points);
+
 /// Shadow states of fixed points for many lights (one DEM). The heights must outlive it.
 class PointShadowEngine {
 public:

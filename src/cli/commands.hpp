@@ -23,6 +23,10 @@ Command setup_relief(CLI::App& parent);
 Command setup_series(CLI::App& parent);
 /// `hillshadow points`: shadow, sun hours, first and last light and beam at points.
 Command setup_points(CLI::App& parent);
+/// `hillshadow horizon`: horizon angles per pixel and direction, profiles at points.
+Command setup_horizon(CLI::App& parent);
+/// `hillshadow skyview`: sky-view factor, openness, the tilted surface's sky view.
+Command setup_skyview(CLI::App& parent);
 /// `hillshadow sun`: solar position, sunrise, transit, sunset.
 Command setup_sun(CLI::App& parent);
 /// `hillshadow info`: what hillshadow reads from a DEM.

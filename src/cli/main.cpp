@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(kProgramName) + " " + kVersion);
     app.require_subcommand(1);
     const std::vector<cli::Command> commands = {cli::setup_mask(app), cli::setup_relief(app), cli::setup_series(app), cli::setup_points(app),
+                                                cli::setup_horizon(app), cli::setup_skyview(app),
                                                 cli::setup_sun(app), cli::setup_info(app),
                                                 cli::setup_devices(app)};
 

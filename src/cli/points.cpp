@@ -14,12 +14,12 @@
 #include "cli/point_placement.hpp"
 #include "cli/series_plan.hpp"
 #include "cli/sun_options.hpp"
+#include "cli/table_output.hpp"
 #include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/points_io.hpp"
-#include "io/atomic_file.hpp"
 
 namespace hillshadow::cli {
 
@@ -56,18 +56,6 @@ std::string number_text(double v, int digits) {
 Cell number_cell(const std::string& key, double v, int digits) {
     const std::string t = number_text(v, digits);
     return {key, t, t.empty() ? "null" : t};
-}
-
-std::string csv_quoted(const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-}
-
-std::string json_quoted(const std::string& s) {
-    const std::string o = JsonObject().string("k", s).str();  // {"k": "..."}
-    return o.substr(6, o.size() - 7);
 }
 
 Cell text_cell(const std::string& key, const std::string& s) { return {key, csv_quoted(s), json_quoted(s)}; }
@@ -134,23 +122,6 @@ private:
     bool header_done_ = false;
     std::ostringstream out_;
 };
-
-/// To stdout, or atomically to the -o file.
-void write_table(const std::string& text, const std::string& path) {
-    if (path.empty() || path == "-") {
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-            throw Error("standard output: write error");
-        return;
-    }
-    io::PendingOutput pending(path);
-    {
-        std::ofstream f(pending.temp_path(), std::ios::binary | std::ios::trunc);
-        f << text;
-        f.flush();
-        if (!f) throw Error(path + ": write error");
-    }
-    pending.commit();
-}
 
 std::vector<GroundPoint> ground_points(const std::vector<PlacedPoint>& placed) {
     std::vector<GroundPoint> g;

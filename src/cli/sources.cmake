@@ -14,6 +14,10 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/series.cpp
   src/cli/point_placement.cpp
   src/cli/points.cpp
+  src/cli/table_output.cpp
+  src/cli/horizon_options.cpp
+  src/cli/horizon.cpp
+  src/cli/skyview.cpp
   src/cli/sun.cpp
   src/cli/info.cpp
   src/cli/devices.cpp

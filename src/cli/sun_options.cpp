@@ -23,6 +23,12 @@ void add_place_options(CLI::App* app, SunOptions& sun) {
         ->capture_default_str()
         ->check(CLI::Range(-273.0, 6000.0));
     app->add_option("--delta-t", sun.delta_t_s, "TT - UT in seconds (default: the Espenak-Meeus model for the year)");
+    add_earth_model_options(app, sun);
+    lat->needs(lon);
+    lon->needs(lat);
+}
+
+void add_earth_model_options(CLI::App* app, SunOptions& sun) {
     app->add_flag("-v,--verbose", sun.verbose, "Report the sun, the light vector and the context read on stderr");
     app->add_flag("--flat-earth", sun.flat_earth,
                   "A flat Earth under one sun, the DEM centre's (the previous model; gdaldem's geometry)");
@@ -30,8 +36,6 @@ void add_place_options(CLI::App* app, SunOptions& sun) {
                     "Terrestrial refraction coefficient K of the sun's ray near the ground (0 = a straight ray)")
         ->capture_default_str()
         ->check(CLI::Range(-1.0, 0.99));
-    lat->needs(lon);
-    lon->needs(lat);
 }
 
 void add_sun_options(CLI::App* app, SunOptions& sun) {

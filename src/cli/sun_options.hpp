@@ -38,6 +38,9 @@ void add_sun_options(CLI::App* app, SunOptions& sun);
 /// The part every command with a sun has, series included: the place (--lat/--lon,
 /// --convergence), refraction, delta T, -v.
 void add_place_options(CLI::App* app, SunOptions& sun);
+/// The part of those every terrain command has (horizon, skyview too): -v, --flat-earth,
+/// --refraction-coefficient.
+void add_earth_model_options(CLI::App* app, SunOptions& sun);
 
 /// The library's request for these options (the instant parsed with --tz).
 SunRequest sun_request(const SunOptions& sun);

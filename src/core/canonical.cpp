@@ -93,14 +93,19 @@ CanonicalLight canonical_light(const LightParams& p) {
     o.flip_u = minor > 0.0;
     light.Lu = std::min(1.0, std::abs(minor) / std::abs(major));
 
-    const double major_size = o.transpose ? p.pixel_size_x : p.pixel_size_y;
-    const double minor_size = o.transpose ? p.pixel_size_y : p.pixel_size_x;
-    const double ground_step = std::hypot(major_size, light.Lu * minor_size);
     light.below_horizon = p.altitude_deg <= 0.0;
-    light.s = light.below_horizon
-                  ? 0.0
-                  : std::tan(degrees_to_radians(p.altitude_deg)) * ground_step * p.scale / p.z_factor;
+    light.s = light.below_horizon ? 0.0 : canonical_rise(p, canonical_ground_step(p, light), p.altitude_deg);
     return light;
+}
+
+double canonical_ground_step(const LightParams& p, const CanonicalLight& light) {
+    const double major_size = light.octant.transpose ? p.pixel_size_x : p.pixel_size_y;
+    const double minor_size = light.octant.transpose ? p.pixel_size_y : p.pixel_size_x;
+    return std::hypot(major_size, light.Lu * minor_size);
+}
+
+double canonical_rise(const LightParams& p, double ground_step, double altitude_deg) {
+    return std::tan(degrees_to_radians(altitude_deg)) * ground_step * p.scale / p.z_factor;
 }
 
 namespace core {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hillshadow/light.hpp"
 #include "hillshadow/raster.hpp"
 
 namespace hillshadow::core {
@@ -40,6 +41,13 @@ inline bool sun_above_horizon(const DropForm& d, double dc, double dr, double sx
 struct PixelStep {
     double dx = 0, dy = 0;
 };
+
+/// One canonical v-step toward the light in original pixels: (u, v) moves by (-Lu, -1), undone
+/// through the octant's flips and transposition (light.hpp).
+inline PixelStep light_step(const CanonicalLight& l) {
+    const double du = l.octant.flip_u ? l.Lu : -l.Lu, dv = l.octant.flip_v ? 1.0 : -1.0;
+    return l.octant.transpose ? PixelStep{dv, du} : PixelStep{du, dv};
+}
 
 /// The heights of `region` (a window inside the width-wide grid `h`) lowered by the drop
 /// around the anchor (grid coordinates): h~ = float(h - drop(c - anchor_col, r - anchor_row)).

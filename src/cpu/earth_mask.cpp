@@ -24,18 +24,11 @@ PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y
 
 core::DropForm drop_of(const EarthFrame& f) { return {f.drop_cc, f.drop_cr, f.drop_rr}; }
 
-/// One canonical v-step toward the light in original pixels: (u, v) moves by (-Lu, -1), undone
-/// through the octant's flips and transposition (light.hpp).
-core::PixelStep light_step(const CanonicalLight& l) {
-    const double du = l.octant.flip_u ? l.Lu : -l.Lu, dv = l.octant.flip_v ? 1.0 : -1.0;
-    return l.octant.transpose ? core::PixelStep{dv, du} : core::PixelStep{du, dv};
-}
-
 /// Shadow wherever the sun is below the pixel's own horizon (core::sun_above_horizon): near
 /// sunrise a frame's anchor may see the sun while pixels of its block do not.
 void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input, std::vector<std::uint8_t>& part) {
     if (f.canonical.below_horizon) return;
-    const core::PixelStep st = light_step(f.canonical);
+    const core::PixelStep st = core::light_step(f.canonical);
     const core::DropForm drop = drop_of(f);
     // The clearance is linear in the pixel's offset: when the block's four corners clear by far
     // more than rounding, every pixel of it does, whatever part of the block a run holds.
@@ -215,7 +208,7 @@ void earth_point_states(const std::vector<float>& heights, int width, int height
             local.push_back({points[i].col - region.x0, points[i].row - region.y0, points[i].above_ground});
         PointShadowEngine e(lowered, region.width, region.height, local, options, engine);
         e.compute(f.canonical, part);
-        const core::PixelStep st = light_step(f.canonical);
+        const core::PixelStep st = core::light_step(f.canonical);
         const core::DropForm drop = drop_of(f);
         for (std::size_t k = 0; k < mine.size(); ++k) {
             const GroundPoint& p = points[mine[k]];

@@ -125,29 +125,33 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
                                      const std::vector<GroundPoint>& points, const ShadowOptions& options,
                                      PointEngine engine)
     : state_(nullptr) {
+    PlacedPoints placed = place_points(heights, width, height, points);
+    state_ = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
+                       std::move(placed.points), std::move(placed.status), std::move(placed.ground), std::move(placed.w),
+                       {}, {}, std::nullopt};
+}
+
+PlacedPoints place_points(const std::vector<float>& heights, int width, int height,
+                          const std::vector<GroundPoint>& points) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("points: the height grid does not match its size");
-    auto st = new State{heights, width, height, options, choose_point_engine(points.size(), width, height, engine),
-                        points, {}, {}, {}, {}, {}, std::nullopt};
-    state_ = st;
+    PlacedPoints st{points, {}, {}, {}};
     const auto cell = [&](int c, int r) { return heights[std::size_t(r) * width + c]; };
-    for (GroundPoint& p : st->points) {
-        if (!(p.above_ground >= 0 && std::isfinite(p.above_ground))) {
-            delete state_;
+    for (GroundPoint& p : st.points) {
+        if (!(p.above_ground >= 0 && std::isfinite(p.above_ground)))
             throw Error("points: a height above ground must be finite and >= 0");
-        }
         const double nc = std::round(p.col), nr = std::round(p.row);
         if (!(nc >= 0 && nc < width && nr >= 0 && nr < height)) {
-            st->status.push_back(PointStatus::Outside);
-            st->ground.push_back(kNaN);
-            st->w.push_back(kNaN);
+            st.status.push_back(PointStatus::Outside);
+            st.ground.push_back(kNaN);
+            st.w.push_back(kNaN);
             continue;
         }
         const float nearest = cell(int(nc), int(nr));
         if (std::isnan(nearest)) {
-            st->status.push_back(PointStatus::Nodata);
-            st->ground.push_back(kNaN);
-            st->w.push_back(kNaN);
+            st.status.push_back(PointStatus::Nodata);
+            st.ground.push_back(kNaN);
+            st.w.push_back(kNaN);
             continue;
         }
         p.col = std::clamp(p.col, 0.0, double(width - 1));
@@ -165,10 +169,11 @@ PointShadowEngine::PointShadowEngine(const std::vector<float>& heights, int widt
             h = fy == 0 ? top : (1 - fy) * top + fy * bottom;
             if (std::isnan(h)) h = double(nearest);
         }
-        st->status.push_back(PointStatus::Ok);
-        st->ground.push_back(h);
-        st->w.push_back(h + p.above_ground);
+        st.status.push_back(PointStatus::Ok);
+        st.ground.push_back(h);
+        st.w.push_back(h + p.above_ground);
     }
+    return st;
 }
 
 PointShadowEngine::~PointShadowEngine() { delete state_; }

@@ -6,6 +6,8 @@ list(APPEND HILLSHADOW_SOURCES
   src/cpu/earth_beam.cpp
   src/cpu/series.cpp
   src/cpu/points.cpp
+  src/cpu/horizon.cpp
+  src/cpu/skyview.cpp
 )
 # The beam sums select between computed values (c > 0 ? c : 0): under -ftrapping-math (the
 # default) GCC does not if-convert a comparison that could trap, so the loop stayed scalar.

@@ -97,6 +97,7 @@ LocalSun local_sun(const EarthSun& sun, const GeoPoint& at) {
         const SolarPosition p = solar_position_at(*sun.unix_seconds, at.lat_deg, at.lon_deg, 0.0, sun.atmosphere);
         return {p.azimuth_deg, p.elevation_deg};
     }
+    if (sun.local_direction) return {sun.true_azimuth_deg, sun.altitude_deg};
     const Vec3 s = sun_vector(sun.true_azimuth_deg, sun.altitude_deg, sun.place);
     const Enu f = enu_at(at.lat_deg, at.lon_deg);
     const double e = dot(s, f.e), n = dot(s, f.n), u = std::clamp(dot(s, f.u), -1.0, 1.0);

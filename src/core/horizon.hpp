@@ -1,0 +1,69 @@
+// The horizon of the reference ray cast (include/hillshadow/horizon.hpp states the definition):
+// the highest ray slope that the samples of shadow.hpp's cast, for one light direction, block.
+// Pure arithmetic, no I/O.
+//
+// Derivation. For a direction (Lu) the samples of a ray from P do not depend on the light's
+// rise s: line vs is sampled at u' = P.u - Lu k, k = steps_to_line(P, vs), and terrain height
+// h' there (core/ray.hpp). The mask at s says shadow iff some sample has h' > P.w + s k. Each
+// sample therefore blocks exactly the slopes below t = (h' - P.w) / k, and the ray the slopes
+// below t* = max t: the horizon, in rise per v-step. Only the rounding of h' > P.w + s k is
+// left, and it is settled by the candidates: every sample whose t lies within a tolerance of
+// t* is kept, and the angle written is searched among float32 values against the mask's own
+// test on them (cpu/horizon.cpp, exact_angle). Samples further below cannot flip the test at
+// the slopes that search visits (the tolerance is a million times the rounding of t).
+//
+// The fast sweep (horizon_slope with a MaxPyramid) visits the same samples as the brute force
+// but skips runs of lines whose terrain cannot reach the candidates' band: a block of 2^j x 2^j
+// cells (the pyramid's level j) holding every cell the samples of lines [vs - 2^j + 1, vs] read
+// bounds each such h' by its maximum M (an interpolated height never exceeds the larger of its
+// two cells), and k only grows toward the light, so (M - P.w) / k at the nearest line (M above
+// P) or the farthest (M below) bounds every t of the run. A run whose bound is below the band
+// holds no candidate and no new maximum, so the result is bit for bit the brute force's.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/ray.hpp"
+
+namespace hillshadow::core {
+
+/// Maxima of 2^j x 2^j blocks of a canonical grid, j = 1 .. levels (level 0 is the grid):
+/// NaN cells ignored, -inf for a block without a valid cell.
+struct MaxPyramid {
+    struct Level {
+        int W = 0, N = 0;  ///< blocks per line, block lines
+        std::vector<float> max;
+        float at(int bu, int bv) const { return max[std::size_t(bv) * std::size_t(W) + std::size_t(bu)]; }
+    };
+    std::vector<Level> levels;  ///< levels[j - 1] is level j
+};
+MaxPyramid build_max_pyramid(const CanonicalGrid& g);
+
+/// A sample that may decide the horizon's rounding: its height and its distance in v-steps.
+struct HorizonCandidate {
+    double h = 0, k = 0;
+};
+
+/// What a ray's horizon is.
+struct HorizonRay {
+    /// t*: the highest blocking slope (rise per v-step, the light's s); -inf when the ray meets
+    /// no valid sample, +inf when the sample at P itself (k = 0) is above P.
+    double slope = -INFINITY;
+    std::vector<HorizonCandidate> candidates;  ///< the samples within the band below slope
+};
+
+/// The band of slopes below t* whose samples are kept: far wider than the rounding of any t
+/// (a relative 1e-6 of t*, and 1e-12 of the heights for a t* near 0), far narrower than what
+/// a float32 angle can tell apart in the search that uses them.
+inline double horizon_band(double slope, double w, double highest) {
+    return 1e-6 * std::abs(slope) + 1e-12 * (std::abs(w) + std::abs(highest)) + 1e-300;
+}
+
+/// The horizon of P's ray in direction Lu over grid g: the brute force (pyramid null, with
+/// the early exit once the highest cell cannot reach the band) or the fast sweep. ray is
+/// reused (its candidates' storage kept). samples, when given, counts the samples read.
+void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu, const QueryPoint& P, HorizonRay& ray,
+                   std::size_t* samples = nullptr);
+
+}  // namespace hillshadow::core

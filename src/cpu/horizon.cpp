@@ -1,0 +1,317 @@
+// Horizons on the CPU (include/hillshadow/horizon.hpp): the core's ray horizon for every pixel of
+// a window or every point, in one flat frame or in the real Earth's frames, and the angle each
+// is written as.
+#include "hillshadow/horizon.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/canonical.hpp"
+#include "core/earth_frame.hpp"
+#include "core/horizon.hpp"
+#include "cpu/cpu_backend.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/points.hpp"
+#include "hillshadow/tiles.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+
+PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y0 + dy, w.width, w.height}; }
+
+/// How a ray's slope becomes the angle written.
+struct AngleRule {
+    LightParams light;         ///< the direction (its altitude is replaced in the search)
+    double ground_step = 1;    ///< of one v-step (canonical_ground_step)
+    double rise_per_tan = 1;   ///< the rise per v-step of a light whose altitude has tangent 1
+    bool search = true;        ///< flat: search the float32 angle against the mask's own test
+};
+
+AngleRule angle_rule(const LightParams& light, const CanonicalLight& canonical, bool search) {
+    AngleRule r{light, canonical_ground_step(light, canonical), 1, search};
+    r.rise_per_tan = r.ground_step * light.scale / light.z_factor;
+    return r;
+}
+
+/// Whether no candidate blocks the light of altitude alt (the mask's test, core/ray.hpp's
+/// ray_height: P.w + s * k, so the same rounding).
+bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float alt) {
+    const double s = canonical_rise(rule.light, rule.ground_step, alt);
+    for (const core::HorizonCandidate& c : ray.candidates)
+        if (c.h > w + s * c.k) return false;
+    return true;
+}
+
+/// The flat angle: the smallest float32 altitude in (0, 90] at which nothing blocks, found
+/// next to the slope's own angle (a step or two of float32 either way). Below 0 nothing
+/// blocks any positive altitude (a sample blocks only when it is above P), so the angle
+/// itself is written.
+float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) {
+    if (ray.slope == -INFINITY) return kHorizonOpenSky;
+    if (ray.slope == INFINITY) return kHorizonBuried;
+    float a = float(std::atan(ray.slope / rule.rise_per_tan) / kDeg);
+    if (!rule.search || !(a > 0.0f)) return a;
+    for (int i = 0; i < 64 && a < 90.0f && !lit_at(ray, w, rule, a); ++i) a = std::nextafter(a, 90.0f);
+    for (int i = 0; i < 64; ++i) {
+        const float below = std::nextafter(a, 0.0f);
+        if (!(below > 0.0f) || !lit_at(ray, w, rule, below)) break;
+        a = below;
+    }
+    return a;
+}
+
+/// The angle above a tilted horizontal: the ray's slope plus the tilt (rise per v-step of the
+/// pixel's own horizontal below the frame's plane), as a real-Earth angle.
+float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& rule) {
+    if (ray.slope == -INFINITY) return kHorizonOpenSky;
+    if (ray.slope == INFINITY) return kHorizonBuried;
+    return float(std::atan((ray.slope + tilt) / rule.rise_per_tan) / kDeg);
+}
+
+/// One frame's grid: the canonical copy of a grid for a direction and its pyramid.
+struct FrameGrid {
+    core::CanonicalGrid canonical;
+    core::MaxPyramid pyramid;
+    FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e)
+        : canonical(cpu::make_canonical_grid(heights, width, height, light.octant)) {
+        if (e == HorizonEngine::Sweep) pyramid = core::build_max_pyramid(canonical);
+    }
+    const core::MaxPyramid* sweep(HorizonEngine e) const { return e == HorizonEngine::Sweep ? &pyramid : nullptr; }
+};
+
+/// The tilt of a pixel's horizontal in a real-Earth frame (0 in a flat one): what the drop's
+/// gradient adds to the ray's slope measured from the pixel (core::horizon_clearance at s = 0).
+struct Tilt {
+    bool earth = false;
+    core::DropForm drop;
+    core::PixelStep step;
+    double anchor_col = 0, anchor_row = 0;  ///< in the grid's own coordinates
+    double at(double col, double row) const {
+        return earth ? core::horizon_clearance(drop, col - anchor_col, row - anchor_row, step.dx, step.dy, 0.0) : 0.0;
+    }
+};
+
+/// The horizons of `block` (a window of the width x height grid) into out, row r of the block
+/// at out + r * stride. Rows in parallel; progress from the calling thread.
+void block_horizons(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
+                    const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
+                    float* out, std::size_t stride, const std::function<void(double)>& progress) {
+    const FrameGrid fg(heights, width, height, light, options.engine);
+    const core::MaxPyramid* pyramid = fg.sweep(options.engine);
+    std::atomic<int> done{0};
+#pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
+    {
+        core::HorizonRay ray;
+#pragma omp for schedule(dynamic, 4)
+        for (int r = 0; r < block.height; ++r) {
+            const int y = block.y0 + r;
+            for (int c = 0; c < block.width; ++c) {
+                const int x = block.x0 + c;
+                const float h = heights[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+                float& o = out[std::size_t(r) * stride + std::size_t(c)];
+                if (std::isnan(h)) {
+                    o = kNaNf;
+                    continue;
+                }
+                int u = 0, v = 0;
+                core::original_to_canonical(x, y, width, height, light.octant, u, v);
+                const core::QueryPoint P{double(u), double(v), double(h) + options.above_ground};
+                core::horizon_slope(fg.canonical, pyramid, light.Lu, P, ray);
+                o = tilt.earth ? tilted_angle(ray, tilt.at(x, y), rule) : exact_angle(ray, P.w, rule);
+            }
+            const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
+            if (progress && omp_get_thread_num() == 0) progress(double(finished) / block.height);
+        }
+    }
+}
+
+void check_grid(const std::vector<float>& heights, int width, int height, double above_ground) {
+    if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
+        throw Error("horizon: the height grid does not match its size");
+    if (!(above_ground >= 0 && std::isfinite(above_ground)))
+        throw Error("horizon: the height above ground must be finite and >= 0");
+}
+
+/// A frame's terrain: its region (grid coordinates, clipped, the block included) lowered by
+/// its drop, as EarthShadowEngine prepares it.
+struct LoweredRegion {
+    PixelWindow region;
+    std::vector<float> heights;
+    Tilt tilt;
+};
+LoweredRegion lowered(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                      const EarthFrame& f, int margin) {
+    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+    LoweredRegion l;
+    l.region = window_intersection(window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), margin),
+                                   PixelWindow{0, 0, width, height});
+    if (!l.region.contains(block)) throw Error("horizon: a frame's block is not inside the height grid");
+    l.heights = core::lowered_region(heights, width, l.region, std::int64_t(f.anchor_col) - grid_x0,
+                                     std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+    l.tilt = {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
+              double(f.anchor_col - grid_x0 - l.region.x0), double(f.anchor_row - grid_y0 - l.region.y0)};
+    return l;
+}
+
+}  // namespace
+
+void horizon_angles(const std::vector<float>& heights, int width, int height, const LightParams& direction,
+                    const PixelWindow& target, const HorizonOptions& options, std::vector<float>& out) {
+    check_grid(heights, width, height, options.above_ground);
+    if (target.empty() || !PixelWindow{0, 0, width, height}.contains(target))
+        throw Error("horizon: the target is not inside the height grid");
+    LightParams up = direction;
+    up.altitude_deg = 45.0;
+    const CanonicalLight light = canonical_light(up);
+    out.assign(target.pixel_count(), kNaNf);
+    block_horizons(heights, width, height, light, angle_rule(up, light, true), Tilt{}, target, options, out.data(),
+                   std::size_t(target.width), options.progress);
+    if (options.progress) options.progress(1.0);
+}
+
+std::vector<EarthFrame> earth_horizon_frames(const Georef& georef, const PixelWindow& target, double true_azimuth_deg,
+                                             const EarthModel& model, const LightParams& base, double max_distance_m) {
+    EarthSun sun;
+    sun.true_azimuth_deg = true_azimuth_deg;
+    sun.altitude_deg = 45.0;
+    sun.local_direction = true;
+    std::vector<EarthFrame> frames = earth_frames(georef, target, sun, model, base, 0.0, 0.0);
+    for (EarthFrame& f : frames) {
+        const int steps = max_distance_m > 0 ? steps_for_distance(f.light, f.canonical, max_distance_m) + 1
+                                             : std::numeric_limits<int>::max() / 4;
+        f.region = shadow_context_window(f.block, f.canonical, steps);
+    }
+    return frames;
+}
+
+void earth_horizon_angles(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                          const PixelWindow& target, const std::vector<EarthFrame>& frames,
+                          const HorizonOptions& options, std::vector<float>& out) {
+    check_grid(heights, width, height, options.above_ground);
+    out.assign(target.pixel_count(), kNaNf);
+    std::size_t total = 0, done = 0;
+    for (const EarthFrame& f : frames) total += f.block.pixel_count();
+    for (const EarthFrame& f : frames) {
+        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+        if (!target.contains(block)) throw Error("horizon: a frame's block is not inside the target");
+        const LoweredRegion l = lowered(heights, width, height, grid_x0, grid_y0, f, 0);
+        const std::size_t n = f.block.pixel_count();
+        std::function<void(double)> progress;
+        if (options.progress)
+            progress = [&](double x) { options.progress((double(done) + x * double(n)) / double(total)); };
+        float* first = out.data() + std::size_t(block.y0 - target.y0) * std::size_t(target.width) +
+                       std::size_t(block.x0 - target.x0);
+        block_horizons(l.heights, l.region.width, l.region.height, f.canonical, angle_rule(f.light, f.canonical, false),
+                       l.tilt, moved(block, -l.region.x0, -l.region.y0), options, first, std::size_t(target.width),
+                       progress);
+        done += n;
+    }
+    if (options.progress) options.progress(1.0);
+}
+
+std::vector<double> earth_local_altitudes(const std::vector<EarthFrame>& frames, const PixelWindow& target) {
+    std::vector<double> out(target.pixel_count(), std::numeric_limits<double>::quiet_NaN());
+    for (const EarthFrame& f : frames) {
+        const AngleRule rule = angle_rule(f.light, f.canonical, false);
+        const core::PixelStep st = core::light_step(f.canonical);
+        const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+        for (int r = 0; r < f.block.height; ++r)
+            for (int c = 0; c < f.block.width; ++c) {
+                const int x = f.block.x0 + c, y = f.block.y0 + r;
+                if (!target.contains({x, y, 1, 1})) continue;
+                const double s = f.canonical.below_horizon ? -INFINITY : f.canonical.s;
+                const double rise = core::horizon_clearance(drop, x - f.anchor_col, y - f.anchor_row, st.dx, st.dy, s);
+                out[std::size_t(y - target.y0) * std::size_t(target.width) + std::size_t(x - target.x0)] =
+                    std::atan(rise / rule.rise_per_tan) / kDeg;
+            }
+    }
+    return out;
+}
+
+namespace {
+
+/// Per point the horizon in one frame: points in canonical coordinates of the grid, each at
+/// its query height, the angle as the raster's pixel gets it.
+void point_horizons(const std::vector<float>& heights, int width, int height, const PlacedPoints& placed,
+                    const std::vector<std::size_t>& which, const CanonicalLight& light, const AngleRule& rule,
+                    const Tilt& tilt, const HorizonOptions& options, std::vector<float>& out) {
+    const FrameGrid fg(heights, width, height, light, options.engine);
+    const core::CanonicalSize size = core::canonical_size(width, height, light.octant);
+    const Octant& o = light.octant;
+#pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
+    {
+        core::HorizonRay ray;
+#pragma omp for schedule(dynamic, 16)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(which.size()); ++k) {
+            const std::size_t i = which[std::size_t(k)];
+            const GroundPoint& p = placed.points[i];
+            // original -> canonical, as PointShadowEngine (exact for integers)
+            const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
+            const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
+                                     placed.w[i]};
+            core::horizon_slope(fg.canonical, fg.sweep(options.engine), light.Lu, P, ray);
+            out[i] = tilt.earth ? tilted_angle(ray, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<float> horizon_at_points(const std::vector<float>& heights, int width, int height,
+                                     const std::vector<GroundPoint>& points, const LightParams& direction,
+                                     const HorizonOptions& options) {
+    check_grid(heights, width, height, 0.0);
+    const PlacedPoints placed = place_points(heights, width, height, points);
+    std::vector<std::size_t> ok;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (placed.status[i] == PointStatus::Ok) ok.push_back(i);
+    LightParams up = direction;
+    up.altitude_deg = 45.0;
+    const CanonicalLight light = canonical_light(up);
+    std::vector<float> out(points.size(), kNaNf);
+    point_horizons(heights, width, height, placed, ok, light, angle_rule(up, light, true), Tilt{}, options, out);
+    return out;
+}
+
+std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, int width, int height, int grid_x0,
+                                           int grid_y0, const std::vector<GroundPoint>& points,
+                                           const std::vector<EarthFrame>& frames, const HorizonOptions& options) {
+    check_grid(heights, width, height, 0.0);
+    const PlacedPoints everywhere = place_points(heights, width, height, points);
+    std::vector<float> out(points.size(), kNaNf);
+    for (const EarthFrame& f : frames) {
+        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+        std::vector<GroundPoint> local;
+        std::vector<std::size_t> mine;
+        // A pixel more on every side: a point up to half a pixel beyond the block's centres
+        // interpolates its ground from the cells there, as in the whole grid.
+        const LoweredRegion l = lowered(heights, width, height, grid_x0, grid_y0, f, 1);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (everywhere.status[i] != PointStatus::Ok) continue;
+            const GroundPoint& p = everywhere.points[i];
+            if (!block.contains({int(std::lround(p.col)), int(std::lround(p.row)), 1, 1})) continue;
+            mine.push_back(i);
+            local.push_back({p.col - l.region.x0, p.row - l.region.y0, p.above_ground});
+        }
+        if (mine.empty()) continue;
+        const PlacedPoints placed = place_points(l.heights, l.region.width, l.region.height, local);
+        std::vector<std::size_t> all;
+        for (std::size_t k = 0; k < local.size(); ++k)
+            if (placed.status[k] == PointStatus::Ok) all.push_back(k);
+        std::vector<float> part(local.size(), kNaNf);
+        point_horizons(l.heights, l.region.width, l.region.height, placed, all, f.canonical,
+                       angle_rule(f.light, f.canonical, false), l.tilt, options, part);
+        for (std::size_t k = 0; k < mine.size(); ++k) out[mine[k]] = part[k];
+    }
+    return out;
+}
+
+}  // namespace hillshadow

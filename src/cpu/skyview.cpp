@@ -1,0 +1,92 @@
+// The sky view of a window (include/hillshadow/horizon.hpp): the horizons of n directions
+// equally spaced from true north, each pixel's surface normal, accumulated by SkyView.
+#include <cmath>
+#include <numbers>
+
+#include "cpu/earth_beam.hpp"
+#include "hillshadow/error.hpp"
+#include "hillshadow/horizon.hpp"
+#include "sun/surface_normal.hpp"
+
+namespace hillshadow {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// The target's unit normals (east, north, up; NaN for nodata), three per pixel: each block's
+/// own ground pixel sizes on the real Earth (its frame's), the direction's in a flat frame.
+std::vector<double> target_normals(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
+                                   const SkyViewRequest& r, const std::vector<EarthFrame>& frames, int grid_x0,
+                                   int grid_y0) {
+    std::vector<double> n(3 * target.pixel_count());
+    const sun::SurfaceNormal flat(heights, width, height, r.ground);
+    for (int y = 0; y < target.height; ++y)
+        for (int x = 0; x < target.width; ++x) {
+            double* out = n.data() + 3 * (std::size_t(y) * std::size_t(target.width) + std::size_t(x));
+            const int col = target.x0 + x, row = target.y0 + y;
+            const EarthFrame* f = nullptr;
+            for (const EarthFrame& e : frames)
+                if (e.block.contains({col + grid_x0, row + grid_y0, 1, 1})) f = &e;
+            if (f) cpu::block_normal(heights, width, height, *f, r.ground, col, row, out);
+            else flat.at(row, col, out);
+        }
+    return n;
+}
+
+/// Per pixel, the normal's component along the direction of grid azimuth psi (the frame's of
+/// the pixel's block on the real Earth).
+std::vector<double> along(const std::vector<double>& normals, const PixelWindow& target,
+                          const std::vector<EarthFrame>& frames, double flat_psi_deg, int grid_x0, int grid_y0) {
+    std::vector<double> a(target.pixel_count());
+    const auto component = [&](std::size_t i, double psi) {
+        return normals[3 * i] * std::sin(psi * kDeg) + normals[3 * i + 1] * std::cos(psi * kDeg);
+    };
+    if (frames.empty()) {
+        for (std::size_t i = 0; i < a.size(); ++i) a[i] = component(i, flat_psi_deg);
+        return a;
+    }
+    for (const EarthFrame& f : frames)
+        for (int y = 0; y < f.block.height; ++y)
+            for (int x = 0; x < f.block.width; ++x) {
+                const int col = f.block.x0 - grid_x0 + x - target.x0, row = f.block.y0 - grid_y0 + y - target.y0;
+                const std::size_t i = std::size_t(row) * std::size_t(target.width) + std::size_t(col);
+                a[i] = component(i, f.light.azimuth_deg);
+            }
+    return a;
+}
+
+}  // namespace
+
+SkyView sky_view(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                 const PixelWindow& target, const SkyViewRequest& r, const HorizonOptions& options) {
+    if (r.directions < 1) throw UsageError("the sky view needs at least one direction");
+    SkyView view(target.pixel_count(), r.directions);
+    std::vector<double> normals, up(target.pixel_count());
+    std::vector<float> horizon;
+    for (int i = 0; i < r.directions; ++i) {
+        const double phi = 360.0 * i / r.directions;
+        HorizonOptions o = options;
+        if (options.progress) o.progress = [&](double x) { options.progress((i + x) / r.directions); };
+        std::vector<EarthFrame> frames;
+        double psi = phi - r.convergence_deg;
+        if (r.georef) {
+            const PixelWindow input_target{target.x0 + grid_x0, target.y0 + grid_y0, target.width, target.height};
+            frames = earth_horizon_frames(*r.georef, input_target, phi, r.model, r.ground, r.max_distance_m);
+            earth_horizon_angles(heights, width, height, grid_x0, grid_y0, target, frames, o, horizon);
+        } else {
+            LightParams d = r.ground;
+            d.azimuth_deg = psi;
+            horizon_angles(heights, width, height, d, target, o, horizon);
+        }
+        if (i == 0) {
+            normals = target_normals(heights, width, height, target, r, frames, grid_x0, grid_y0);
+            for (std::size_t k = 0; k < up.size(); ++k) up[k] = normals[3 * k + 2];
+        }
+        view.add(horizon, along(normals, target, frames, psi, grid_x0, grid_y0), up);
+    }
+    if (options.progress) options.progress(1.0);
+    return view;
+}
+
+}  // namespace hillshadow

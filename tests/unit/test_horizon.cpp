@@ -1,0 +1,242 @@
+// Horizons (include/hillshadow/horizon.hpp): the fast sweep equals the brute force bit for bit;
+// horizon > altitude is exactly the mask, flat and on the real Earth, for many directions and
+// altitudes on adversarial terrain; the analytic cases (a V-valley, a plain, a tilted plane).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <string>
+
+#include "exactness.hpp"
+#include "hillshadow/earth.hpp"
+#include "hillshadow/geodesy.hpp"
+#include "hillshadow/horizon.hpp"
+#include "hillshadow/shadow.hpp"
+#include "terrains.hpp"
+#include "test_geodesy_support.hpp"
+
+namespace hillshadow::test {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// Grid diagonals, off-diagonal and transposed octants, both senses.
+const std::vector<double>& directions() {
+    static const std::vector<double> d = {0.0, 45.0, 63.4, 90.0, 137.0, 225.0, 251.3, 315.0};
+    return d;
+}
+/// Float32 numbers all (the flat comparison is exact for those).
+const std::vector<double>& altitudes() {
+    static const std::vector<double> a = {0.5, 2.0, 5.25, 10.0, 20.5, 45.0};
+    return a;
+}
+
+std::vector<Terrain> terrains() {
+    return {fbm(157, 131, 3, 300.0), with_voids(fbm(120, 140, 9), 4), knife_ridges(96), spike(80), steps(90),
+            tilted_plane(70, 0.3, -0.7)};
+}
+
+LightParams direction(double azimuth, double px = 30.0, double py = 30.0) {
+    LightParams p;
+    p.azimuth_deg = azimuth;
+    p.pixel_size_x = px;
+    p.pixel_size_y = py;
+    return p;
+}
+
+std::vector<float> horizons(const Terrain& t, const LightParams& d, HorizonEngine e, double above = 0.0) {
+    HorizonOptions o;
+    o.engine = e;
+    o.above_ground = above;
+    std::vector<float> out;
+    horizon_angles(t.h, t.width, t.height, d, {0, 0, t.width, t.height}, o, out);
+    return out;
+}
+
+std::size_t bitwise_differences(const std::vector<float>& a, const std::vector<float>& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
+    return n;
+}
+
+/// Pixels where "horizon > altitude" is not the mask's shadow.
+std::size_t inconsistent(const std::vector<float>& horizon, const std::vector<std::uint8_t>& mask, double altitude) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (mask[i] == kMaskNodata) {
+            n += !std::isnan(horizon[i]);
+            continue;
+        }
+        n += (double(horizon[i]) > altitude) != (mask[i] == kMaskShadow);
+    }
+    return n;
+}
+
+TEST(Horizon, TheSweepEqualsTheBruteForceBitForBit) {
+    for (const Terrain& t : terrains())
+        for (double az : directions())
+            for (double above : {0.0, 3.5}) {
+                const LightParams d = direction(az, 30.0, 20.0);
+                EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep, above),
+                                              horizons(t, d, HorizonEngine::Brute, above)),
+                          0u)
+                    << t.name << " azimuth " << az << " above " << above;
+            }
+}
+
+TEST(Horizon, AboveTheAltitudeExactlyWhereTheMaskSaysShadow) {
+    for (const Terrain& t : terrains())
+        for (double az : directions())
+            for (double above : {0.0, 2.0}) {
+                const LightParams d = direction(az, 30.0, 25.0);
+                const std::vector<float> h = horizons(t, d, HorizonEngine::Sweep, above);
+                for (double alt : altitudes()) {
+                    LightParams lp = d;
+                    lp.altitude_deg = alt;
+                    ShadowOptions so;
+                    so.above_ground = above;
+                    const std::vector<std::uint8_t> mask = shadow_mask(t.h, t.width, t.height, canonical_light(lp), so);
+                    EXPECT_EQ(inconsistent(h, mask, alt), 0u)
+                        << t.name << " azimuth " << az << " altitude " << alt << " above " << above;
+                }
+            }
+}
+
+TEST(Horizon, TheThresholdItselfIsExact) {
+    // At the horizon's own value the mask is lit, one float32 step below it is shadow: the
+    // search lands on the mask's own rounding, not beside it.
+    const Terrain t = fbm(120, 100, 11, 400.0);
+    const LightParams d = direction(200.0);
+    const std::vector<float> h = horizons(t, d, HorizonEngine::Sweep);
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < h.size() && checked < 40; i += 97) {
+        if (!(h[i] > 0.0f && h[i] < 89.0f)) continue;
+        for (float alt : {h[i], std::nextafter(h[i], 0.0f)}) {
+            LightParams lp = d;
+            lp.altitude_deg = alt;
+            const std::vector<std::uint8_t> mask = shadow_mask(t.h, t.width, t.height, canonical_light(lp), {});
+            EXPECT_EQ(mask[i] == kMaskShadow, alt < h[i]) << "pixel " << i << " horizon " << h[i];
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, 20u);
+}
+
+TEST(Horizon, AVValleyFloorSeesItsWallsAnalytically) {
+    const int n = 201;
+    Terrain t = blank("v_valley", n, n);
+    const double wall = std::tan(30.0 * kDeg);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) t.at(x, y) = float(wall * std::abs(x - n / 2) * 10.0);  // 10 m pixels
+    const std::size_t floor_pixel = std::size_t(n / 2) * n + n / 2;
+    for (double phi : {0.0, 10.0, 30.0, 45.0, 80.0, 90.0, 135.0, 200.0, 290.0}) {
+        const std::vector<float> h = horizons(t, direction(phi, 10.0, 10.0), HorizonEngine::Sweep);
+        const double expected = std::atan(wall * std::abs(std::sin(phi * kDeg))) / kDeg;
+        EXPECT_NEAR(h[floor_pixel], expected, 1e-4) << "phi " << phi;
+    }
+}
+
+TEST(Horizon, APlainIsLevelAndFullyOpen) {
+    const Terrain t = blank("plain", 60, 50, 120.0f);
+    for (double az : directions()) {
+        const std::vector<float> h = horizons(t, direction(az), HorizonEngine::Sweep);
+        for (int y = 1; y < t.height - 1; ++y)
+            for (int x = 1; x < t.width - 1; ++x) EXPECT_EQ(h[std::size_t(y) * t.width + x], 0.0f);
+    }
+}
+
+TEST(Horizon, TheEdgeFacingTheDirectionIsOpenSky) {
+    const Terrain t = fbm(40, 40, 5);
+    const std::vector<float> h = horizons(t, direction(0.0), HorizonEngine::Sweep);  // north: row 0 has no line beyond
+    for (int x = 0; x < t.width; ++x) EXPECT_EQ(h[std::size_t(x)], kHorizonOpenSky);
+}
+
+TEST(SkyView, ATiltedPlaneSeesHalfPlusHalfTheCosineOfItsSlope) {
+    for (double slope : {0.0, 10.0, 30.0, 55.0})
+        for (double aspect : {0.0, 37.0, 180.0, 300.0}) {
+            const double S = slope * kDeg, A = aspect * kDeg;
+            const double up = std::cos(S);
+            SkyView v(1, 16);
+            for (int i = 0; i < 16; ++i) {
+                const double phi = 22.5 * i * kDeg;
+                const double along = std::sin(S) * std::cos(phi - A);
+                // The plane's own horizon in that direction: it rises uphill (away from A).
+                const double own = -std::atan(std::tan(S) * std::cos(phi - A)) / kDeg;
+                v.add({float(own)}, {along}, {up});
+            }
+            EXPECT_NEAR(v.skyfactor()[0], 0.5 * (1.0 + std::cos(S)), 1e-6) << slope << " " << aspect;
+        }
+}
+
+TEST(SkyView, AFlatOpenPixelHasSkyViewOneAndAValleyItsWalls) {
+    SkyView open(1, 8), valley(1, 8);
+    double expected_svf = 0, expected_sf = 0;
+    for (int i = 0; i < 8; ++i) {
+        open.add({0.0f}, {0.0}, {1.0});
+        const double H = std::atan(std::tan(30.0 * kDeg) * std::abs(std::sin(45.0 * i * kDeg)));
+        valley.add({float(H / kDeg)}, {0.0}, {1.0});
+        expected_svf += std::sin(H) / 8;
+        expected_sf += std::sin(H) * std::sin(H) / 8;
+    }
+    EXPECT_FLOAT_EQ(open.svf()[0], 1.0f);
+    EXPECT_FLOAT_EQ(open.skyfactor()[0], 1.0f);
+    EXPECT_FLOAT_EQ(open.openness()[0], 90.0f);
+    EXPECT_NEAR(valley.svf()[0], 1.0 - expected_svf, 1e-6);
+    EXPECT_NEAR(valley.skyfactor()[0], 1.0 - expected_sf, 1e-6);
+}
+
+/// The real Earth: a located fbm DEM (UTM 31N, 90 m), several lattice blocks.
+Dem utm_dem(int w, int h) {
+    Dem dem = dem_around(epsg_projected_keys(32631), 667000.0, 4890000.0, 90.0, 90.0, w, h);
+    const Terrain t = fbm(w, h, 21, 900.0);
+    for (std::size_t i = 0; i < t.h.size(); ++i) dem.heights[i] = 1000.0f + t.h[i];
+    dem.heights[std::size_t(h / 3) * w + w / 3] = NAN;
+    return dem;
+}
+
+TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
+    const Dem dem = utm_dem(640, 560);
+    const PixelWindow all{0, 0, dem.width, dem.height};
+    double lowest = INFINITY, highest = -INFINITY;
+    for (float v : dem.heights)
+        if (!std::isnan(v)) lowest = std::min(lowest, double(v)), highest = std::max(highest, double(v));
+    for (double az : {35.0, 100.0, 181.0, 300.0})
+        for (double alt : {1.5, 4.0, 12.0}) {
+            EarthSun sun;
+            sun.true_azimuth_deg = az;
+            sun.altitude_deg = alt;
+            sun.place = dem_geodesy(dem).center;
+            std::vector<EarthFrame> frames = earth_frames(dem.georef, all, sun, {}, {}, lowest, highest);
+            std::vector<std::uint8_t> mask;
+            earth_shadow_mask(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, mask);
+            const std::vector<double> local = earth_local_altitudes(frames, all);
+            for (EarthFrame& f : frames) f.region = all;  // the horizon reads every sample
+            std::vector<float> h;
+            earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, h);
+            std::size_t wrong = 0, within = 0;
+            for (std::size_t i = 0; i < mask.size(); ++i) {
+                if (mask[i] == kMaskNodata || !(local[i] > 0)) continue;
+                if ((double(h[i]) > local[i]) == (mask[i] == kMaskShadow)) continue;
+                (std::abs(double(h[i]) - local[i]) <= kEarthHorizonRounding ? within : wrong) += 1;
+            }
+            EXPECT_EQ(wrong, 0u) << "azimuth " << az << " altitude " << alt;
+            EXPECT_LE(within, 2u) << "azimuth " << az << " altitude " << alt;
+        }
+}
+
+TEST(EarthHorizon, APlainIsJustBelowLevelOnTheCurvedEarth) {
+    Dem dem = dem_around(epsg_projected_keys(32631), 667000.0, 4890000.0, 90.0, 90.0, 300, 300);
+    std::fill(dem.heights.begin(), dem.heights.end(), 500.0f);
+    const PixelWindow all{0, 0, dem.width, dem.height};
+    const std::vector<EarthFrame> frames = earth_horizon_frames(dem.georef, all, 90.0, {}, {});
+    std::vector<float> h;
+    earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, h);
+    const float centre = h[std::size_t(150) * 300 + 150];
+    // The next line is 90 m away: 90 / (2 R) rad below the horizontal, about 4e-3 degrees.
+    EXPECT_LT(centre, 0.0f);
+    EXPECT_GT(centre, -0.01f);
+}
+
+}  // namespace
+}  // namespace hillshadow::test
