@@ -126,6 +126,9 @@ hillshadow_cli_test(relief_strength_range 2 "error: --shadow-strength" relief ${
 # Day series.
 # The real Earth's sunrise: on a 153 km plateau each pixel's firstlight is within a step of its
 # own sun's rise (SPA there), edges and corners included; the flat model's is minutes off.
+# horizon and skyview end to end: horizon > altitude == mask, the analytic terrains, points.
+add_test(NAME cli.horizon_skyview COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/horizon.py ${HS} ${OUT} ${SAMPLE}
+         ${HILLSHADOW_SHARED_DEM_DIR})
 add_test(NAME cli.plateau_sunrise COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/plateau_sunrise.py ${HS} ${OUT})
 add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
 hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --date 2026-06-21 --step 0m -o ${OUT}/series_bad_step)

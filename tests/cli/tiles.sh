@@ -74,6 +74,16 @@ run_tiles "relief" vrt relief -az 120 -alt 6 -compute_edges -s 1 "${fixed[@]}"
 compare_whole "relief -compute_edges (VRT context)" relief -az 120 -alt 6 -compute_edges -s 1 "${fixed[@]}"
 run_tiles "relief" list relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
 compare_whole "relief -multidirectional, no -compute_edges (tile list)" relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
+# Horizons and sky view read the whole context (unlimited distance): each tile with the whole
+# mosaic as context equals the whole run, flat and on the real Earth.
+run_tiles "horizon" vrt horizon --directions 3 "${fixed[@]}"
+compare_whole "horizon, 3 directions (VRT context)" horizon --directions 3 "${fixed[@]}"
+run_tiles "skyview" list skyview --directions 4 "${fixed[@]}"
+compare_whole "skyview, 4 directions (tile list)" skyview --directions 4 "${fixed[@]}"
+run_tiles "horizon (real Earth)" vrt horizon --azimuth 20 --azimuth 250
+compare_whole "horizon on the real Earth (VRT context)" horizon --azimuth 20 --azimuth 250
+run_tiles "skyview (real Earth)" vrt skyview --directions 3 --products svf,skyfactor
+compare_whole "skyview on the real Earth (VRT context)" skyview --directions 3 --products svf,skyfactor
 
 # The real Earth (no forced pixel size): each tile's frames are the whole run's, the lattice being
 # anchored to the CRS; the sun from the clock at each frame's anchor (a low one, mid-morning and
