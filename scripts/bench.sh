@@ -10,6 +10,8 @@
 #     against the series (both engines of `points`);
 #  6. seamless tiles: per-tile cost of `mask --context` against the same tile alone, over a 3x3
 #     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read;
+#  9. horizons and sky view: one `horizon` direction and `skyview --directions 16` against a
+#     `mask` of the same DEM, and `horizon --points` with 10 000 points and 48 directions;
 #  8. scale: `mask` time and peak RSS from 1024^2 to 16384^2 fBm (8192^2 with --quick), with
 #     the per-pixel targets and a log-log plot, bench-scale.png (scripts/bench-scale.sh).
 # DEMs: a 2048x2048 synthetic fBm (Float32, and an Int16 copy for section 2) and the largest
@@ -165,6 +167,21 @@ hours, beam, auto, smap = map(float, sys.argv[1:5])
 print(f"   series sunhours {hours:.2f} s, with beam {beam:.2f} s: beam adds {100 * (beam / hours - 1):.1f} % (target <= 15 %)")
 print(f"   points, 10 000 points: {auto:.2f} s (auto engine) = {100 * auto / hours:.1f} % of the series (target <= 10 %);"
       f" SMap engine {smap:.2f} s; the two tables {sys.argv[5]}")
+PY
+
+echo
+echo "== 9. horizons and sky view, $(basename "$fbm") (best of 3, interleaved; the real Earth, this located DEM's default)"
+{ read -r m_s _; read -r h_s _; read -r hf_s _; } < <(scripts/measure.py 3 \
+  $hs mask "$fbm" "$work/m9.tif" --grid-azimuth 315 --altitude 15 -q :: $hs horizon "$fbm" "$work/h9.tif" --grid-azimuth 315 -q \
+  :: $hs horizon "$fbm" "$work/hf9.tif" --grid-azimuth 315 --flat-earth -q)
+{ read -r s_s _; } < <(scripts/measure.py 1 $hs skyview "$fbm" "$work/s9.tif" --directions 16 -q)
+{ read -r p_s _; } < <(scripts/measure.py 1 $hs horizon "$fbm" --points "$work/points.csv" --directions 48 -q -o "$work/p9.csv")
+python3 - "$m_s" "$h_s" "$hf_s" "$s_s" "$p_s" <<'PY'
+import sys
+mask, hz, hz_flat, sky, pts = map(float, sys.argv[1:6])
+print(f"   mask {mask:.2f} s; horizon, one direction {hz:.2f} s = {hz / mask:.1f}x a mask (--flat-earth {hz_flat / mask:.1f}x; target <= 3x)")
+print(f"   skyview --directions 16: {sky:.2f} s = {sky / mask:.1f}x a mask (target <= 40x)")
+print(f"   horizon --points, 10 000 points x 48 directions: {pts:.2f} s (target <= 5 s)")
 PY
 
 if [ -x build/tests/hillshadow_bench_vulkan ]; then

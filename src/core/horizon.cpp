@@ -55,7 +55,23 @@ float run_bound(const MaxPyramid::Level& level, int j, const QueryPoint& P, doub
 inline bool below_band(float M, double w, double k_near, double k_far, double floor_of_band) {
     if (M == -INFINITY) return true;
     const double rise = double(M) - w;
+    // The division's answer without dividing, where it is certain: for a floor above 0, a rise
+    // below floor k (1 - 4 eps) gives rise / k below the floor after rounding, and one above
+    // floor k (1 + 4 eps) above it.
+    if (rise >= 0 && floor_of_band > 0) {
+        const double line = floor_of_band * k_near;
+        if (rise < line * (1 - 0x1p-50)) return true;
+        if (rise > line * (1 + 0x1p-50)) return false;
+    }
     return (rise >= 0 ? rise / k_near : rise / k_far) < floor_of_band;
+}
+
+/// Whether a sample of height h at distance k may reach the band (slope >= floor): the same
+/// shortcut, the division only where the product cannot tell.
+inline bool may_reach_band(double h, double w, double k, double floor_of_band) {
+    const double rise = h - w;
+    if (floor_of_band > 0 && rise < floor_of_band * k * (1 - 0x1p-50)) return false;
+    return !(rise / k < floor_of_band);  // NaN (nodata) gives false below: never reaches
 }
 
 /// Adds a sample's slope to the ray: a new maximum drops the candidates it leaves behind.
@@ -72,6 +88,13 @@ void add_sample(HorizonRay& ray, double h, double k, double t, double w, double 
 
 MaxPyramid build_max_pyramid(const CanonicalGrid& g) {
     MaxPyramid p;
+    p.up_to.resize(std::size_t(g.N));
+    float running = -INFINITY;
+    for (int v = 0; v < g.N; ++v) {
+        const float* row = g.row(v);
+        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
+        p.up_to[std::size_t(v)] = running;
+    }
     if (g.W <= 1 && g.N <= 1) return p;
     p.levels.push_back(first_level(g));
     while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30)
@@ -121,6 +144,207 @@ void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu,
             continue;
         }
         add_sample(ray, h, k, (h - P.w) / k, P.w, highest);
+    }
+}
+
+LineSteps line_steps(double Lu, int lines) {
+    LineSteps t;
+    t.shift.resize(std::size_t(std::max(lines, 1)));
+    t.frac.resize(t.shift.size());
+    for (std::size_t d = 0; d < t.shift.size(); ++d) {
+        // sample_position for a grid point: e = Lu * k - (P.u - iu) with P.u - iu = 0.
+        const double e = Lu * double(d) - 0.0, c = std::ceil(e);
+        t.shift[d] = std::int64_t(c);
+        t.frac[d] = c - e;
+    }
+    return t;
+}
+
+namespace {
+
+/// The largest aligned run of lines from vs = v - d in which no sample of the ray can reach
+/// its band (0: none), from the sheared columns [lo, hi] the ray stays in. `reach` carries the
+/// level to try first between calls: one above the last run skipped (a ray that could not
+/// skip 2^j lines here rarely can 2^(j+2) a line further), so that levels far above what the
+/// terrain allows are not read at every line.
+int skippable_run(const ShearedPyramid& pyramid, int v, int d, int lo, int hi, double w, double floor_of_band,
+                  int& reach) {
+    const int vs = v - d;
+    const int top = std::min({std::countr_zero(unsigned(vs) + 1u), pyramid.first_level + int(pyramid.levels.size()) - 1, reach});
+    for (int j = top; j >= pyramid.first_level; --j) {
+        const float* line = pyramid.levels[std::size_t(j - pyramid.first_level)].data() +
+                            std::size_t(vs >> j) * std::size_t(pyramid.columns);
+        float M = -INFINITY;
+        for (int col = lo; col <= hi; ++col) M = higher(M, line[col]);
+        if (below_band(M, w, double(d), double(d + (1 << j) - 1), floor_of_band)) {
+            reach = j + 1;
+            return 1 << j;
+        }
+    }
+    reach = std::max(pyramid.first_level, top);
+    return 0;
+}
+
+/// horizon_slope of grid point (u, v) at height w, its lines' positions from the table.
+/// horizon_slope of grid point (u, v) at height w from line d_first on, the ray's slope and
+/// candidates so far in `ray` and floor_of_band its band's floor (-inf before any sample), its
+/// lines' positions from the table.
+void grid_point_horizon(const CanonicalGrid& g, const ShearedPyramid& pyramid, const LineSteps& steps, int u, int v,
+                        double w, int d_first, double floor_of_band, HorizonRay& ray) {
+    const double highest = g.max_height, k_last = double(v);
+    const int centre = u + pyramid.F - int(steps.shift[std::size_t(v)]);
+    const int lo = std::max(0, centre - 2), hi = std::min(pyramid.columns - 1, centre + 2);
+    int reach = pyramid.first_level;
+    for (int d = d_first; d <= v;) {
+        const int vs = v - d;
+        const SamplePos pos{std::int64_t(u) - steps.shift[std::size_t(d)], steps.frac[std::size_t(d)]};
+        if (!inside_row(pos, g.W)) return;  // the ray has left the map
+        const double k = double(d);  // steps_to_line of a grid point
+        if (floor_of_band > -INFINITY) {
+            if (below_band(pyramid.up_to[std::size_t(vs)], w, k, k_last, floor_of_band)) return;
+            if (const int run = skippable_run(pyramid, v, d, lo, hi, w, floor_of_band, reach)) {
+                d += run;
+                continue;
+            }
+        }
+        const double h = sample_height(g.row(vs), pos);
+        if (may_reach_band(h, w, k, floor_of_band) && !std::isnan(h)) {
+            add_sample(ray, h, k, (h - w) / k, w, highest);
+            floor_of_band = ray.slope - horizon_band(ray.slope, w, highest);
+        }
+        ++d;
+    }
+}
+
+constexpr int kNearLines = 32;  // the lines every point of a row samples together first
+
+/// What a row's points find on their near lines, all points at once.
+struct NearLines {
+    std::vector<double> w, best, best_h, best_k, floor;
+    std::vector<int> within;  ///< samples with a slope at or above the floor
+};
+
+/// Runs f(u, h) over the samples of the row's points [u0, u1) on line d (sample_height's
+/// arithmetic; a point whose cell is below 0 has left the map by then: a ray leaves through
+/// the low-u edge only, its cells only decreasing). The line's weight is the row's, so the
+/// loop over points has no branch and runs on vectors.
+template <typename F>
+void for_near_samples(const CanonicalGrid& g, const LineSteps& steps, int v, int d, int u0, int u1, F&& f) {
+    const float* row = g.row(v - d);
+    const std::int64_t shift = steps.shift[std::size_t(d)];
+    const double frac = steps.frac[std::size_t(d)];
+    const int first = int(std::max<std::int64_t>(u0, shift));
+    if (frac == 0.0) {
+        for (int u = first; u < u1; ++u) f(u, double(row[u - shift]));
+    } else {
+        for (int u = first; u < u1; ++u) {
+            const double h0 = row[u - shift];
+            f(u, h0 + frac * (double(row[u - shift + 1]) - h0));
+        }
+    }
+}
+
+/// Each point's highest slope over its near lines (and that sample), its band's floor, and how
+/// many near samples reach that floor: one, mostly, the highest itself, which is then the only
+/// candidate they leave (add_sample would keep exactly the samples at or above the floor).
+void near_lines(const CanonicalGrid& g, const LineSteps& steps, int v, int u0, int u1, NearLines& n) {
+    const int lines = std::min(kNearLines, v);
+    for (int d = 1; d <= lines; ++d) {
+        const double k = double(d);
+        for_near_samples(g, steps, v, d, u0, u1, [&](int u, double h) {
+            const std::size_t i = std::size_t(u - u0);
+            const double slope = (h - n.w[i]) / k;  // NaN (nodata) is never above
+            const bool above = slope > n.best[i];
+            n.best[i] = above ? slope : n.best[i];
+            n.best_h[i] = above ? h : n.best_h[i];
+            n.best_k[i] = above ? k : n.best_k[i];
+        });
+    }
+    for (std::size_t i = 0; i < n.best.size(); ++i)
+        n.floor[i] = n.best[i] > -INFINITY ? n.best[i] - horizon_band(n.best[i], n.w[i], g.max_height) : -INFINITY;
+    for (int d = 1; d <= lines; ++d) {
+        const double k = double(d);
+        for_near_samples(g, steps, v, d, u0, u1, [&](int u, double h) {
+            const std::size_t i = std::size_t(u - u0);
+            n.within[i] += (h - n.w[i]) / k >= n.floor[i];
+        });
+    }
+}
+
+}  // namespace
+
+ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps) {
+    ShearedPyramid p;
+    p.F = int(steps.shift[std::size_t(std::max(g.N - 1, 0))]);
+    p.columns = g.W + p.F;
+    p.up_to.resize(std::size_t(g.N));
+    float running = -INFINITY;
+    for (int v = 0; v < g.N; ++v) {
+        const float* row = g.row(v);
+        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
+        p.up_to[std::size_t(v)] = running;
+    }
+    const std::size_t C = std::size_t(p.columns);
+    // The first level straight from the lines, each shifted by its own offset.
+    const int j0 = p.first_level, rows0 = (g.N + (1 << j0) - 1) >> j0;
+    std::vector<float> first(std::size_t(rows0) * C, -INFINITY);
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < rows0; ++b)
+        for (int l = b << j0; l < std::min(g.N, (b + 1) << j0); ++l) {
+            const float* row = g.row(l);
+            float* out = first.data() + std::size_t(b) * C + std::size_t(p.F - steps.shift[std::size_t(l)]);
+            for (int u = 0; u < g.W; ++u) out[u] = higher(out[u], row[u]);
+        }
+    p.levels.push_back(std::move(first));
+    for (int rows = rows0; rows > 1;) {
+        const std::vector<float>& below = p.levels.back();
+        const int next = (rows + 1) / 2;
+        std::vector<float> up(std::size_t(next) * C, -INFINITY);
+        for (int b = 0; b < rows; ++b) {
+            const float* from = below.data() + std::size_t(b) * C;
+            float* to = up.data() + std::size_t(b / 2) * C;
+            for (std::size_t c = 0; c < C; ++c) to[c] = higher(to[c], from[c]);
+        }
+        p.levels.push_back(std::move(up));
+        rows = next;
+    }
+    return p;
+}
+
+void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const LineSteps& steps, int v, int u0, int u1,
+                 double above_ground, std::vector<HorizonRay>& rays) {
+    const std::size_t n = std::size_t(u1 - u0);
+    rays.resize(n);
+    const float* cells = g.row(v);
+    thread_local NearLines near;
+    near.w.resize(n);
+    near.best.assign(n, -INFINITY);
+    near.best_h.assign(n, 0.0);
+    near.best_k.assign(n, 0.0);
+    near.floor.resize(n);
+    near.within.assign(n, 0);
+    for (int u = u0; u < u1; ++u) near.w[std::size_t(u - u0)] = double(cells[u]) + above_ground;
+    near_lines(g, steps, v, u0, u1, near);
+    const int lines = std::min(kNearLines, v);
+    for (std::size_t i = 0; i < n; ++i) {
+        HorizonRay& r = rays[i];
+        r.candidates.clear();
+        r.slope = -INFINITY;
+        const double w = near.w[i];
+        if (std::isnan(w)) {
+            r.slope = NAN;
+            continue;
+        }
+        const int u = u0 + int(i);
+        if (near.within[i] > 1) {  // near ties (a plane): the near lines again, one by one
+            grid_point_horizon(g, pyramid, steps, u, v, w, 1, -INFINITY, r);
+            continue;
+        }
+        if (near.best[i] > -INFINITY) {
+            r.slope = near.best[i];
+            r.candidates.push_back({near.best_h[i], near.best_k[i]});
+        }
+        grid_point_horizon(g, pyramid, steps, u, v, w, lines + 1, near.floor[i], r);
     }
 }
 

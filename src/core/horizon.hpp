@@ -37,6 +37,8 @@ struct MaxPyramid {
         float at(int bu, int bv) const { return max[std::size_t(bv) * std::size_t(W) + std::size_t(bu)]; }
     };
     std::vector<Level> levels;  ///< levels[j - 1] is level j
+    /// Per line v, the highest cell of lines 0 .. v: what a ray from beyond line v still crosses.
+    std::vector<float> up_to;
 };
 MaxPyramid build_max_pyramid(const CanonicalGrid& g);
 
@@ -65,5 +67,38 @@ inline double horizon_band(double slope, double w, double highest) {
 /// reused (its candidates' storage kept). samples, when given, counts the samples read.
 void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu, const QueryPoint& P, HorizonRay& ray,
                    std::size_t* samples = nullptr);
+
+/// Where a grid point's ray meets the line d steps toward the light: the cell shift ceil(Lu d)
+/// and the interpolation weight, as sample_position computes them (a grid point's rounding
+/// depends on d alone), for d in [0, lines).
+struct LineSteps {
+    std::vector<std::int64_t> shift;
+    std::vector<double> frac;
+};
+LineSteps line_steps(double Lu, int lines);
+
+/// Maxima along the light of a grid sheared so that grid points' rays run down its columns:
+/// line l's cell c is column c - shift[l] + F (F = shift[N - 1], so columns start at 0), and a
+/// grid point (u, v)'s ray, whose cell on line l is u - shift[v - l], stays within columns
+/// u + F - shift[v] - 2 .. + 2, its interpolation's right-hand cell included, whatever l:
+/// shift[v - l] + shift[l] is the ceiling of two numbers summing to Lu v (within rounding),
+/// so it lies in [shift[v] - 1, shift[v] + 2). Level j (from 2) holds per column the highest
+/// cell of each aligned run of 2^j lines (NaN ignored, -inf for none): a run's bound for a
+/// ray is the largest of five values, tight to the ray's own cells (the square blocks of
+/// MaxPyramid are 2^j cells wide where the ray is two).
+struct ShearedPyramid {
+    int F = 0, columns = 0;
+    int first_level = 2;
+    std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) x columns
+    std::vector<float> up_to;                ///< as MaxPyramid::up_to
+};
+ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps);
+
+/// The horizons of the grid points u in [u0, u1) of canonical row v at their heights plus
+/// above_ground (nodata points: slope NaN): horizon_slope's result bit for bit, each line's
+/// position read from the table, runs of lines skipped by the sheared pyramid's bounds (the
+/// same test), the exit tightened to the highest cell of the lines left.
+void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const LineSteps& steps, int v, int u0, int u1,
+                 double above_ground, std::vector<HorizonRay>& rays);
 
 }  // namespace hillshadow::core

@@ -76,13 +76,23 @@ float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& ru
     return float(std::atan((ray.slope + tilt) / rule.rise_per_tan) / kDeg);
 }
 
-/// One frame's grid: the canonical copy of a grid for a direction and its pyramid.
+/// One frame's grid: the canonical copy of a grid for a direction, and for the sweep the
+/// pyramid of its kind of queries (grid rows: the sheared one; points: square blocks).
 struct FrameGrid {
     core::CanonicalGrid canonical;
+    core::LineSteps steps;
+    core::ShearedPyramid sheared;
     core::MaxPyramid pyramid;
-    FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e)
+    FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e,
+              bool grid_rows)
         : canonical(cpu::make_canonical_grid(heights, width, height, light.octant)) {
-        if (e == HorizonEngine::Sweep) pyramid = core::build_max_pyramid(canonical);
+        if (e != HorizonEngine::Sweep) return;
+        if (grid_rows) {
+            steps = core::line_steps(light.Lu, canonical.N);
+            sheared = core::build_sheared_pyramid(canonical, steps);
+        } else {
+            pyramid = core::build_max_pyramid(canonical);
+        }
     }
     const core::MaxPyramid* sweep(HorizonEngine e) const { return e == HorizonEngine::Sweep ? &pyramid : nullptr; }
 };
@@ -100,35 +110,42 @@ struct Tilt {
 };
 
 /// The horizons of `block` (a window of the width x height grid) into out, row r of the block
-/// at out + r * stride. Rows in parallel; progress from the calling thread.
+/// at out + r * stride: canonical rows in parallel, each a row at once (core::horizon_row) or,
+/// for the brute force, point by point; progress from the calling thread.
 void block_horizons(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
                     const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
                     float* out, std::size_t stride, const std::function<void(double)>& progress) {
-    const FrameGrid fg(heights, width, height, light, options.engine);
-    const core::MaxPyramid* pyramid = fg.sweep(options.engine);
+    const FrameGrid fg(heights, width, height, light, options.engine, true);
+    const cpu::CanonicalRect rect =
+        cpu::canonical_rect(block.x0, block.y0, block.width, block.height, width, height, light.octant);
     std::atomic<int> done{0};
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
     {
-        core::HorizonRay ray;
-#pragma omp for schedule(dynamic, 4)
-        for (int r = 0; r < block.height; ++r) {
-            const int y = block.y0 + r;
-            for (int c = 0; c < block.width; ++c) {
-                const int x = block.x0 + c;
-                const float h = heights[std::size_t(y) * std::size_t(width) + std::size_t(x)];
-                float& o = out[std::size_t(r) * stride + std::size_t(c)];
-                if (std::isnan(h)) {
-                    o = kNaNf;
-                    continue;
+        std::vector<core::HorizonRay> rays(std::size_t(rect.W));
+#pragma omp for schedule(dynamic, 2)
+        for (int r = 0; r < rect.N; ++r) {
+            const int v = rect.v0 + r;
+            if (options.engine == HorizonEngine::Sweep) {
+                core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W, options.above_ground,
+                                  rays);
+            } else {
+                for (int i = 0; i < rect.W; ++i) {
+                    const float h = fg.canonical.row(v)[rect.u0 + i];
+                    const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + options.above_ground};
+                    core::horizon_slope(fg.canonical, nullptr, light.Lu, P, rays[std::size_t(i)]);
+                    if (std::isnan(h)) rays[std::size_t(i)].slope = NAN;
                 }
-                int u = 0, v = 0;
-                core::original_to_canonical(x, y, width, height, light.octant, u, v);
-                const core::QueryPoint P{double(u), double(v), double(h) + options.above_ground};
-                core::horizon_slope(fg.canonical, pyramid, light.Lu, P, ray);
-                o = tilt.earth ? tilted_angle(ray, tilt.at(x, y), rule) : exact_angle(ray, P.w, rule);
+            }
+            for (int i = 0; i < rect.W; ++i) {
+                int x = 0, y = 0;
+                core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
+                const core::HorizonRay& ray = rays[std::size_t(i)];
+                const double w = double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) + options.above_ground;
+                out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)] =
+                    std::isnan(ray.slope) ? kNaNf : tilt.earth ? tilted_angle(ray, tilt.at(x, y), rule) : exact_angle(ray, w, rule);
             }
             const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
-            if (progress && omp_get_thread_num() == 0) progress(double(finished) / block.height);
+            if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
         }
     }
 }
@@ -243,7 +260,7 @@ namespace {
 void point_horizons(const std::vector<float>& heights, int width, int height, const PlacedPoints& placed,
                     const std::vector<std::size_t>& which, const CanonicalLight& light, const AngleRule& rule,
                     const Tilt& tilt, const HorizonOptions& options, std::vector<float>& out) {
-    const FrameGrid fg(heights, width, height, light, options.engine);
+    const FrameGrid fg(heights, width, height, light, options.engine, false);
     const core::CanonicalSize size = core::canonical_size(width, height, light.octant);
     const Octant& o = light.octant;
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))

@@ -96,6 +96,13 @@ def check_choices(hs, man, _sample):
     entries = man_entries(source)
     flat = " ".join(plain_line(l) for l in source.splitlines())
     problems, checked = [], {}
+    # An option that several subcommands share by name may offer each its own choices (mask's
+    # --backend and horizon's): a list the man page gives must be one of them.
+    lists = {}
+    for names, description in help_entries(hs):
+        if choices_of(description):
+            for name in names:
+                lists.setdefault(name, []).append(sorted(choices_of(description)))
     for names, description in help_entries(hs):
         choices = choices_of(description)
         if not choices:
@@ -116,7 +123,7 @@ def check_choices(hs, man, _sample):
         for name in names:
             for m in re.finditer(r"(?<![\w-])" + re.escape(name) + r"\s+\[?([\w.-]+(?:\s*\|\s*[\w.-]+)+)", flat):
                 listed = [c.strip() for c in m.group(1).split("|")]
-                if sorted(listed) != sorted(choices):
+                if sorted(listed) not in lists[name]:
                     problems.append(f"man page lists '{name} {'|'.join(listed)}', --help's choices are {choices}")
         print(f"{'ok  ' if len(problems) == before else 'FAIL'} {names[-1]}: {', '.join(choices)}")
     if not checked:

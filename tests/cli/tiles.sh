@@ -75,11 +75,12 @@ compare_whole "relief -compute_edges (VRT context)" relief -az 120 -alt 6 -compu
 run_tiles "relief" list relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
 compare_whole "relief -multidirectional, no -compute_edges (tile list)" relief -az 290 -alt 3 -multidirectional -s 1 "${fixed[@]}"
 # Horizons and sky view read the whole context (unlimited distance): each tile with the whole
-# mosaic as context equals the whole run, flat and on the real Earth.
-run_tiles "horizon" vrt horizon --directions 3 "${fixed[@]}"
-compare_whole "horizon, 3 directions (VRT context)" horizon --directions 3 "${fixed[@]}"
-run_tiles "skyview" list skyview --directions 4 "${fixed[@]}"
-compare_whole "skyview, 4 directions (tile list)" skyview --directions 4 "${fixed[@]}"
+# mosaic as context equals the whole run, flat and on the real Earth. A flat frame's true
+# azimuths are grid ones at the target centre's convergence: fixed by --convergence here.
+run_tiles "horizon" vrt horizon --grid-azimuth 30 --grid-azimuth 200 "${fixed[@]}"
+compare_whole "horizon, 2 grid directions (VRT context)" horizon --grid-azimuth 30 --grid-azimuth 200 "${fixed[@]}"
+run_tiles "skyview" list skyview --directions 4 --convergence 0.5 "${fixed[@]}"
+compare_whole "skyview, 4 directions (tile list)" skyview --directions 4 --convergence 0.5 "${fixed[@]}"
 run_tiles "horizon (real Earth)" vrt horizon --azimuth 20 --azimuth 250
 compare_whole "horizon on the real Earth (VRT context)" horizon --azimuth 20 --azimuth 250
 run_tiles "skyview (real Earth)" vrt skyview --directions 3 --products svf,skyfactor
