@@ -194,7 +194,7 @@ void grid_point_horizon(const CanonicalGrid& g, const ShearedPyramid& pyramid, c
     const double highest = g.max_height, k_last = double(v);
     const int centre = u + pyramid.F - int(steps.shift[std::size_t(v)]);
     const int lo = std::max(0, centre - 2), hi = std::min(pyramid.columns - 1, centre + 2);
-    int reach = pyramid.first_level;
+    int reach = pyramid.first_level + 2;
     for (int d = d_first; d <= v;) {
         const int vs = v - d;
         const SamplePos pos{std::int64_t(u) - steps.shift[std::size_t(d)], steps.frac[std::size_t(d)]};
@@ -216,7 +216,7 @@ void grid_point_horizon(const CanonicalGrid& g, const ShearedPyramid& pyramid, c
     }
 }
 
-constexpr int kNearLines = 32;  // the lines every point of a row samples together first
+constexpr int kNearLines = 16;  // the lines every point of a row samples together first
 
 /// What a row's points find on their near lines, all points at once.
 struct NearLines {
@@ -242,6 +242,28 @@ void for_near_samples(const CanonicalGrid& g, const LineSteps& steps, int v, int
             f(u, h0 + frac * (double(row[u - shift + 1]) - h0));
         }
     }
+}
+
+/// A higher floor from one sample of the ray: the line where the neighbouring point found its
+/// horizon (the two rays run a cell apart, over the same terrain), when it is beyond the near
+/// lines. The floor stays below the final one (it is a sample's own), and that sample's run
+/// is never skipped (its bound is at least its slope), so the walk still finds it.
+double seeded_floor(const CanonicalGrid& g, const LineSteps& steps, int u, int v, double w, int d, double floor_of_band) {
+    if (d <= kNearLines || d > v) return floor_of_band;
+    const SamplePos pos{std::int64_t(u) - steps.shift[std::size_t(d)], steps.frac[std::size_t(d)]};
+    if (!inside_row(pos, g.W)) return floor_of_band;
+    const double h = sample_height(g.row(v - d), pos);
+    const double slope = (h - w) / double(d);
+    if (!(slope - horizon_band(slope, w, g.max_height) > floor_of_band)) return floor_of_band;
+    return slope - horizon_band(slope, w, g.max_height);
+}
+
+/// The line (steps from the point) of a ray's horizon: its highest candidate's; 0 for none.
+int horizon_line(const HorizonRay& r, double w) {
+    double best = -INFINITY, k = 0;
+    for (const HorizonCandidate& c : r.candidates)
+        if ((c.h - w) / c.k > best) best = (c.h - w) / c.k, k = c.k;
+    return int(k);
 }
 
 /// Each point's highest slope over its near lines (and that sample), its band's floor, and how
@@ -326,6 +348,7 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
     for (int u = u0; u < u1; ++u) near.w[std::size_t(u - u0)] = double(cells[u]) + above_ground;
     near_lines(g, steps, v, u0, u1, near);
     const int lines = std::min(kNearLines, v);
+    int seed = 0;  // the line of the previous point's horizon, when beyond the near lines
     for (std::size_t i = 0; i < n; ++i) {
         HorizonRay& r = rays[i];
         r.candidates.clear();
@@ -344,7 +367,8 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
             r.slope = near.best[i];
             r.candidates.push_back({near.best_h[i], near.best_k[i]});
         }
-        grid_point_horizon(g, pyramid, steps, u, v, w, lines + 1, near.floor[i], r);
+        grid_point_horizon(g, pyramid, steps, u, v, w, lines + 1, seeded_floor(g, steps, u, v, w, seed, near.floor[i]), r);
+        seed = horizon_line(r, w);
     }
 }
 

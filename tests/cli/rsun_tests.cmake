@@ -5,3 +5,8 @@
 # DEMs, or without GRASS (grass-core) unless HILLSHADOW_REQUIRE_TOOLS=1.
 add_test(NAME cli.rsun_compare COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/rsun_compare.sh ${HS} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
 set_tests_properties(cli.rsun_compare PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# hillshadow's horizons against GRASS r.horizon (tests/cli/rhorizon_compare.py): 8 directions
+# on the same crop, the agreement printed as "rhorizon: ..." lines, the median bounded.
+add_test(NAME cli.rhorizon_compare COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/rhorizon_compare.py ${HS} ${OUT}
+         ${HILLSHADOW_SHARED_DEM_DIR})
+set_tests_properties(cli.rhorizon_compare PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -12,7 +12,9 @@
 #include "hillshadow/earth.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/horizon.hpp"
+#include "hillshadow/io.hpp"
 #include "hillshadow/shadow.hpp"
+#include "shared_data.hpp"
 #include "terrains.hpp"
 #include "test_geodesy_support.hpp"
 
@@ -223,6 +225,64 @@ TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
             EXPECT_EQ(wrong, 0u) << "azimuth " << az << " altitude " << alt;
             EXPECT_LE(within, 2u) << "azimuth " << az << " altitude " << alt;
         }
+}
+
+/// horizon > each pixel's local altitude exactly where the real-Earth mask says shadow, for a
+/// DEM read with its georeferencing, under a fixed sun seen from its centre.
+void expect_earth_consistency(const Dem& dem, double az, double alt, const std::string& label) {
+    const PixelWindow all{0, 0, dem.width, dem.height};
+    double lowest = INFINITY, highest = -INFINITY;
+    for (float v : dem.heights)
+        if (!std::isnan(v)) lowest = std::min(lowest, double(v)), highest = std::max(highest, double(v));
+    EarthSun sun;
+    sun.true_azimuth_deg = az;
+    sun.altitude_deg = alt;
+    sun.place = dem_geodesy(dem).center;
+    std::vector<EarthFrame> frames = earth_frames(dem.georef, all, sun, {}, {}, lowest, highest);
+    std::vector<std::uint8_t> mask;
+    earth_shadow_mask(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, mask);
+    const std::vector<double> local = earth_local_altitudes(frames, all);
+    for (EarthFrame& f : frames) f.region = all;  // the horizon reads every sample
+    std::vector<float> h;
+    earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, h);
+    std::size_t wrong = 0, within = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (mask[i] == kMaskNodata) {
+            wrong += !std::isnan(h[i]);
+            continue;
+        }
+        if (!(local[i] > 0) || (double(h[i]) > local[i]) == (mask[i] == kMaskShadow)) continue;
+        (std::abs(double(h[i]) - local[i]) <= kEarthHorizonRounding ? within : wrong) += 1;
+    }
+    EXPECT_EQ(wrong, 0u) << label << " azimuth " << az << " altitude " << alt;
+    EXPECT_LE(within, 2u) << label << " azimuth " << az << " altitude " << alt;
+}
+
+TEST(EarthHorizon, TheSharedDemsAgreeWithTheirMasks) {
+    if (shared_dems().empty()) GTEST_SKIP() << "shared DEM folder absent: " << shared_dem_dir();
+    for (const char* name : {"ventoux_srtm3_utm31n_90m.tif", "srtm3_N42E001_pyrenees_voids.tif"}) {
+        const Dem dem = read_dem((shared_dem_dir() / name).string());
+        for (double az : {70.0, 250.0})
+            for (double alt : {3.0, 15.0}) expect_earth_consistency(dem, az, alt, name);
+    }
+}
+
+TEST(Horizon, TheSweepEqualsTheBruteForceOnTheSharedDems) {
+    if (shared_dems().empty()) GTEST_SKIP() << "shared DEM folder absent: " << shared_dem_dir();
+    for (const std::string& name : shared_dems()) {
+        const Dem dem = read_dem((shared_dem_dir() / name).string());
+        // A 300 x 300 crop from the middle: the brute force visits every sample of it.
+        const int n = std::min({300, dem.width, dem.height});
+        Terrain t = blank(name, n, n);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x)
+                t.at(x, y) = dem.heights[std::size_t(dem.height / 2 - n / 2 + y) * dem.width + dem.width / 2 - n / 2 + x];
+        for (double az : {30.0, 135.0, 260.0}) {
+            const LightParams d = direction(az, 30.0, 30.0);
+            EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep), horizons(t, d, HorizonEngine::Brute)), 0u)
+                << name << " azimuth " << az;
+        }
+    }
 }
 
 TEST(EarthHorizon, APlainIsJustBelowLevelOnTheCurvedEarth) {
