@@ -221,26 +221,63 @@ constexpr int kNearLines = 16;  // the lines every point of a row samples togeth
 /// What a row's points find on their near lines, all points at once.
 struct NearLines {
     std::vector<double> w, best, best_h, best_k, floor;
-    std::vector<int> within;  ///< samples with a slope at or above the floor
+    std::vector<double> within;  ///< samples with a slope at or above the floor (a count)
+    std::vector<double> h;       ///< the near lines' samples, line by line
 };
 
-/// Runs f(u, h) over the samples of the row's points [u0, u1) on line d (sample_height's
-/// arithmetic; a point whose cell is below 0 has left the map by then: a ray leaves through
+/// The samples of the row's points [u0, u1) on line d into h (sample_height's arithmetic;
+/// NaN for a point whose cell is below 0: it has left the map by then, a ray leaving through
 /// the low-u edge only, its cells only decreasing). The line's weight is the row's, so the
-/// loop over points has no branch and runs on vectors.
-template <typename F>
-void for_near_samples(const CanonicalGrid& g, const LineSteps& steps, int v, int d, int u0, int u1, F&& f) {
-    const float* row = g.row(v - d);
+/// loops have no branch and run on vectors.
+void near_samples(const CanonicalGrid& g, const LineSteps& steps, int v, int d, int u0, int u1, double* __restrict h) {
+    const float* __restrict row = g.row(v - d);
     const std::int64_t shift = steps.shift[std::size_t(d)];
     const double frac = steps.frac[std::size_t(d)];
-    const int first = int(std::max<std::int64_t>(u0, shift));
+    const int first = int(std::clamp<std::int64_t>(shift, u0, u1));
+    for (int u = u0; u < first; ++u) h[u - u0] = NAN;
+    const float* __restrict cell = row - shift;
     if (frac == 0.0) {
-        for (int u = first; u < u1; ++u) f(u, double(row[u - shift]));
+        for (int u = first; u < u1; ++u) h[u - u0] = double(cell[u]);
     } else {
         for (int u = first; u < u1; ++u) {
-            const double h0 = row[u - shift];
-            f(u, h0 + frac * (double(row[u - shift + 1]) - h0));
+            const double h0 = cell[u];
+            h[u - u0] = h0 + frac * (double(cell[u + 1]) - h0);
         }
+    }
+}
+
+/// Each point's highest slope over its near lines (and that sample), its band's floor, and how
+/// many near samples reach that floor: one, mostly, the highest itself, which is then the only
+/// candidate they leave (add_sample would keep exactly the samples at or above the floor).
+void near_lines(const CanonicalGrid& g, const LineSteps& steps, int v, int u0, int u1, NearLines& n) {
+    const int lines = std::min(kNearLines, v);
+    const std::size_t count = std::size_t(u1 - u0);
+    n.h.resize(count * std::size_t(std::max(lines, 1)));
+    const double* __restrict w = n.w.data();
+    double* __restrict best = n.best.data();
+    double* __restrict best_h = n.best_h.data();
+    double* __restrict best_k = n.best_k.data();
+    for (int d = 1; d <= lines; ++d) {
+        double* __restrict h = n.h.data() + std::size_t(d - 1) * count;
+        near_samples(g, steps, v, d, u0, u1, h);
+        const double k = double(d);
+        for (std::size_t i = 0; i < count; ++i) {
+            const double slope = (h[i] - w[i]) / k;  // NaN (nodata, off the map) is never above
+            const double b = best[i], bh = best_h[i], bk = best_k[i];
+            const bool above = slope > b;
+            best[i] = above ? slope : b;
+            best_h[i] = above ? h[i] : bh;
+            best_k[i] = above ? k : bk;
+        }
+    }
+    double* __restrict floor = n.floor.data();
+    double* __restrict within = n.within.data();
+    for (std::size_t i = 0; i < count; ++i)
+        floor[i] = best[i] > -INFINITY ? best[i] - horizon_band(best[i], w[i], g.max_height) : -INFINITY;
+    for (int d = 1; d <= lines; ++d) {
+        const double* __restrict h = n.h.data() + std::size_t(d - 1) * count;
+        const double k = double(d);
+        for (std::size_t i = 0; i < count; ++i) within[i] += (h[i] - w[i]) / k >= floor[i] ? 1.0 : 0.0;
     }
 }
 
@@ -264,33 +301,6 @@ int horizon_line(const HorizonRay& r, double w) {
     for (const HorizonCandidate& c : r.candidates)
         if ((c.h - w) / c.k > best) best = (c.h - w) / c.k, k = c.k;
     return int(k);
-}
-
-/// Each point's highest slope over its near lines (and that sample), its band's floor, and how
-/// many near samples reach that floor: one, mostly, the highest itself, which is then the only
-/// candidate they leave (add_sample would keep exactly the samples at or above the floor).
-void near_lines(const CanonicalGrid& g, const LineSteps& steps, int v, int u0, int u1, NearLines& n) {
-    const int lines = std::min(kNearLines, v);
-    for (int d = 1; d <= lines; ++d) {
-        const double k = double(d);
-        for_near_samples(g, steps, v, d, u0, u1, [&](int u, double h) {
-            const std::size_t i = std::size_t(u - u0);
-            const double slope = (h - n.w[i]) / k;  // NaN (nodata) is never above
-            const bool above = slope > n.best[i];
-            n.best[i] = above ? slope : n.best[i];
-            n.best_h[i] = above ? h : n.best_h[i];
-            n.best_k[i] = above ? k : n.best_k[i];
-        });
-    }
-    for (std::size_t i = 0; i < n.best.size(); ++i)
-        n.floor[i] = n.best[i] > -INFINITY ? n.best[i] - horizon_band(n.best[i], n.w[i], g.max_height) : -INFINITY;
-    for (int d = 1; d <= lines; ++d) {
-        const double k = double(d);
-        for_near_samples(g, steps, v, d, u0, u1, [&](int u, double h) {
-            const std::size_t i = std::size_t(u - u0);
-            n.within[i] += (h - n.w[i]) / k >= n.floor[i];
-        });
-    }
 }
 
 }  // namespace
@@ -344,7 +354,7 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
     near.best_h.assign(n, 0.0);
     near.best_k.assign(n, 0.0);
     near.floor.resize(n);
-    near.within.assign(n, 0);
+    near.within.assign(n, 0.0);
     for (int u = u0; u < u1; ++u) near.w[std::size_t(u - u0)] = double(cells[u]) + above_ground;
     near_lines(g, steps, v, u0, u1, near);
     const int lines = std::min(kNearLines, v);
@@ -359,7 +369,7 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
             continue;
         }
         const int u = u0 + int(i);
-        if (near.within[i] > 1) {  // near ties (a plane): the near lines again, one by one
+        if (near.within[i] > 1.0) {  // near ties (a plane): the near lines again, one by one
             grid_point_horizon(g, pyramid, steps, u, v, w, 1, -INFINITY, r);
             continue;
         }

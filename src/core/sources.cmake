@@ -10,3 +10,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/core/smap_query.cpp
 )
 list(APPEND HILLSHADOW_SOURCES src/core/hillshade.cpp)
+# The horizon's near lines select the best slope per point (above ? slope : best): as for the
+# series' beam sums (src/cpu/sources.cmake), GCC keeps such a loop scalar under
+# -ftrapping-math; nothing here enables floating-point traps, and results are unchanged.
+set_source_files_properties(src/core/horizon.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
