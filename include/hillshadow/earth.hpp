@@ -38,6 +38,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -147,5 +148,31 @@ void earth_point_states(const std::vector<float>& heights, int width, int height
                         const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
                         const std::vector<EarthFrame>& frames, const ShadowOptions& options, PointEngine engine,
                         std::vector<std::uint8_t>& states);
+
+class PointShadowEngine;
+/// earth_point_states for many instants on one grid (a day at points): keeps each block's
+/// lowered heights and point engine while its anchor stays, over the union of the regions
+/// its frames have asked for. The heights, points and status must outlive it. Same results.
+class EarthPointEngine {
+public:
+    EarthPointEngine(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                     const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
+                     const ShadowOptions& options, PointEngine engine);
+    ~EarthPointEngine();
+    EarthPointEngine(const EarthPointEngine&) = delete;
+    EarthPointEngine& operator=(const EarthPointEngine&) = delete;
+    void compute(const std::vector<EarthFrame>& frames, std::vector<std::uint8_t>& states);
+
+private:
+    struct Block;  // src/cpu/earth_mask.cpp
+    Block& block_for(const EarthFrame& f);
+    const std::vector<float>& heights_;
+    int width_, height_, grid_x0_, grid_y0_;
+    const std::vector<GroundPoint>& points_;
+    const std::vector<PointStatus>& status_;
+    ShadowOptions options_;
+    PointEngine engine_;
+    std::map<std::pair<int, int>, Block> blocks_;
+};
 
 }  // namespace hillshadow

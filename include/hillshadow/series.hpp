@@ -42,7 +42,7 @@ struct SeriesSample {
     double dni_wm2 = 0;            ///< direct normal irradiance at that instant (beam, incidence)
     /// The real Earth (earth.hpp): the frames of the target at that instant, whose masks
     /// replace `light`'s; the grid's pixel (0, 0) is (grid_x0, grid_y0) of their input grid.
-    std::vector<EarthFrame> frames;
+    std::vector<EarthFrame> frames = {};
     int grid_x0 = 0, grid_y0 = 0;
 };
 

@@ -182,41 +182,77 @@ void earth_shadow_mask(const std::vector<float>& heights, int width, int height,
     EarthShadowEngine(heights, width, height, grid_x0, grid_y0, options).compute(frames, target, mask);
 }
 
+/// A block's points and their engine over its lowered region, kept while the block's anchor
+/// stays and its region holds the frame's: a larger region than a frame's changes no answer
+/// (no cell beyond a frame's region can occlude its rays, and the lowering of a cell depends
+/// on the cell and the anchor alone), so a day's samples share one engine per block.
+struct EarthPointEngine::Block {
+    int anchor_col = 0, anchor_row = 0;
+    PixelWindow region;  ///< grid coordinates
+    std::vector<std::size_t> mine;
+    std::vector<float> lowered;
+    std::unique_ptr<PointShadowEngine> engine;
+};
+
+EarthPointEngine::EarthPointEngine(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                                   const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
+                                   const ShadowOptions& options, PointEngine engine)
+    : heights_(heights), width_(width), height_(height), grid_x0_(grid_x0), grid_y0_(grid_y0), points_(points),
+      status_(status), options_(options), engine_(engine) {}
+
+EarthPointEngine::~EarthPointEngine() = default;
+
+EarthPointEngine::Block& EarthPointEngine::block_for(const EarthFrame& f) {
+    Block& b = blocks_[{f.block.x0, f.block.y0}];
+    const PixelWindow block = moved(f.block, -grid_x0_, -grid_y0_);
+    // A pixel more on every side: a point up to half a pixel beyond the block's centres
+    // interpolates its ground from the cells there, as in the whole grid.
+    const PixelWindow need = window_intersection(window_grown(window_union(moved(f.region, -grid_x0_, -grid_y0_), block), 1),
+                                                 PixelWindow{0, 0, width_, height_});
+    if (b.engine && b.anchor_col == f.anchor_col && b.anchor_row == f.anchor_row && b.region.contains(need)) return b;
+    const bool same_anchor = b.engine && b.anchor_col == f.anchor_col && b.anchor_row == f.anchor_row;
+    b.region = same_anchor ? window_union(b.region, need) : need;  // a day's regions: their union
+    b.anchor_col = f.anchor_col;
+    b.anchor_row = f.anchor_row;
+    b.engine.reset();
+    b.mine.clear();
+    for (std::size_t i = 0; i < points_.size(); ++i)
+        if (status_[i] == PointStatus::Ok &&
+            block.contains({int(std::lround(points_[i].col)), int(std::lround(points_[i].row)), 1, 1}))
+            b.mine.push_back(i);
+    if (b.mine.empty()) return b;
+    b.lowered = core::lowered_region(heights_, width_, b.region, std::int64_t(f.anchor_col) - grid_x0_,
+                                     std::int64_t(f.anchor_row) - grid_y0_, drop_of(f));
+    std::vector<GroundPoint> local;
+    for (std::size_t i : b.mine)
+        local.push_back({points_[i].col - b.region.x0, points_[i].row - b.region.y0, points_[i].above_ground});
+    b.engine = std::make_unique<PointShadowEngine>(b.lowered, b.region.width, b.region.height, local, options_, engine_);
+    return b;
+}
+
+void EarthPointEngine::compute(const std::vector<EarthFrame>& frames, std::vector<std::uint8_t>& states) {
+    states.assign(points_.size(), kMaskNodata);
+    std::vector<std::uint8_t> part;
+    for (const EarthFrame& f : frames) {
+        Block& b = block_for(f);
+        if (b.mine.empty()) continue;
+        b.engine->compute(f.canonical, part);
+        const core::PixelStep st = core::light_step(f.canonical);
+        const core::DropForm drop = drop_of(f);
+        for (std::size_t k = 0; k < b.mine.size(); ++k) {
+            const GroundPoint& p = points_[b.mine[k]];
+            const double dc = p.col + grid_x0_ - f.anchor_col, dr = p.row + grid_y0_ - f.anchor_row;
+            const bool up = f.canonical.below_horizon || core::sun_above_horizon(drop, dc, dr, st.dx, st.dy, f.canonical.s);
+            states[b.mine[k]] = part[k] == kMaskLit && !up ? kMaskShadow : part[k];
+        }
+    }
+}
+
 void earth_point_states(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                         const std::vector<GroundPoint>& points, const std::vector<PointStatus>& status,
                         const std::vector<EarthFrame>& frames, const ShadowOptions& options, PointEngine engine,
                         std::vector<std::uint8_t>& states) {
-    states.assign(points.size(), kMaskNodata);
-    std::vector<std::uint8_t> part;
-    for (const EarthFrame& f : frames) {
-        const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
-        std::vector<std::size_t> mine;
-        for (std::size_t i = 0; i < points.size(); ++i)
-            if (status[i] == PointStatus::Ok &&
-                block.contains({int(std::lround(points[i].col)), int(std::lround(points[i].row)), 1, 1}))
-                mine.push_back(i);
-        if (mine.empty()) continue;
-        // A pixel more on every side: a point up to half a pixel beyond the block's centres
-        // interpolates its ground from the cells there, as in the whole grid.
-        const PixelWindow region = window_intersection(
-            window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), 1), PixelWindow{0, 0, width, height});
-        const std::vector<float> lowered =
-            core::lowered_region(heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
-                                 std::int64_t(f.anchor_row) - grid_y0, drop_of(f));
-        std::vector<GroundPoint> local;
-        for (std::size_t i : mine)
-            local.push_back({points[i].col - region.x0, points[i].row - region.y0, points[i].above_ground});
-        PointShadowEngine e(lowered, region.width, region.height, local, options, engine);
-        e.compute(f.canonical, part);
-        const core::PixelStep st = core::light_step(f.canonical);
-        const core::DropForm drop = drop_of(f);
-        for (std::size_t k = 0; k < mine.size(); ++k) {
-            const GroundPoint& p = points[mine[k]];
-            const double dc = p.col + grid_x0 - f.anchor_col, dr = p.row + grid_y0 - f.anchor_row;
-            const bool up = f.canonical.below_horizon || core::sun_above_horizon(drop, dc, dr, st.dx, st.dy, f.canonical.s);
-            states[mine[k]] = part[k] == kMaskLit && !up ? kMaskShadow : part[k];
-        }
-    }
+    EarthPointEngine(heights, width, height, grid_x0, grid_y0, points, status, options, engine).compute(frames, states);
 }
 
 }  // namespace hillshadow

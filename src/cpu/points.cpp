@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "core/canonical.hpp"
@@ -245,12 +246,16 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     }
     PointSeriesResult out;
     std::vector<std::uint8_t> states;
+    std::unique_ptr<EarthPointEngine> earth_states;  // the real Earth's blocks, kept over the samples
     for (const SeriesSample& s : samples) {
-        if (!s.frames.empty())
-            earth_point_states(heights, width, height, s.grid_x0, s.grid_y0, points, e.status(), s.frames, options,
-                               e.engine(), states);
-        else
+        if (!s.frames.empty()) {
+            if (!earth_states)
+                earth_states = std::make_unique<EarthPointEngine>(heights, width, height, s.grid_x0, s.grid_y0, points,
+                                                                  e.status(), options, e.engine());
+            earth_states->compute(s.frames, states);
+        } else {
             e.compute(s.light, states);
+        }
         if (timeline) out.timeline.insert(out.timeline.end(), states.begin(), states.end());
         double sun[3];
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
