@@ -45,8 +45,9 @@ void block_normal(const std::vector<float>& heights, int width, int height, cons
 
 EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                      const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products)
-    : heights_(heights), width_(width), grid_x0_(grid_x0), grid_y0_(grid_y0), target_(target), products_(products),
-      normals_(3 * target.pixel_count()) {
+    : grid_x0_(grid_x0), grid_y0_(grid_y0), target_(target), products_(products) {
+    const std::size_t n = target.pixel_count();
+    east_.resize(n), north_.resize(n), up_.resize(n), weight_.assign(n, 0.0), node_.assign(n, 0);
     lowest_m_ = std::numeric_limits<double>::infinity();
     highest_m_ = -lowest_m_;
     for (const EarthFrame& f : frames) {
@@ -59,14 +60,27 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
         for (int r = 0; r < block.height; ++r)
             for (int c = 0; c < block.width; ++c) {
                 const std::size_t i = std::size_t(block.y0 + r - target.y0) * target.width + (block.x0 + c - target.x0);
-                normal.at(block.y0 + r, block.x0 + c, normals_.data() + 3 * i);
+                double v[3];
+                normal.at(block.y0 + r, block.x0 + c, v);
+                east_[i] = v[0], north_[i] = v[1], up_[i] = v[2];
             }
     }
-    for (int r = 0; r < target.height; ++r)
-        for (int c = 0; c < target.width; ++c) {
-            const double z = double(heights[std::size_t(target.y0 + r) * width + target.x0 + c]) * products.metres_per_height_unit;
-            if (z == z) lowest_m_ = std::min(lowest_m_, z), highest_m_ = std::max(highest_m_, z);
-        }
+    const auto metres = [&](std::size_t i) {
+        const std::size_t r = i / std::size_t(target.width), c = i % std::size_t(target.width);
+        return double(heights[(target.y0 + r) * std::size_t(width) + target.x0 + c]) * products.metres_per_height_unit;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const double z = metres(i);
+        if (z == z) lowest_m_ = std::min(lowest_m_, z), highest_m_ = std::max(highest_m_, z);
+    }
+    // BeamEnergy::at(z): node floor(z), weight z - node, its table from floor(lowest_m).
+    for (std::size_t i = 0; i < n; ++i) {
+        const double z = metres(i);
+        if (!(z == z)) continue;
+        const double node = std::floor(z);
+        node_[i] = std::int32_t(node - std::floor(lowest_m_));
+        weight_[i] = z - node;
+    }
 }
 
 void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r) const {
@@ -77,20 +91,25 @@ void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask
         if (!energy.any()) continue;
         double sun[3];
         sun_vector(f.light.azimuth_deg, f.light.altitude_deg, sun);
+        const double* t = energy.nodes();
         const PixelWindow block{f.block.x0 - grid_x0_, f.block.y0 - grid_y0_, f.block.width, f.block.height};
 #pragma omp parallel for schedule(static)
-        for (int row = 0; row < block.height; ++row)
-            for (int c = 0; c < block.width; ++c) {
-                const std::size_t i = std::size_t(block.y0 + row - target_.y0) * target_.width + (block.x0 + c - target_.x0);
-                if (mask[i] != kMaskLit) continue;
-                const double z = double(heights_[std::size_t(block.y0 + row) * width_ + block.x0 + c]) *
-                                 products_.metres_per_height_unit;
-                const double e = energy.at(z);
-                const double* n = normals_.data() + 3 * i;
-                const double cos_theta = n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2];
-                r.beam_sum[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
-                if (incidence) r.normal_sum[i] += e;
+        for (int row = 0; row < block.height; ++row) {
+            const std::size_t first = std::size_t(block.y0 + row - target_.y0) * target_.width + (block.x0 - target_.x0);
+            // Without a branch (the loop runs on vectors): a pixel not lit adds e * 0 = +0, which
+            // leaves its sums as they are (they start at +0; e is finite at every node).
+            double* beam = r.beam_sum.data();
+            for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
+                const std::int32_t j = node_[i];
+                const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
+                const double e = (t[j] + weight_[i] * (t[j + 1] - t[j])) * lit;  // BeamEnergy::at
+                const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
+                beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
             }
+            if (incidence)
+                for (std::size_t i = first; i < first + std::size_t(block.width); ++i)
+                    if (mask[i] == kMaskLit) r.normal_sum[i] += t[node_[i]] + weight_[i] * (t[node_[i] + 1] - t[node_[i]]);
+        }
     }
 }
 

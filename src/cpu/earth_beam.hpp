@@ -20,6 +20,8 @@ public:
     /// Nodes from floor(lowest_m) to ceil(highest_m) + 1.
     BeamEnergy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double lowest_m, double highest_m);
     bool any() const { return any_; }
+    /// The energy at node first + j (whole metres, first = floor(lowest_m)).
+    const double* nodes() const { return table_.data(); }
     double at(double height_m) const {
         const double node = std::floor(height_m);
         const std::size_t j = std::size_t(node - first_);
@@ -50,11 +52,14 @@ public:
     void add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r) const;
 
 private:
-    const std::vector<float>& heights_;
-    int width_, grid_x0_, grid_y0_;
+    int grid_x0_, grid_y0_;
     PixelWindow target_;
     const SeriesProducts& products_;
-    std::vector<double> normals_;  ///< 3 per target pixel
+    /// Per target pixel, fixed over the samples: the normal's components (east, north, up), and
+    /// where its height falls in every sample's table of energies, BeamEnergy::at's node
+    /// (from floor(lowest_m)) and weight, so that a sample's loop reads them as they are.
+    std::vector<double> east_, north_, up_, weight_;
+    std::vector<std::int32_t> node_;
     double lowest_m_ = 0, highest_m_ = 0;
 };
 

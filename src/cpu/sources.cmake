@@ -12,4 +12,4 @@ list(APPEND HILLSHADOW_SOURCES
 # The beam sums select between computed values (c > 0 ? c : 0): under -ftrapping-math (the
 # default) GCC does not if-convert a comparison that could trap, so the loop stayed scalar.
 # Nothing here enables floating-point traps; results are unchanged (no reassociation).
-set_source_files_properties(src/cpu/series.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(src/cpu/series.cpp src/cpu/earth_beam.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
