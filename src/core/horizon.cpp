@@ -71,7 +71,7 @@ inline bool below_band(float M, double w, double k_near, double k_far, double fl
 inline bool may_reach_band(double h, double w, double k, double floor_of_band) {
     const double rise = h - w;
     if (floor_of_band > 0 && rise < floor_of_band * k * (1 - 0x1p-50)) return false;
-    return !(rise / k < floor_of_band);  // NaN (nodata) gives false below: never reaches
+    return rise / k >= floor_of_band;  // NaN (nodata) never reaches
 }
 
 /// Adds a sample's slope to the ray: a new maximum drops the candidates it leaves behind.
@@ -118,7 +118,8 @@ void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu,
         if (ray.slope > -INFINITY && k > 0) {
             const double floor_of_band = ray.slope - horizon_band(ray.slope, P.w, highest);
             // Nothing left toward the light can reach the band (the brute force's early exit).
-            if (below_band(g.max_height, P.w, k, k_last, floor_of_band)) return;
+            const double left = pyramid ? double(pyramid->up_to[std::size_t(vs)]) : double(g.max_height);
+            if (below_band(float(left), P.w, k, k_last, floor_of_band)) return;
             if (pyramid) {
                 const int levels = int(pyramid->levels.size());
                 int j = std::min(std::countr_zero(unsigned(vs) + 1u), levels);
@@ -185,7 +186,6 @@ int skippable_run(const ShearedPyramid& pyramid, int v, int d, int lo, int hi, d
     return 0;
 }
 
-/// horizon_slope of grid point (u, v) at height w, its lines' positions from the table.
 /// horizon_slope of grid point (u, v) at height w from line d_first on, the ray's slope and
 /// candidates so far in `ray` and floor_of_band its band's floor (-inf before any sample), its
 /// lines' positions from the table.
@@ -208,9 +208,10 @@ void grid_point_horizon(const CanonicalGrid& g, const ShearedPyramid& pyramid, c
             }
         }
         const double h = sample_height(g.row(vs), pos);
-        if (may_reach_band(h, w, k, floor_of_band) && !std::isnan(h)) {
+        if (may_reach_band(h, w, k, floor_of_band)) {
             add_sample(ray, h, k, (h - w) / k, w, highest);
-            floor_of_band = ray.slope - horizon_band(ray.slope, w, highest);
+            // Never below a seeded floor: the seed's sample is met on the way (seeded_floor).
+            floor_of_band = std::max(floor_of_band, ray.slope - horizon_band(ray.slope, w, highest));
         }
         ++d;
     }

@@ -12,13 +12,16 @@
 // test on them (cpu/horizon.cpp, exact_angle). Samples further below cannot flip the test at
 // the slopes that search visits (the tolerance is a million times the rounding of t).
 //
-// The fast sweep (horizon_slope with a MaxPyramid) visits the same samples as the brute force
-// but skips runs of lines whose terrain cannot reach the candidates' band: a block of 2^j x 2^j
-// cells (the pyramid's level j) holding every cell the samples of lines [vs - 2^j + 1, vs] read
-// bounds each such h' by its maximum M (an interpolated height never exceeds the larger of its
-// two cells), and k only grows toward the light, so (M - P.w) / k at the nearest line (M above
-// P) or the farthest (M below) bounds every t of the run. A run whose bound is below the band
-// holds no candidate and no new maximum, so the result is bit for bit the brute force's.
+// The fast sweep visits the same samples as the brute force but skips runs of lines whose
+// terrain cannot reach the candidates' band: a run's cells bound each h' there by their
+// maximum M (an interpolated height never exceeds the larger of its two cells), and k only
+// grows toward the light, so (M - P.w) / k at the nearest line (M above P) or the farthest
+// (M below) bounds every t of the run. A run whose bound is below the band holds no
+// candidate and no new maximum, so the result is bit for bit the brute force's. Points take
+// their bounds from square blocks (MaxPyramid); the grid's rows from a pyramid sheared along
+// the light (ShearedPyramid), where a ray's cells stay in five columns, and each point of a
+// row first takes the best of its near lines with its neighbours (vector loops) and one
+// sample where its neighbour's horizon lies: floors that skip most runs from the start.
 #pragma once
 
 #include <cstdint>
