@@ -39,7 +39,10 @@ int run_raster(const HorizonCommandOptions& o) {
     const TerrainCommandOptions& t = o.terrain;
     if (t.output.path.empty()) throw UsageError("OUTPUT is required (or --points for profiles)");
     check_output(t.output);
-    HorizonRun run(t, 0);
+    // Per pixel read: the heights, their canonical copy and pyramid (about 16 bytes), and
+    // every band of the output.
+    const std::size_t bands = o.azimuths.size() + o.grid_azimuths.size() + std::size_t(o.directions);
+    HorizonRun run(t, 0, 24.0 + 4.0 * double(bands));
     const std::vector<Direction> dirs = resolve_directions(run.dem(), t, o.azimuths, o.grid_azimuths, o.directions);
     if (dirs.empty()) throw UsageError("give --azimuth, --grid-azimuth or --directions");
     run.read_for(dirs);
@@ -91,7 +94,7 @@ int run_points(const HorizonCommandOptions& o) {
         throw UsageError("--points reads the whole input: --context, --srcwin and --projwin are for rasters");
     if (!o.table_path.empty() && o.table_path != "-") check_output_writable(o.table_path);
     const PointFile file = read_points(o.points_path);
-    HorizonRun run(t, 0);
+    HorizonRun run(t, 0, 24.0);
     const Dem& dem = run.dem();
     const int count = o.azimuths.empty() && o.grid_azimuths.empty() && o.directions == 0 ? 48 : o.directions;
     const std::vector<Direction> dirs = resolve_directions(dem, t, o.azimuths, o.grid_azimuths, count);

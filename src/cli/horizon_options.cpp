@@ -74,8 +74,8 @@ std::vector<Direction> resolve_directions(const Dem& dem, const TerrainCommandOp
     return out;
 }
 
-HorizonRun::HorizonRun(const TerrainCommandOptions& o, int margin)
-    : o_(o), margin_(margin), target_(open_target(o.input, o.tiles)) {
+HorizonRun::HorizonRun(const TerrainCommandOptions& o, int margin, double peak_bytes_per_pixel)
+    : o_(o), margin_(margin), target_(open_target(o.input, o.tiles, peak_bytes_per_pixel)) {
     earth_ = earth_clock_sun(target_.dem, o.sun, o.input, o.light).has_value();
     ground_ = resolve_light(target_.dem, o.input, o.light, o.engine, 0.0, 45.0);
 }

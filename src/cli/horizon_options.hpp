@@ -45,9 +45,10 @@ std::vector<Direction> resolve_directions(const Dem& dem, const TerrainCommandOp
 /// The horizons of each direction over a target, and what they were computed on.
 class HorizonRun {
 public:
-    /// Opens the input (and context), decides the Earth model, reads the grid the directions
-    /// need (margin: pixels of neighbours around the target, for normals).
-    HorizonRun(const TerrainCommandOptions& o, int margin);
+    /// Opens the input (and context) and decides the Earth model; margin: pixels of neighbours
+    /// around the target (for normals), peak_bytes_per_pixel what the run holds per pixel read
+    /// (the memory check of every read, tiles.hpp).
+    HorizonRun(const TerrainCommandOptions& o, int margin, double peak_bytes_per_pixel);
     const Dem& dem() const { return target_.dem; }
     /// Whether the real Earth's frames apply (a located CRS, not --flat-earth, -s or a forced size).
     bool earth() const { return earth_; }

@@ -45,7 +45,10 @@ int run_skyview(const SkyviewOptions& o) {
     const TerrainCommandOptions& t = o.terrain;
     const std::vector<std::string> products = product_list(o.products);
     check_output(t.output);
-    HorizonRun run(t, 1);  // a pixel of neighbours around the target: the surface normals
+    // A pixel of neighbours around the target: the surface normals. Per pixel: the heights,
+    // their canonical copy and pyramid, a direction's horizons, the sums, normals and
+    // components of SkyView (doubles), and the output's bands.
+    HorizonRun run(t, 1, 100.0 + 4.0 * double(products.size()));
     run.read_for(resolve_directions(run.dem(), t, {}, {}, o.directions));
     Progress progress(t.engine.quiet);
     HorizonOptions options = run.options();
