@@ -68,9 +68,10 @@ std::vector<Direction> resolve_directions(const Dem& dem, const TerrainCommandOp
         out.push_back({g + r.convergence_deg.value_or(0.0), g, "horizon grid azimuth " + degrees_text(g) + " deg"});
     }
     for (int i = 0; i < count; ++i) add_true(360.0 * i / count, north);
-    bool once = false;
-    for (const std::string& w : warnings)
-        if (!once) warn(o.engine, w), once = true;  // the same warning for every direction
+    // resolve_sun's warning speaks of --azimuth; one line for all the directions instead.
+    if (!warnings.empty())
+        warn(o.engine, located ? warnings.front()
+                               : "'" + o.input.path + "' has no usable CRS: directions are measured from grid north");
     return out;
 }
 
@@ -87,6 +88,7 @@ LightParams HorizonRun::light_for(double grid_azimuth_deg) const {
 }
 
 void HorizonRun::read_for(const std::vector<Direction>& directions) {
+    if (!directions.empty()) convergence_ = directions.front().true_azimuth_deg - directions.front().grid_azimuth_deg;
     const PixelWindow window = target_.window;
     const Georef georef = target_.mosaic.input().georef;
     const EarthModel model = earth_model(o_.sun);
@@ -139,10 +141,7 @@ SkyView HorizonRun::sky_view(int directions, const HorizonOptions& options) cons
     if (earth_) r.georef = &georef;
     r.model = earth_model(o_.sun);
     r.max_distance_m = o_.tiles.max_distance.value_or(0.0);
-    if (!earth_) {
-        const std::vector<Direction> north = resolve_directions(target_.dem, o_, {0.0}, {}, 0);
-        r.convergence_deg = north.front().true_azimuth_deg - north.front().grid_azimuth_deg;
-    }
+    r.convergence_deg = convergence_;
     const Dem& g = grid_.grid;
     return hillshadow::sky_view(g.heights, g.width, g.height, grid_.x0, grid_.y0, grid_.target, r, options);
 }

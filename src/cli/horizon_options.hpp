@@ -56,7 +56,7 @@ public:
     void read_for(const std::vector<Direction>& directions);
     /// The target's horizons in a direction, row-major.
     std::vector<float> horizons(const Direction& d, const HorizonOptions& options) const;
-    /// The target's sky view.
+    /// The target's sky view (read_for's directions must be these, from true north).
     SkyView sky_view(int directions, const HorizonOptions& options) const;
     HorizonOptions options() const;
     const Georef& target_georef() const { return target_.dem.georef; }
@@ -69,6 +69,7 @@ private:
     Target target_;
     bool earth_ = false;
     LightParams ground_;  ///< -z, -s and the ground pixel sizes at the target's centre
+    double convergence_ = 0;  ///< true - grid azimuth at the target's centre (read_for's directions)
     ContextGrid grid_;
 };
 
