@@ -59,14 +59,19 @@ struct OutputRaster {
         r.bands_u8.push_back(std::move(band));
         return r;
     }
-    /// A single-band Float32 raster with NaN as nodata.
-    static OutputRaster floats(int width, int height, std::vector<float> band) {
+    /// A Float32 raster of width x height with no band yet and NaN as nodata.
+    static OutputRaster float_bands(int width, int height) {
         OutputRaster r;
         r.width = width;
         r.height = height;
         r.type = SampleType::Float32;
-        r.bands_f32.push_back(std::move(band));
         r.nodata = std::numeric_limits<double>::quiet_NaN();
+        return r;
+    }
+    /// A single-band Float32 raster with NaN as nodata.
+    static OutputRaster floats(int width, int height, std::vector<float> band) {
+        OutputRaster r = float_bands(width, height);
+        r.bands_f32.push_back(std::move(band));
         return r;
     }
 };

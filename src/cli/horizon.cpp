@@ -49,11 +49,7 @@ int run_raster(const HorizonCommandOptions& o) {
     Progress progress(t.engine.quiet);
     HorizonOptions options = run.options();
     options.above_ground = o.above_ground;
-    OutputRaster raster;
-    raster.type = SampleType::Float32;
-    raster.width = run.window().width;
-    raster.height = run.window().height;
-    raster.nodata = std::numeric_limits<double>::quiet_NaN();
+    OutputRaster raster = OutputRaster::float_bands(run.window().width, run.window().height);
     const auto report = progress.callback();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
         if (report) options.progress = [&](double x) { report((double(i) + x) / double(dirs.size())); };
@@ -106,17 +102,7 @@ int run_points(const HorizonCommandOptions& o) {
     for (const PlacedPoint& p : placed) ground.push_back(p.ground);
     HorizonOptions options = run.options();
     std::vector<std::vector<float>> angles;
-    for (const Direction& d : dirs) {
-        if (!run.earth()) {
-            LightParams l = resolve_light(dem, t.input, t.light, t.engine, d.grid_azimuth_deg, 45.0);
-            angles.push_back(horizon_at_points(dem.heights, dem.width, dem.height, ground, l, options));
-            continue;
-        }
-        const LightParams base = resolve_light(dem, t.input, t.light, t.engine, 0.0, 45.0);
-        const std::vector<EarthFrame> frames = earth_horizon_frames(dem.georef, {0, 0, dem.width, dem.height},
-                                                                    d.true_azimuth_deg, earth_model(t.sun), base);
-        angles.push_back(earth_horizon_at_points(dem.heights, dem.width, dem.height, 0, 0, ground, frames, options));
-    }
+    for (const Direction& d : dirs) angles.push_back(run.point_horizons(d, ground, options));
     if (o.format == "pvsyst") {
         write_table(pvsyst_profile(file.points[0], placed[0], dirs, angles), o.table_path);
         return 0;

@@ -133,6 +133,15 @@ std::vector<float> HorizonRun::horizons(const Direction& d, const HorizonOptions
     return out;
 }
 
+std::vector<float> HorizonRun::point_horizons(const Direction& d, const std::vector<GroundPoint>& points,
+                                              const HorizonOptions& options) const {
+    const Dem& dem = target_.dem;
+    if (!earth_) return horizon_at_points(dem.heights, dem.width, dem.height, points, light_for(d.grid_azimuth_deg), options);
+    const std::vector<EarthFrame> frames = earth_horizon_frames(dem.georef, {0, 0, dem.width, dem.height},
+                                                                d.true_azimuth_deg, earth_model(o_.sun), ground_);
+    return earth_horizon_at_points(dem.heights, dem.width, dem.height, 0, 0, points, frames, options);
+}
+
 SkyView HorizonRun::sky_view(int directions, const HorizonOptions& options) const {
     SkyViewRequest r;
     r.directions = directions;

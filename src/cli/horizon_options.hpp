@@ -50,12 +50,14 @@ public:
     /// (the memory check of every read, tiles.hpp).
     HorizonRun(const TerrainCommandOptions& o, int margin, double peak_bytes_per_pixel);
     const Dem& dem() const { return target_.dem; }
-    /// Whether the real Earth's frames apply (a located CRS, not --flat-earth, -s or a forced size).
-    bool earth() const { return earth_; }
     /// Fixes the directions and reads the grid for them.
     void read_for(const std::vector<Direction>& directions);
     /// The target's horizons in a direction, row-major.
     std::vector<float> horizons(const Direction& d, const HorizonOptions& options) const;
+    /// The horizons of points (the input's pixel coordinates) in a direction, on the whole
+    /// input: for a run that does not read_for (profiles read no context).
+    std::vector<float> point_horizons(const Direction& d, const std::vector<GroundPoint>& points,
+                                      const HorizonOptions& options) const;
     /// The target's sky view (read_for's directions must be these, from true north).
     SkyView sky_view(int directions, const HorizonOptions& options) const;
     HorizonOptions options() const;
@@ -67,7 +69,7 @@ private:
     const TerrainCommandOptions& o_;
     int margin_;
     Target target_;
-    bool earth_ = false;
+    bool earth_ = false;  ///< the real Earth's frames apply (a located CRS, not --flat-earth, -s or a forced size)
     LightParams ground_;  ///< -z, -s and the ground pixel sizes at the target's centre
     double convergence_ = 0;  ///< true - grid azimuth at the target's centre (read_for's directions)
     ContextGrid grid_;

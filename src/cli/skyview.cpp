@@ -55,11 +55,7 @@ int run_skyview(const SkyviewOptions& o) {
     options.progress = progress.callback();
     const SkyView view = run.sky_view(o.directions, options);
     progress.finish();
-    OutputRaster raster;
-    raster.type = SampleType::Float32;
-    raster.width = run.window().width;
-    raster.height = run.window().height;
-    raster.nodata = std::numeric_limits<double>::quiet_NaN();
+    OutputRaster raster = OutputRaster::float_bands(run.window().width, run.window().height);
     for (const std::string& p : products) {
         raster.bands_f32.push_back(p == "svf" ? view.svf() : p == "openness" ? view.openness() : view.skyfactor());
         raster.band_descriptions.push_back(description(p, o.directions));

@@ -50,6 +50,18 @@ float run_bound(const MaxPyramid::Level& level, int j, const QueryPoint& P, doub
     return m;
 }
 
+/// Per line v, the highest valid cell of lines 0 .. v (-inf for none).
+std::vector<float> lines_up_to(const CanonicalGrid& g) {
+    std::vector<float> up_to(std::size_t(g.N));
+    float running = -INFINITY;
+    for (int v = 0; v < g.N; ++v) {
+        const float* row = g.row(v);
+        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
+        up_to[std::size_t(v)] = running;
+    }
+    return up_to;
+}
+
 /// Whether no sample of the run can reach the band: (M - w) / k is the largest t any of them
 /// can have (k the nearest line's distance when M is above P, the farthest's when below).
 inline bool below_band(float M, double w, double k_near, double k_far, double floor_of_band) {
@@ -88,13 +100,7 @@ void add_sample(HorizonRay& ray, double h, double k, double t, double w, double 
 
 MaxPyramid build_max_pyramid(const CanonicalGrid& g) {
     MaxPyramid p;
-    p.up_to.resize(std::size_t(g.N));
-    float running = -INFINITY;
-    for (int v = 0; v < g.N; ++v) {
-        const float* row = g.row(v);
-        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
-        p.up_to[std::size_t(v)] = running;
-    }
+    p.up_to = lines_up_to(g);
     if (g.W <= 1 && g.N <= 1) return p;
     p.levels.push_back(first_level(g));
     while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30)
@@ -310,13 +316,7 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
     ShearedPyramid p;
     p.F = int(steps.shift[std::size_t(std::max(g.N - 1, 0))]);
     p.columns = g.W + p.F;
-    p.up_to.resize(std::size_t(g.N));
-    float running = -INFINITY;
-    for (int v = 0; v < g.N; ++v) {
-        const float* row = g.row(v);
-        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
-        p.up_to[std::size_t(v)] = running;
-    }
+    p.up_to = lines_up_to(g);
     const std::size_t C = std::size_t(p.columns);
     // The first level straight from the lines, each shifted by its own offset.
     const int j0 = p.first_level, rows0 = (g.N + (1 << j0) - 1) >> j0;

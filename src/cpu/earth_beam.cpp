@@ -35,12 +35,16 @@ double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProdu
     return a + (height_m - node) * (b - a);
 }
 
-void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,
-                  const LightParams& ground, int col, int row, double out[3]) {
+LightParams block_ground(const LightParams& ground, const EarthFrame& f) {
     LightParams g = ground;
     g.pixel_size_x = f.block_pixel_x;
     g.pixel_size_y = f.block_pixel_y;
-    sun::SurfaceNormal(heights, width, height, g).at(row, col, out);
+    return g;
+}
+
+void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,
+                  const LightParams& ground, int col, int row, double out[3]) {
+    sun::SurfaceNormal(heights, width, height, block_ground(ground, f)).at(row, col, out);
 }
 
 EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
@@ -51,10 +55,7 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
     lowest_m_ = std::numeric_limits<double>::infinity();
     highest_m_ = -lowest_m_;
     for (const EarthFrame& f : frames) {
-        LightParams ground = products.ground;
-        ground.pixel_size_x = f.block_pixel_x;
-        ground.pixel_size_y = f.block_pixel_y;
-        const sun::SurfaceNormal normal(heights, width, height, ground);
+        const sun::SurfaceNormal normal(heights, width, height, block_ground(products.ground, f));
         const PixelWindow block{f.block.x0 - grid_x0, f.block.y0 - grid_y0, f.block.width, f.block.height};
 #pragma omp parallel for schedule(static)
         for (int r = 0; r < block.height; ++r)

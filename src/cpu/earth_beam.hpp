@@ -37,6 +37,10 @@ private:
 /// The energy at one height, as BeamEnergy computes it (for points, one height each).
 double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double height_m);
 
+/// The ground light parameters of the pixels of frame f's block: `ground`'s, with the ground
+/// pixel sizes at the block's centre (their surface normals' sizes).
+LightParams block_ground(const LightParams& ground, const EarthFrame& f);
+
 /// The surface normal of a pixel (col, row of the grid) with the ground pixel sizes at its
 /// block's centre (`f`, the frame of its block).
 void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,

@@ -32,14 +32,25 @@ struct AngleRule {
     LightParams light;         ///< the direction (its altitude is replaced in the search)
     double ground_step = 1;    ///< of one v-step (canonical_ground_step)
     double rise_per_tan = 1;   ///< the rise per v-step of a light whose altitude has tangent 1
-    bool search = true;        ///< flat: search the float32 angle against the mask's own test
 };
 
-AngleRule angle_rule(const LightParams& light, const CanonicalLight& canonical, bool search) {
-    AngleRule r{light, canonical_ground_step(light, canonical), 1, search};
+AngleRule angle_rule(const LightParams& light, const CanonicalLight& canonical) {
+    AngleRule r{light, canonical_ground_step(light, canonical), 1};
     r.rise_per_tan = r.ground_step * light.scale / light.z_factor;
     return r;
 }
+
+/// A flat frame's direction: its canonical light (any altitude above the horizon gives the
+/// same octant and Lu; the search replaces it) and the rule of its angles.
+struct FlatDirection {
+    CanonicalLight light;
+    AngleRule rule;
+    explicit FlatDirection(LightParams direction) {
+        direction.altitude_deg = 45.0;
+        light = canonical_light(direction);
+        rule = angle_rule(direction, light);
+    }
+};
 
 /// Whether no candidate blocks the light of altitude alt (the mask's test, core/ray.hpp's
 /// ray_height: P.w + s * k, so the same rounding).
@@ -58,7 +69,7 @@ float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) 
     if (ray.slope == -INFINITY) return kHorizonOpenSky;
     if (ray.slope == INFINITY) return kHorizonBuried;
     float a = float(std::atan(ray.slope / rule.rise_per_tan) / kDeg);
-    if (!rule.search || !(a > 0.0f)) return a;
+    if (!(a > 0.0f)) return a;
     for (int i = 0; i < 64 && a < 90.0f && !lit_at(ray, w, rule, a); ++i) a = std::nextafter(a, 90.0f);
     for (int i = 0; i < 64; ++i) {
         const float below = std::nextafter(a, 0.0f);
@@ -185,11 +196,9 @@ void horizon_angles(const std::vector<float>& heights, int width, int height, co
     check_grid(heights, width, height, options.above_ground);
     if (target.empty() || !PixelWindow{0, 0, width, height}.contains(target))
         throw Error("horizon: the target is not inside the height grid");
-    LightParams up = direction;
-    up.altitude_deg = 45.0;
-    const CanonicalLight light = canonical_light(up);
+    const FlatDirection d(direction);
     out.assign(target.pixel_count(), kNaNf);
-    block_horizons(heights, width, height, light, angle_rule(up, light, true), Tilt{}, target, options, out.data(),
+    block_horizons(heights, width, height, d.light, d.rule, Tilt{}, target, options, out.data(),
                    std::size_t(target.width), options.progress);
     if (options.progress) options.progress(1.0);
 }
@@ -226,7 +235,7 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
             progress = [&](double x) { options.progress((double(done) + x * double(n)) / double(total)); };
         float* first = out.data() + std::size_t(block.y0 - target.y0) * std::size_t(target.width) +
                        std::size_t(block.x0 - target.x0);
-        block_horizons(l.heights, l.region.width, l.region.height, f.canonical, angle_rule(f.light, f.canonical, false),
+        block_horizons(l.heights, l.region.width, l.region.height, f.canonical, angle_rule(f.light, f.canonical),
                        l.tilt, moved(block, -l.region.x0, -l.region.y0), options, first, std::size_t(target.width),
                        progress);
         done += n;
@@ -237,7 +246,7 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
 std::vector<double> earth_local_altitudes(const std::vector<EarthFrame>& frames, const PixelWindow& target) {
     std::vector<double> out(target.pixel_count(), std::numeric_limits<double>::quiet_NaN());
     for (const EarthFrame& f : frames) {
-        const AngleRule rule = angle_rule(f.light, f.canonical, false);
+        const AngleRule rule = angle_rule(f.light, f.canonical);
         const core::PixelStep st = core::light_step(f.canonical);
         const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
         for (int r = 0; r < f.block.height; ++r)
@@ -290,11 +299,9 @@ std::vector<float> horizon_at_points(const std::vector<float>& heights, int widt
     std::vector<std::size_t> ok;
     for (std::size_t i = 0; i < points.size(); ++i)
         if (placed.status[i] == PointStatus::Ok) ok.push_back(i);
-    LightParams up = direction;
-    up.altitude_deg = 45.0;
-    const CanonicalLight light = canonical_light(up);
+    const FlatDirection d(direction);
     std::vector<float> out(points.size(), kNaNf);
-    point_horizons(heights, width, height, placed, ok, light, angle_rule(up, light, true), Tilt{}, options, out);
+    point_horizons(heights, width, height, placed, ok, d.light, d.rule, Tilt{}, options, out);
     return out;
 }
 
@@ -306,26 +313,29 @@ std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, in
     std::vector<float> out(points.size(), kNaNf);
     for (const EarthFrame& f : frames) {
         const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
-        std::vector<GroundPoint> local;
         std::vector<std::size_t> mine;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const GroundPoint& p = everywhere.points[i];
+            if (everywhere.status[i] == PointStatus::Ok &&
+                block.contains({int(std::lround(p.col)), int(std::lround(p.row)), 1, 1}))
+                mine.push_back(i);
+        }
+        if (mine.empty()) continue;  // no block's terrain is lowered for nothing
         // A pixel more on every side: a point up to half a pixel beyond the block's centres
         // interpolates its ground from the cells there, as in the whole grid.
         const LoweredRegion l = lowered(heights, width, height, grid_x0, grid_y0, f, 1);
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            if (everywhere.status[i] != PointStatus::Ok) continue;
+        std::vector<GroundPoint> local;
+        for (std::size_t i : mine) {
             const GroundPoint& p = everywhere.points[i];
-            if (!block.contains({int(std::lround(p.col)), int(std::lround(p.row)), 1, 1})) continue;
-            mine.push_back(i);
             local.push_back({p.col - l.region.x0, p.row - l.region.y0, p.above_ground});
         }
-        if (mine.empty()) continue;
         const PlacedPoints placed = place_points(l.heights, l.region.width, l.region.height, local);
         std::vector<std::size_t> all;
         for (std::size_t k = 0; k < local.size(); ++k)
             if (placed.status[k] == PointStatus::Ok) all.push_back(k);
         std::vector<float> part(local.size(), kNaNf);
         point_horizons(l.heights, l.region.width, l.region.height, placed, all, f.canonical,
-                       angle_rule(f.light, f.canonical, false), l.tilt, options, part);
+                       angle_rule(f.light, f.canonical), l.tilt, options, part);
         for (std::size_t k = 0; k < mine.size(); ++k) out[mine[k]] = part[k];
     }
     return out;

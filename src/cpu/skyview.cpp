@@ -14,23 +14,35 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+/// Runs fn(i, col, row) over the pixels of frame f's block: i in the target, col and row in
+/// the grid.
+template <typename Fn>
+void for_block_pixels(const EarthFrame& f, const PixelWindow& target, int grid_x0, int grid_y0, Fn&& fn) {
+    for (int y = 0; y < f.block.height; ++y)
+        for (int x = 0; x < f.block.width; ++x) {
+            const int col = f.block.x0 - grid_x0 + x, row = f.block.y0 - grid_y0 + y;
+            fn(std::size_t(row - target.y0) * std::size_t(target.width) + std::size_t(col - target.x0), col, row);
+        }
+}
+
 /// The target's unit normals (east, north, up; NaN for nodata), three per pixel: each block's
-/// own ground pixel sizes on the real Earth (its frame's), the direction's in a flat frame.
+/// own ground pixel sizes on the real Earth (its frame's, as the beam's normals), the grid's in
+/// a flat frame.
 std::vector<double> target_normals(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                                    const SkyViewRequest& r, const std::vector<EarthFrame>& frames, int grid_x0,
                                    int grid_y0) {
     std::vector<double> n(3 * target.pixel_count());
-    const sun::SurfaceNormal flat(heights, width, height, r.ground);
-    for (int y = 0; y < target.height; ++y)
-        for (int x = 0; x < target.width; ++x) {
-            double* out = n.data() + 3 * (std::size_t(y) * std::size_t(target.width) + std::size_t(x));
-            const int col = target.x0 + x, row = target.y0 + y;
-            const EarthFrame* f = nullptr;
-            for (const EarthFrame& e : frames)
-                if (e.block.contains({col + grid_x0, row + grid_y0, 1, 1})) f = &e;
-            if (f) cpu::block_normal(heights, width, height, *f, r.ground, col, row, out);
-            else flat.at(row, col, out);
-        }
+    if (frames.empty()) {
+        const sun::SurfaceNormal flat(heights, width, height, r.ground);
+        for (int y = 0; y < target.height; ++y)
+            for (int x = 0; x < target.width; ++x)
+                flat.at(target.y0 + y, target.x0 + x, n.data() + 3 * (std::size_t(y) * std::size_t(target.width) + std::size_t(x)));
+        return n;
+    }
+    for (const EarthFrame& f : frames) {
+        const sun::SurfaceNormal normal(heights, width, height, cpu::block_ground(r.ground, f));
+        for_block_pixels(f, target, grid_x0, grid_y0, [&](std::size_t i, int col, int row) { normal.at(row, col, n.data() + 3 * i); });
+    }
     return n;
 }
 
@@ -47,12 +59,7 @@ std::vector<double> along(const std::vector<double>& normals, const PixelWindow&
         return a;
     }
     for (const EarthFrame& f : frames)
-        for (int y = 0; y < f.block.height; ++y)
-            for (int x = 0; x < f.block.width; ++x) {
-                const int col = f.block.x0 - grid_x0 + x - target.x0, row = f.block.y0 - grid_y0 + y - target.y0;
-                const std::size_t i = std::size_t(row) * std::size_t(target.width) + std::size_t(col);
-                a[i] = component(i, f.light.azimuth_deg);
-            }
+        for_block_pixels(f, target, grid_x0, grid_y0, [&](std::size_t i, int, int) { a[i] = component(i, f.light.azimuth_deg); });
     return a;
 }
 

@@ -197,36 +197,6 @@ Dem utm_dem(int w, int h) {
     return dem;
 }
 
-TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
-    const Dem dem = utm_dem(640, 560);
-    const PixelWindow all{0, 0, dem.width, dem.height};
-    double lowest = INFINITY, highest = -INFINITY;
-    for (float v : dem.heights)
-        if (!std::isnan(v)) lowest = std::min(lowest, double(v)), highest = std::max(highest, double(v));
-    for (double az : {35.0, 100.0, 181.0, 300.0})
-        for (double alt : {1.5, 4.0, 12.0}) {
-            EarthSun sun;
-            sun.true_azimuth_deg = az;
-            sun.altitude_deg = alt;
-            sun.place = dem_geodesy(dem).center;
-            std::vector<EarthFrame> frames = earth_frames(dem.georef, all, sun, {}, {}, lowest, highest);
-            std::vector<std::uint8_t> mask;
-            earth_shadow_mask(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, mask);
-            const std::vector<double> local = earth_local_altitudes(frames, all);
-            for (EarthFrame& f : frames) f.region = all;  // the horizon reads every sample
-            std::vector<float> h;
-            earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, h);
-            std::size_t wrong = 0, within = 0;
-            for (std::size_t i = 0; i < mask.size(); ++i) {
-                if (mask[i] == kMaskNodata || !(local[i] > 0)) continue;
-                if ((double(h[i]) > local[i]) == (mask[i] == kMaskShadow)) continue;
-                (std::abs(double(h[i]) - local[i]) <= kEarthHorizonRounding ? within : wrong) += 1;
-            }
-            EXPECT_EQ(wrong, 0u) << "azimuth " << az << " altitude " << alt;
-            EXPECT_LE(within, 2u) << "azimuth " << az << " altitude " << alt;
-        }
-}
-
 /// horizon > each pixel's local altitude exactly where the real-Earth mask says shadow, for a
 /// DEM read with its georeferencing, under a fixed sun seen from its centre.
 void expect_earth_consistency(const Dem& dem, double az, double alt, const std::string& label) {
@@ -256,6 +226,12 @@ void expect_earth_consistency(const Dem& dem, double az, double alt, const std::
     }
     EXPECT_EQ(wrong, 0u) << label << " azimuth " << az << " altitude " << alt;
     EXPECT_LE(within, 2u) << label << " azimuth " << az << " altitude " << alt;
+}
+
+TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
+    const Dem dem = utm_dem(640, 560);
+    for (double az : {35.0, 100.0, 181.0, 300.0})
+        for (double alt : {1.5, 4.0, 12.0}) expect_earth_consistency(dem, az, alt, "fbm");
 }
 
 TEST(EarthHorizon, TheSharedDemsAgreeWithTheirMasks) {
