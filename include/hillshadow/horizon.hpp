@@ -43,6 +43,12 @@
 //    the sky the terrain hides above the surface's own horizon, direction by direction (g
 //    rises with Z wherever the sky is in front of the surface): exact for any plane, the
 //    directions' sampling error confined to the terrain that rises above the surface.
+//  * horizon_band: what the surface sees of Perez's horizon band (diffuse.hpp), sin S times the
+//    open part of the band, B = sum w_i o_i / sum w_i, w_i = max(0, along_i) the surface's
+//    view of the band in direction i (the band's own height neglected) and o_i =
+//    clamp(1 - H_i / kHorizonBandDeg, 0, 1) the part of the band above the terrain's horizon
+//    (the band's radiance taken as even over its height); B = 1 where no w_i > 0. An open
+//    plane (every H_i facing the surface <= 0) gives sin S exactly.
 // Conventions: angles in degrees; windows in the grid's pixel coordinates (tiles.hpp); heights
 // in the DEM's vertical units. Errors: hillshadow::Error for a grid that does not match its
 // size, a target outside it, a negative or non-finite above_ground.
@@ -63,6 +69,8 @@ inline constexpr float kHorizonOpenSky = -90.0f;
 inline constexpr float kHorizonBuried = 90.0f;
 /// Degrees: what the real Earth's comparison of horizon and local altitude may round away.
 inline constexpr double kEarthHorizonRounding = 1e-5;
+/// Degrees: the height of Perez's horizon band (Perez et al. 1987, the band 0 to 6.5 degrees).
+inline constexpr double kHorizonBandDeg = 6.5;
 
 enum class HorizonEngine { Sweep, Brute };
 
@@ -118,10 +126,11 @@ public:
     std::vector<float> svf() const;
     std::vector<float> openness() const;  ///< degrees
     std::vector<float> skyfactor() const;
+    std::vector<float> horizon_band() const;  ///< sin S times the open part of the band
 
 private:
     int n_;
-    std::vector<double> sin_sum_, zenith_sum_, hidden_sum_, up_;
+    std::vector<double> sin_sum_, zenith_sum_, hidden_sum_, up_, band_weight_, band_open_;
 };
 
 /// What a sky view is asked for: n directions at true azimuths 360 i / n.
@@ -142,6 +151,14 @@ struct SkyViewRequest {
 /// input's (grid_x0, grid_y0), as earth_horizon_angles), the rest of the grid read as terrain.
 SkyView sky_view(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                  const PixelWindow& target, const SkyViewRequest& request, const HorizonOptions& options);
+
+/// The sky view of points (points.hpp's conventions and placement), each from its own height
+/// with the surface normal of its nearest pixel (its block's on the real Earth, as
+/// run_point_series's beam); request.georef: the whole input grid's frames. A point at a pixel
+/// centre gets the raster's values. NaN unless the point is Ok.
+SkyView sky_view_at_points(const std::vector<float>& heights, int width, int height,
+                           const std::vector<GroundPoint>& points, const SkyViewRequest& request,
+                           const HorizonOptions& options);
 
 /// What the terrain hides of the sky seen by a surface (normal component `along` the
 /// direction, `up`) in one direction whose horizon is horizon_deg: max(0, g(Z_own) - g(Z)).

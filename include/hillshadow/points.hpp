@@ -74,17 +74,20 @@ private:
 
 /// run_series for points: per point the same products (as doubles holding the same float
 /// values the series rasters hold at a pixel centre: sun hours summed in float), NaN unless Ok.
-/// beam uses the surface normal of the point's nearest pixel. earth: for samples with frames (the
-/// real Earth), the DNI of series.hpp's SeriesProducts, so that a point at a pixel centre gets
-/// the raster's beam. timeline, when asked for, holds
+/// beam uses the surface normal of the point's nearest pixel. products (may be null): for
+/// samples with frames (the real Earth), the DNI of series.hpp's SeriesProducts, so that a point
+/// at a pixel centre gets the raster's beam; and when it asks for the sky's products (any_sky),
+/// diffuse, reflected and global as series.hpp defines them, its `sky` holding one value per
+/// point (sky_view_at_points, the albedo under each point). timeline, when asked for, holds
 /// samples.size() rows of points.size() states.
 struct PointSeriesResult {
     std::vector<double> sunhours, firstlight, lastlight, beam;
+    std::vector<double> diffuse, reflected, global;  ///< empty unless products ask for the sky
     std::vector<std::uint8_t> timeline;
 };
 PointSeriesResult run_point_series(const std::vector<float>& heights, int width, int height,
                                    const std::vector<GroundPoint>& points, const std::vector<SeriesSample>& samples,
                                    const LightParams& ground, const ShadowOptions& options, PointEngine engine,
-                                   bool timeline, const SeriesProducts* earth = nullptr);
+                                   bool timeline, const SeriesProducts* products = nullptr);
 
 }  // namespace hillshadow

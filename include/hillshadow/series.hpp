@@ -17,6 +17,13 @@
 //    On the real Earth (samples with frames) the sun is each pixel's frame's, the normals use the
 //    ground pixel sizes at its block's centre, and the DNI is SeriesProducts::dni_at at the
 //    pixel's own height (linear between whole metres).
+//  * diffuse, reflected, global (diffuse.hpp's models and formulas): the sky diffuse and the
+//    ground-reflected energy on the terrain surface, Wh/m^2, summed over the samples with the
+//    sample's weight, and global = beam + diffuse + reflected. Each pixel's sky view V, horizon
+//    band and albedo are SeriesProducts::sky's; the circumsolar part counts only where the
+//    sample's mask says lit (the beam's exact shadow). The sky's irradiances are
+//    SeriesProducts::sky_at's for the sample's sun (on the real Earth, each frame's sun); the
+//    beam keeps dni_wm2 (and dni_at's heights).
 //    incidence: the DNI-weighted mean of max(0, cos theta) over the sunlit samples,
 //    beam / sum(dni_wm2 * weight_hours); NaN where never lit (or the DNI is 0 throughout).
 //  * Errors: hillshadow::UsageError for an empty or inverted window or a step <= 0.
@@ -26,6 +33,7 @@
 #include <functional>
 #include <vector>
 
+#include "hillshadow/diffuse.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/light.hpp"
 #include "hillshadow/shadow.hpp"
@@ -53,12 +61,28 @@ struct SampleTime {
 };
 std::vector<SampleTime> sample_times(double from_unix, double to_unix, double step_seconds);
 
+/// What the sky's light needs of each target pixel (row-major, target-sized): its sky view V
+/// (SkyView::skyfactor), its view of the horizon band (SkyView::horizon_band) and its albedo
+/// (one value: the same for every pixel). NaN where unknown (the products are then NaN).
+struct SkySurface {
+    std::vector<float> sky_view, horizon_band, albedo;
+};
+
 struct SeriesProducts {
     bool sunhours = true;
     bool firstlight = true;
     bool lastlight = true;
     bool beam = false;
     bool incidence = false;
+    bool diffuse = false, reflected = false, global = false;
+    DiffuseModel diffuse_model = DiffuseModel::Perez;
+    /// The sky's irradiances at a sample's instant for a sun at altitude_deg (required for
+    /// diffuse, reflected and global), and the solar constant of the extraterrestrial
+    /// irradiance of Hay-Davies and Perez.
+    std::function<SkyIrradiance(const SeriesSample&, double altitude_deg)> sky_at;
+    double solar_constant_wm2 = 1367.0;
+    const SkySurface* sky = nullptr;  ///< required for diffuse, reflected and global
+    bool any_sky() const { return diffuse || reflected || global; }
     LightParams ground;  ///< pixel sizes, -z, -s of the surface normals (beam, incidence)
     /// The real Earth (samples with frames): the DNI (W/m^2) at a sample's instant for a sun at
     /// altitude_deg seen from height_m metres above sea level, and the metres per height unit.
@@ -70,9 +94,13 @@ struct SeriesProducts {
 struct SeriesResult {
     std::vector<float> sunhours, firstlight, lastlight;  ///< empty when not requested
     std::vector<float> beam, incidence;                  ///< empty when not requested
+    std::vector<float> diffuse, reflected, global;       ///< empty when not requested
     /// Running sums behind beam and incidence (Wh/m^2, double): beam_sum and normal_sum (the
     /// DNI energy of the sunlit samples), for summing several days; empty unless requested.
     std::vector<double> beam_sum, normal_sum;
+    /// The same behind the sky's products (empty unless one is requested; global is their sum
+    /// with beam_sum). While samples are added, diffuse_sum holds only the circumsolar part.
+    std::vector<double> diffuse_sum, reflected_sum;
 };
 
 /// Computes the masks of every sample (ShadowEngine: one DEM, many lights) for the pixels of
@@ -82,6 +110,9 @@ struct SeriesResult {
 /// incidence from the sums (a run's, or several days' added up): beam_sum / normal_sum, NaN
 /// where normal_sum is 0 (nodata stays NaN).
 std::vector<float> incidence_of(const std::vector<double>& beam_sum, const std::vector<double>& normal_sum);
+/// global from the sums: beam_sum + diffuse_sum + reflected_sum as floats.
+std::vector<float> global_of(const std::vector<double>& beam_sum, const std::vector<double>& diffuse_sum,
+                             const std::vector<double>& reflected_sum);
 
 SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,

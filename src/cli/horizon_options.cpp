@@ -87,25 +87,38 @@ LightParams HorizonRun::light_for(double grid_azimuth_deg) const {
     return l;
 }
 
+std::vector<Direction> sky_directions(int n, double convergence_deg) {
+    std::vector<Direction> out;
+    for (int i = 0; i < n; ++i) {
+        const double a = 360.0 * i / n;
+        out.push_back({a, a - convergence_deg, "horizon azimuth " + degrees_text(a) + " deg (true north)"});
+    }
+    return out;
+}
+
+PixelWindow horizons_reach(const PixelWindow& window, const std::vector<Direction>& directions, const Georef* earth,
+                           const EarthModel& model, const LightParams& ground, std::optional<double> max_distance) {
+    PixelWindow w = window;
+    for (const Direction& d : directions) {
+        if (earth) {
+            w = window_union(w, earth_frames_region(earth_horizon_frames(*earth, window, d.true_azimuth_deg, model, ground,
+                                                                         max_distance.value_or(0.0))));
+            continue;
+        }
+        LightParams l = ground;
+        l.azimuth_deg = d.grid_azimuth_deg;
+        const CanonicalLight c = canonical_light(l);
+        w = window_union(w, shadow_context_window(window, c, reach_steps(l, c, max_distance)));
+    }
+    return w;
+}
+
 void HorizonRun::read_for(const std::vector<Direction>& directions) {
     if (!directions.empty()) convergence_ = directions.front().true_azimuth_deg - directions.front().grid_azimuth_deg;
-    const PixelWindow window = target_.window;
     const Georef georef = target_.mosaic.input().georef;
-    const EarthModel model = earth_model(o_.sun);
-    const double max_distance = o_.tiles.max_distance.value_or(0.0);
     const ReachWindow reach = [&](double, double) {
-        PixelWindow w = window;
-        for (const Direction& d : directions) {
-            if (earth_) {
-                w = window_union(w, earth_frames_region(earth_horizon_frames(georef, window, d.true_azimuth_deg, model,
-                                                                             ground_, max_distance)));
-                continue;
-            }
-            const LightParams l = light_for(d.grid_azimuth_deg);
-            const CanonicalLight c = canonical_light(l);
-            w = window_union(w, shadow_context_window(window, c, reach_steps(l, c, o_.tiles.max_distance)));
-        }
-        return w;
+        return horizons_reach(target_.window, directions, earth_ ? &georef : nullptr, earth_model(o_.sun), ground_,
+                              o_.tiles.max_distance);
     };
     grid_ = context_grid(target_, reach, o_.tiles, margin_, o_.sun.verbose);
 }

@@ -42,6 +42,16 @@ std::vector<Direction> resolve_directions(const Dem& dem, const TerrainCommandOp
                                           const std::vector<double>& true_azimuths,
                                           const std::vector<double>& grid_azimuths, int count);
 
+/// n directions equally spaced clockwise from true north, the first at 0 (skyview's), with
+/// grid azimuths the true ones minus convergence_deg.
+std::vector<Direction> sky_directions(int n, double convergence_deg);
+
+/// The window of the input grid that the horizons of `directions` from `window` (input grid)
+/// read: each flat direction's reach (--max-distance, else the grid), or the real Earth's
+/// frames' regions (earth: the input's georeferencing; null for one flat frame).
+PixelWindow horizons_reach(const PixelWindow& window, const std::vector<Direction>& directions, const Georef* earth,
+                           const EarthModel& model, const LightParams& ground, std::optional<double> max_distance);
+
 /// The horizons of each direction over a target, and what they were computed on.
 class HorizonRun {
 public:

@@ -2,6 +2,7 @@
 // shadow state of points (a CSV or GeoJSON) at an instant, or their sun hours, first and last
 // light and beam irradiation over a day, as a CSV or JSON lines table. At pixel centres at
 // height 0 every value equals what `mask --time` and `series` give at that pixel.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,11 +14,13 @@
 #include "cli/json.hpp"
 #include "cli/point_placement.hpp"
 #include "cli/series_plan.hpp"
+#include "cli/sky_options.hpp"
 #include "cli/sun_options.hpp"
 #include "cli/table_output.hpp"
 #include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
+#include "hillshadow/horizon.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/points_io.hpp"
 
@@ -38,7 +41,27 @@ struct PointsOptions {
     std::string dni;
     std::string output, format = "csv";
     bool timeline = false;
+    bool products_given = false;
+    std::string products = "sunhours,firstlight,lastlight,beam";
+    SkyOptions sky;
 };
+
+/// The day columns of the table, in this order whatever the order of --products.
+constexpr const char* kDayProducts[] = {"sunhours", "firstlight", "lastlight", "beam", "diffuse", "reflected", "global"};
+
+/// --products: which of kDayProducts to write. @exception UsageError  an unknown name.
+std::vector<bool> day_products(const std::string& list) {
+    std::vector<bool> wanted(std::size(kDayProducts), false);
+    std::stringstream ss(list);
+    for (std::string item; std::getline(ss, item, ',');) {
+        const auto it = std::find(std::begin(kDayProducts), std::end(kDayProducts), item);
+        if (it == std::end(kDayProducts))
+            throw UsageError("--products: unknown product '" + item +
+                             "' (expected sunhours, firstlight, lastlight, beam, diffuse, reflected, global)");
+        wanted[std::size_t(it - std::begin(kDayProducts))] = true;
+    }
+    return wanted;
+}
 
 /// One column of the table: its name and its text in a CSV and a JSON line.
 struct Cell {
@@ -172,7 +195,7 @@ std::vector<CivilDate> dates_of(const PointsOptions& o) {
 
 /// Bounds of a run, as series.
 
-std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
+std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun, const SkySource& source) {
     const DayWindow window = parse_day_window(o.step, o.from, o.to);
     std::vector<DayPlan> days;
     std::size_t total = 0;
@@ -181,8 +204,34 @@ std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun) {
         total += days.back().samples.size();
         check_sample_count(total, o.step);
     }
-    set_dni(days, o.dni, o.linke, o.sun.tz, sun.elevation_m);
+    set_dni(days, source);
     return days;
+}
+
+/// The points' sky view (from each point's own height, the nearest pixel's normal) and the
+/// albedo under each point (its nearest pixel's).
+SkySurface point_sky_surface(const PointsOptions& o, const Dem& dem, const std::vector<GroundPoint>& points,
+                             const SunContext& sun, bool earth) {
+    SkyViewRequest r;
+    r.directions = o.sky.directions;
+    r.ground = sun.base;
+    r.georef = earth ? &dem.georef : nullptr;
+    r.model = earth_model(o.sun);
+    r.convergence_deg = sun.convergence_deg;
+    HorizonOptions h;
+    h.threads = o.engine.threads;
+    const SkyView view = sky_view_at_points(dem.heights, dem.width, dem.height, points, r, h);
+    const std::vector<float> albedo = albedo_values(o.sky.albedo, dem.width, dem.height, {0, 0, dem.width, dem.height});
+    SkySurface s{view.skyfactor(), view.horizon_band(), {}};
+    if (albedo.size() == 1) {
+        s.albedo = albedo;
+        return s;
+    }
+    for (const GroundPoint& p : points) {
+        const int col = std::clamp(int(std::round(p.col)), 0, dem.width - 1), row = std::clamp(int(std::round(p.row)), 0, dem.height - 1);
+        s.albedo.push_back(albedo[std::size_t(row) * std::size_t(dem.width) + std::size_t(col)]);
+    }
+    return s;
 }
 
 /// --date / --date-range: per point and day, sun hours, first and last light, beam.
@@ -192,12 +241,24 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     const std::optional<EarthDays> earth =
         earth_days(dem, {0, 0, dem.width, dem.height}, o.sun, o.input, o.light, sun.base, std::nullopt);
     if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(dem, {0, 0, dem.width, dem.height});
-    std::vector<DayPlan> days = plan_days(o, sun);
-    SeriesProducts earth_products;  // the real Earth's beam: each point's frame and height
-    earth_products.ground = sun.base;
+    const auto source = std::make_shared<const SkySource>(o.dni, o.sky.irradiance, o.linke, o.sun.tz, sun.elevation_m);
+    std::vector<DayPlan> days = plan_days(o, sun, *source);
+    const std::vector<bool> wanted = day_products(o.products);
+    // The real Earth's beam (each point's frame and height) and the sky's products.
+    SeriesProducts products;
+    products.ground = sun.base;
     if (earth) {
-        earth_products.dni_at = earth_dni(o.dni, o.linke, o.sun.tz);
-        earth_products.metres_per_height_unit = 1.0 / height_units_per_metre(dem.georef);
+        products.dni_at = earth_dni(source);
+        products.metres_per_height_unit = 1.0 / height_units_per_metre(dem.georef);
+    }
+    products.diffuse = wanted[4], products.reflected = wanted[5], products.global = wanted[6];
+    const std::vector<GroundPoint> ground = ground_points(placed);
+    SkySurface surface;
+    if (products.any_sky()) {
+        products.sky_at = sky_at(source);
+        products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
+        surface = point_sky_surface(o, dem, ground, sun, earth.has_value());
+        products.sky = &surface;
     }
     if (earth) {
         const double lowest = lowest_valid(dem.heights), highest = highest_valid(dem.heights);
@@ -206,7 +267,6 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     }
     if (o.timeline && days.size() > 1 && o.format == "csv")
         throw UsageError("--timeline with --date-range: use --format jsonl (each day has its own samples)");
-    const std::vector<GroundPoint> ground = ground_points(placed);
     const PointShadowEngine probe(dem.heights, dem.width, dem.height, ground, shadow_options(o.engine), PointEngine::RayCast);
     Table table(o.format == "jsonl");
     const std::size_t n = placed.size();
@@ -214,14 +274,14 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
         if (day.samples.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + ")");
         const PointSeriesResult r =
             run_point_series(dem.heights, dem.width, dem.height, ground, day.samples, sun.base, shadow_options(o.engine),
-                             point_engine(o.engine_name), o.timeline, earth ? &earth_products : nullptr);
+                             point_engine(o.engine_name), o.timeline, &products);
+        const std::vector<double>* columns[] = {&r.sunhours, &r.firstlight, &r.lastlight, &r.beam,
+                                                &r.diffuse, &r.reflected, &r.global};
         for (std::size_t i = 0; i < n; ++i) {
             Row row = point_cells(file.points[i], placed[i], probe.status()[i]);
             row.push_back(text_cell("date", iso_date(day.date)));
-            row.push_back(number_cell("sunhours", r.sunhours[i], kProductDigits));
-            row.push_back(number_cell("firstlight", r.firstlight[i], kProductDigits));
-            row.push_back(number_cell("lastlight", r.lastlight[i], kProductDigits));
-            row.push_back(number_cell("beam", r.beam[i], kProductDigits));
+            for (std::size_t k = 0; k < wanted.size(); ++k)
+                if (wanted[k]) row.push_back(number_cell(kDayProducts[k], (*columns[k])[i], kProductDigits));
             std::vector<std::uint8_t> timeline;
             if (o.timeline)
                 for (std::size_t k = 0; k < day.samples.size(); ++k) timeline.push_back(r.timeline[k * n + i]);
@@ -234,8 +294,14 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
 int run_points_command(const PointsOptions& o) {
     const bool instant = !o.sun.time.empty();
     if (!instant && o.step.empty()) throw UsageError("--step is required with --date or --date-range");
-    if (instant && (!o.step.empty() || o.timeline || !o.from.empty() || !o.to.empty() || !o.dni.empty()))
-        throw UsageError("--step, --from, --to, --dni and --timeline go with --date or --date-range, not --time");
+    if (instant && (!o.step.empty() || o.timeline || !o.from.empty() || !o.to.empty() || !o.dni.empty() ||
+                    !o.sky.irradiance.empty() || o.products_given))
+        throw UsageError("--step, --from, --to, --dni, --irradiance, --products and --timeline go with --date or "
+                         "--date-range, not --time");
+    const std::vector<bool> wanted = day_products(o.products);
+    if ((wanted[4] || wanted[5] || wanted[6]) && !o.dni.empty())
+        throw UsageError("diffuse, reflected and global need the sky's diffuse light: give --irradiance (ghi, dni, dhi) "
+                         "or the clear sky, not --dni");
     if (!o.output.empty() && o.output != "-") check_output_writable(o.output);
     const PointFile file = read_points(o.points_path);
     Target target = open_target(o.input, TileOptions{});
@@ -269,11 +335,16 @@ Command setup_points(CLI::App& parent) {
     app->add_flag("--timeline", o->timeline,
                   "Also the shadow state at every sample (CSV: one column per sample; JSON lines: an array)");
     add_above_ground_option(app, o->above_ground);
-    app->add_option("--linke", o->linke, "beam: Linke turbidity of the ESRA clear-sky model")
+    app->add_option("--linke", o->linke, "The ESRA clear sky's Linke turbidity (beam and the sky's products)")
         ->check(CLI::Range(0.5, 10.0))
         ->capture_default_str();
-    app->add_option("--dni", o->dni, "beam: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
-        ->check(CLI::ExistingFile);
+    auto* dni = app->add_option("--dni", o->dni, "beam: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
+                    ->check(CLI::ExistingFile);
+    auto* products = app->add_option("--products", o->products,
+                                     "Day columns, comma-separated: sunhours, firstlight, lastlight, beam, diffuse, "
+                                     "reflected, global (written in that order)")
+                         ->capture_default_str();
+    add_sky_options(app, o->sky, dni);
     app->add_option("-o,--output", o->output, "Write the table to FILE (atomically) instead of standard output");
     app->add_option("--format", o->format, "Table format: csv or jsonl (JSON lines)")
         ->capture_default_str()
@@ -286,8 +357,9 @@ Command setup_points(CLI::App& parent) {
     add_light_options(app, o->light);
     add_threads_option(app, o->engine.threads);
     app->add_flag("-q,--quiet", o->engine.quiet, "No warnings on stderr");
-    app->callback([time, date, range] {
+    app->callback([o, time, date, range, products] {
         if (time->count() + date->count() + range->count() == 0) throw CLI::RequiredError("--time, --date or --date-range");
+        o->products_given = products->count() > 0;
     });
     return {app, [o] { return run_points_command(*o); }};
 }

@@ -17,11 +17,15 @@
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/horizon_options.hpp"
 #include "cli/series_plan.hpp"
+#include "cli/sky_options.hpp"
 #include "cli/sun_options.hpp"
 #include "cli/tile_context.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
+#include "hillshadow/horizon.hpp"
+#include "hillshadow/sun.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/irradiance.hpp"
 #include "hillshadow/raster.hpp"
@@ -45,6 +49,7 @@ struct SeriesOptions {
     double above_ground = 0.0;
     double linke = 3.0;
     std::string dni;  ///< a measured DNI series instead of the clear-sky model
+    SkyOptions sky;   ///< the sky's light: diffuse, reflected, global
 };
 
 struct Wanted {
@@ -67,8 +72,12 @@ Wanted parse_products(const std::string& list) {
         else if (item == "lastlight") w.products.lastlight = true;
         else if (item == "beam") w.products.beam = true;
         else if (item == "incidence") w.products.incidence = true;
+        else if (item == "diffuse") w.products.diffuse = true;
+        else if (item == "reflected") w.products.reflected = true;
+        else if (item == "global") w.products.global = true;
         else throw UsageError("--products: unknown product '" + item +
-                              "' (expected masks, sunhours, firstlight, lastlight, beam, incidence)");
+                              "' (expected masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, "
+                              "reflected, global)");
     }
     return w;
 }
@@ -152,14 +161,16 @@ std::vector<std::string> separate_names(const DayPlan& day) {
     return names;
 }
 
-/// Sums of beam and incidence over the days of a --date-range.
+/// Sums of beam, incidence and the sky's products over the days of a --date-range.
 class BeamTotals {
 public:
-    std::vector<double> beam_sum, normal_sum;
+    std::vector<double> beam_sum, normal_sum, diffuse_sum, reflected_sum;
     /// The first day's sums are taken over (+0.0 + x is x), so a single day costs no copy.
     void add(SeriesResult&& r) {
         add(beam_sum, std::move(r.beam_sum));
         add(normal_sum, std::move(r.normal_sum));
+        add(diffuse_sum, std::move(r.diffuse_sum));
+        add(reflected_sum, std::move(r.reflected_sum));
     }
 
 private:
@@ -209,7 +220,18 @@ void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o,
     write_product(w.products.lastlight, "lastlight", r.lastlight);
     write_product(w.products.beam, "beam", r.beam);
     write_product(w.products.incidence, "incidence", r.incidence);
+    write_product(w.products.diffuse, "diffuse", r.diffuse);
+    write_product(w.products.reflected, "reflected", r.reflected);
+    write_product(w.products.global, "global", r.global);
     totals.add(std::move(r));
+}
+
+/// NaN where the target's heights are nodata (a --date-range total).
+void mark_nodata(const ContextGrid& g, std::vector<float>& values) {
+    for (int r = 0; r < g.target.height; ++r)
+        for (int c = 0; c < g.target.width; ++c)
+            if (std::isnan(g.grid.heights[std::size_t(g.target.y0 + r) * g.grid.width + g.target.x0 + c]))
+                values[std::size_t(r) * g.target.width + c] = std::numeric_limits<float>::quiet_NaN();
 }
 
 /// Every light of the run with the sun above the horizon: the context must hold what any of
@@ -238,6 +260,9 @@ std::string first_output(const std::string& prefix, const Wanted& w, const std::
     if (w.products.sunhours) return prefix + "_sunhours" + ext;
     if (w.products.beam) return prefix + "_beam" + ext;
     if (w.products.incidence) return prefix + "_incidence" + ext;
+    if (w.products.global) return prefix + "_global" + ext;
+    if (w.products.diffuse) return prefix + "_diffuse" + ext;
+    if (w.products.reflected) return prefix + "_reflected" + ext;
     return prefix + (w.products.firstlight ? "_firstlight" : "_lastlight") + ext;
 }
 
@@ -251,9 +276,15 @@ std::string first_output(const std::string& prefix, const Wanted& w, const std::
 double series_bytes_per_pixel(const Wanted& w, const DayWindow& window, bool separate, bool date_range) {
     const SeriesProducts& p = w.products;
     double bytes = io::kPeakBytesPerPixel + 8.0 + 4.0 * (int(p.sunhours) + int(p.firstlight) + int(p.lastlight));
-    if (p.beam || p.incidence) {
-        const int sums = 1 + int(p.incidence);
+    if (p.beam || p.incidence || p.any_sky()) {
+        const int sums = 1 + int(p.incidence) + 2 * int(p.any_sky());
         bytes += 24.0 + 8.0 + 8.0 * sums * (date_range ? 2 : 1) + 4.0 * (int(p.beam) + int(p.incidence));
+    }
+    // The sky: each pixel's sky view, horizon band and albedo, and the sky's float products;
+    // the sky view itself, computed first, holds what skyview does (cli/skyview.cpp) at most.
+    if (p.any_sky()) {
+        bytes += 12.0 + 4.0 * (int(p.diffuse) + int(p.reflected) + int(p.global));
+        bytes = std::max(bytes, 100.0 + 12.0);
     }
     if (w.masks && !separate) {
         const double minutes = window.from_minutes && window.to_minutes ? double(*window.to_minutes - *window.from_minutes)
@@ -263,8 +294,48 @@ double series_bytes_per_pixel(const Wanted& w, const DayWindow& window, bool sep
     return bytes;
 }
 
+/// A measured series with all three columns that breaks the closure: one warning.
+void report_closure(const SkySource& source, const SunContext& sun, const EngineOptions& engine) {
+    const std::string report = source.closure_report([&](double t) {
+        SolarInput in;
+        in.unix_seconds = t;
+        in.latitude_deg = sun.lat;
+        in.longitude_deg = sun.lon;
+        in.elevation_m = sun.elevation_m;
+        in.pressure_mbar = sun.pressure_mbar;
+        in.temperature_c = sun.temperature_c;
+        in.delta_t_s = sun.delta_t_s;
+        return solar_position(in).elevation_deg;
+    });
+    if (!report.empty()) warn(engine, report);
+}
+
+/// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground
+/// height) and albedo: computed once, shared by every sample.
+SkySurface sky_surface(const Target& target, const ContextGrid& grid, const SeriesOptions& o, const SunContext& sun,
+                       const Georef* earth, SeriesProgress& progress) {
+    SkyViewRequest r;
+    r.directions = o.sky.directions;
+    r.ground = sun.base;
+    r.georef = earth;
+    r.model = earth_model(o.sun);
+    r.max_distance_m = o.tiles.max_distance.value_or(0.0);
+    r.convergence_deg = sun.convergence_deg;
+    HorizonOptions h;
+    h.threads = o.engine.threads;
+    h.above_ground = o.above_ground;
+    h.progress = [&](double f) { progress.step(int(f * o.sky.directions)); };
+    const SkyView view = sky_view(grid.grid.heights, grid.grid.width, grid.grid.height, grid.x0, grid.y0, grid.target, r, h);
+    const PixelWindow in_input{grid.x0 + grid.target.x0, grid.y0 + grid.target.y0, grid.target.width, grid.target.height};
+    return {view.skyfactor(), view.horizon_band(),
+            albedo_values(o.sky.albedo, target.mosaic.input().width, target.mosaic.input().height, in_input)};
+}
+
 int run_series_command(const SeriesOptions& o) {
     Wanted w = parse_products(o.products);
+    if (w.products.any_sky() && !o.dni.empty())
+        throw UsageError("diffuse, reflected and global need the sky's diffuse light: give --irradiance (ghi, dni, dhi) "
+                         "or the clear sky, not --dni");
     const DayWindow window = parse_day_window(o.step, o.from, o.to);
     const std::vector<CivilDate> dates = dates_of(o);
     validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
@@ -283,22 +354,48 @@ int run_series_command(const SeriesOptions& o) {
         total += int(days.back().samples.size());
         check_sample_count(std::size_t(total), o.step);
     }
-    const bool beam = w.products.beam || w.products.incidence;
+    const bool sky = w.products.any_sky();
+    const bool beam = w.products.beam || w.products.incidence || sky;
+    const auto source = std::make_shared<const SkySource>(o.dni, o.sky.irradiance, o.linke, o.tz, sun.elevation_m);
     if (beam) {
-        set_dni(days, o.dni, o.linke, o.tz, sun.elevation_m);
+        set_dni(days, *source);
         w.products.ground = sun.base;
         if (earth) {
-            w.products.dni_at = earth_dni(o.dni, o.linke, o.tz);
+            w.products.dni_at = earth_dni(source);
             w.products.metres_per_height_unit = 1.0 / height_units_per_metre(target.mosaic.input().georef);
         }
     }
+    if (sky) {
+        w.products.sky_at = sky_at(source);
+        w.products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
+        report_closure(*source, sun, o.engine);
+    }
     // The surface normals of the target's edge pixels need their neighbours: one pixel more.
+    // The sky view reads every direction's reach as well (skyview's, up to --max-distance).
     const double lowest = lowest_valid(target.dem.heights);
-    const ContextGrid grid =
-        earth ? context_grid(
-                    target, [&](double, double highest) { return earth->region(days, lowest, highest); }, o.tiles,
-                    beam ? 1 : 0, o.sun.verbose)
-              : context_grid(target, lights_above_horizon(days), o.tiles, beam ? 1 : 0, o.sun.verbose);
+    const Georef input_georef = target.mosaic.input().georef;
+    const std::vector<Direction> sky_dirs = sky ? sky_directions(o.sky.directions, sun.convergence_deg) : std::vector<Direction>{};
+    const auto sky_reach = [&](PixelWindow w) {
+        if (!sky) return w;
+        return window_union(w, horizons_reach(target.window, sky_dirs, earth ? &input_georef : nullptr, earth_model(o.sun),
+                                              sun.base, o.tiles.max_distance));
+    };
+    const std::vector<LightParams> lit = lights_above_horizon(days);
+    const ContextGrid grid = context_grid(
+        target,
+        [&](double low, double highest) {
+            return sky_reach(earth ? earth->region(days, low, highest) : reach_window(target.window, lit, o.tiles, low, highest));
+        },
+        o.tiles, beam ? 1 : 0, o.sun.verbose);
+    // The sky view counts a step per direction in the progress, before the samples.
+    SeriesProgress progress(o.engine.quiet, total + (sky ? o.sky.directions : 0));
+    int done = 0;
+    SkySurface surface;
+    if (sky) {
+        surface = sky_surface(target, grid, o, sun, earth ? &input_georef : nullptr, progress);
+        w.products.sky = &surface;
+        done = o.sky.directions;
+    }
     if (earth) {
         const double highest = highest_valid(grid.grid.heights);
         // Each block's region over the run, and the largest of a single sample.
@@ -327,8 +424,6 @@ int run_series_command(const SeriesOptions& o) {
                         f.region = r;
                 }
     }
-    SeriesProgress progress(o.engine.quiet, total);
-    int done = 0;
     BeamTotals totals;
     // All or nothing: every product of every day is renamed into place together, at the end.
     OutputBatch batch;
@@ -343,16 +438,23 @@ int run_series_command(const SeriesOptions& o) {
         const int width = grid.target.width, height = grid.target.height;
         if (w.products.beam) {
             std::vector<float> sum(totals.beam_sum.begin(), totals.beam_sum.end());
-            for (int r = 0; r < height; ++r)
-                for (int c = 0; c < width; ++c)
-                    if (std::isnan(grid.grid.heights[std::size_t(grid.target.y0 + r) * grid.grid.width + grid.target.x0 + c]))
-                        sum[std::size_t(r) * width + c] = std::numeric_limits<float>::quiet_NaN();
-            write_raster(prefix + "_beam" + extension(o), OutputRaster::floats(width, height, sum), target.dem.georef, writer(o));
+            mark_nodata(grid, sum);
+            write_raster(prefix + "_beam" + extension(o), OutputRaster::floats(width, height, std::move(sum)),
+                         target.dem.georef, writer(o));
         }
         if (w.products.incidence)
             write_raster(prefix + "_incidence" + extension(o),
                          OutputRaster::floats(width, height, incidence_of(totals.beam_sum, totals.normal_sum)),
                          target.dem.georef, writer(o));
+        const auto total_product = [&](bool wanted, const char* name, std::vector<float> sum) {
+            if (!wanted) return;
+            mark_nodata(grid, sum);
+            write_raster(prefix + "_" + name + extension(o), OutputRaster::floats(width, height, std::move(sum)),
+                         target.dem.georef, writer(o));
+        };
+        total_product(w.products.diffuse, "diffuse", {totals.diffuse_sum.begin(), totals.diffuse_sum.end()});
+        total_product(w.products.reflected, "reflected", {totals.reflected_sum.begin(), totals.reflected_sum.end()});
+        if (w.products.global) total_product(true, "global", global_of(totals.beam_sum, totals.diffuse_sum, totals.reflected_sum));
     }
     batch.commit();
     return 0;
@@ -373,18 +475,19 @@ Command setup_series(CLI::App& parent) {
     app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
     app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s")->required();
     app->add_option("--products", o->products,
-                    "Comma-separated: masks, sunhours, firstlight, lastlight, beam, incidence")
+                    "Comma-separated: masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, reflected, global")
         ->capture_default_str();
     app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
     auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif (DIR is created when missing)");
     auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif (its folder is created when missing)");
     outdir->excludes(prefix);
     add_above_ground_option(app, o->above_ground);
-    app->add_option("--linke", o->linke, "beam, incidence: Linke turbidity of the ESRA clear-sky model")
+    app->add_option("--linke", o->linke, "The ESRA clear sky's Linke turbidity (beam, incidence and the sky's products)")
         ->check(CLI::Range(0.5, 10.0))
         ->capture_default_str();
-    app->add_option("--dni", o->dni, "beam, incidence: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
-        ->check(CLI::ExistingFile);
+    auto* dni = app->add_option("--dni", o->dni, "beam, incidence: measured DNI, a CSV of time,dni rows (ISO 8601, W/m2)")
+                    ->check(CLI::ExistingFile);
+    add_sky_options(app, o->sky, dni);
     add_place_options(app, o->sun);
     add_format_options(app, o->output);
     add_light_options(app, o->light);

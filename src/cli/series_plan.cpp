@@ -308,35 +308,4 @@ std::vector<GeoPoint> window_places(const Dem& input, const PixelWindow& extent)
     return places;
 }
 
-std::function<double(const SeriesSample&, double, double)> earth_dni(const std::string& dni_csv, double linke,
-                                                                     const std::string& tz) {
-    if (!dni_csv.empty()) {
-        const auto measured = std::make_shared<DniSeries>(read_dni_csv(dni_csv, tz));
-        return [measured](const SeriesSample& s, double altitude_deg, double) {
-            return altitude_deg > 0 ? measured->at(s.unix_seconds) : 0.0;
-        };
-    }
-    return [linke](const SeriesSample& s, double altitude_deg, double height_m) {
-        EsraClearSky model;
-        model.linke = linke;
-        model.elevation_m = height_m;
-        return altitude_deg > 0 ? esra_dni(altitude_deg, day_of_year_utc(s.unix_seconds), model) : 0.0;
-    };
-}
-
-void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,
-             double elevation_m) {
-    std::optional<DniSeries> measured;
-    if (!dni_csv.empty()) measured = read_dni_csv(dni_csv, tz);
-    EsraClearSky model;
-    model.linke = linke;
-    model.elevation_m = elevation_m;
-    for (DayPlan& d : days)
-        for (SeriesSample& s : d.samples) {
-            if (s.altitude_deg <= 0) s.dni_wm2 = 0;
-            else if (measured) s.dni_wm2 = measured->at(s.unix_seconds);
-            else s.dni_wm2 = esra_dni(s.altitude_deg, day_of_year_utc(s.unix_seconds), model);
-        }
-}
-
 }  // namespace hillshadow::cli

@@ -105,15 +105,4 @@ std::optional<EarthDays> earth_days(const Dem& input, const PixelWindow& target,
 /// block (the frames' anchors lie within it).
 std::vector<GeoPoint> window_places(const Dem& input, const PixelWindow& extent);
 
-/// The real Earth's DNI (SeriesProducts::dni_at): the measured series of a --dni CSV (when
-/// dni_csv is not empty; the same for every height), else the ESRA clear sky with this Linke
-/// turbidity at the height asked; 0 with the sun at or below the horizon.
-std::function<double(const SeriesSample&, double, double)> earth_dni(const std::string& dni_csv, double linke,
-                                                                     const std::string& tz);
-
-/// The DNI of every sample: the measured series of a --dni CSV (when dni_csv is not empty), else
-/// the ESRA clear sky with this Linke turbidity at elevation_m; 0 with the sun below the horizon.
-void set_dni(std::vector<DayPlan>& days, const std::string& dni_csv, double linke, const std::string& tz,
-             double elevation_m);
-
 }  // namespace hillshadow::cli

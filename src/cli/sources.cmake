@@ -11,6 +11,7 @@ set(HILLSHADOW_CLI_SOURCES
   src/cli/mask.cpp
   src/cli/relief.cpp
   src/cli/series_plan.cpp
+  src/cli/sky_options.cpp
   src/cli/series.cpp
   src/cli/point_placement.cpp
   src/cli/points.cpp

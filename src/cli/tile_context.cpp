@@ -31,7 +31,8 @@ PixelWindow requested_window(const Dem& input, const std::string& path, const Ti
     return w;
 }
 
-/// The union of the windows every light needs, for terrain up to `highest`.
+}  // namespace
+
 PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParams>& lights, const TileOptions& t,
                          double lowest, double highest) {
     PixelWindow w = target;
@@ -42,8 +43,6 @@ PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParam
     }
     return w;
 }
-
-}  // namespace
 
 double lowest_valid(const std::vector<float>& h) {
     double lowest = std::numeric_limits<double>::infinity();

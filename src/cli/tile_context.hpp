@@ -56,6 +56,11 @@ struct ContextGrid {
 /// frames' regions.
 using ReachWindow = std::function<PixelWindow(double lowest, double highest)>;
 
+/// The union of the windows (input grid) every light needs from `target`, for terrain between
+/// lowest and highest (--max-distance caps each).
+PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParams>& lights, const TileOptions& t,
+                         double lowest, double highest);
+
 /// The grid for these lights (every above-horizon light of a series, the four of a
 /// multidirectional relief), `margin` pixels of neighbours around the target as well (the
 /// 3x3 shading window). Without context and window it is the input itself, moved out of

@@ -1,5 +1,6 @@
 // The sky view of a set of horizons (include/hillshadow/horizon.hpp gives the formulas and their
 // sources). Pure arithmetic, no I/O.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -32,7 +33,8 @@ double sky_hidden(double horizon_deg, double along, double up) {
 }
 
 SkyView::SkyView(std::size_t pixels, int directions)
-    : n_(directions), sin_sum_(pixels, 0.0), zenith_sum_(pixels, 0.0), hidden_sum_(pixels, 0.0), up_(pixels, kNaN) {
+    : n_(directions), sin_sum_(pixels, 0.0), zenith_sum_(pixels, 0.0), hidden_sum_(pixels, 0.0), up_(pixels, kNaN),
+      band_weight_(pixels, 0.0), band_open_(pixels, 0.0) {
     if (directions < 1) throw UsageError("the sky view needs at least one direction");
 }
 
@@ -47,6 +49,9 @@ void SkyView::add(const std::vector<float>& horizon, const std::vector<double>& 
         zenith_sum_[std::size_t(i)] += 90.0 - H;
         up_[std::size_t(i)] = up[std::size_t(i)];
         hidden_sum_[std::size_t(i)] += std::isnan(H) ? kNaN : sky_hidden(H, along[std::size_t(i)], up[std::size_t(i)]);
+        const double w = std::max(0.0, along[std::size_t(i)]);  // NaN: no normal, then 0
+        band_weight_[std::size_t(i)] += w;
+        band_open_[std::size_t(i)] += w * std::clamp(1.0 - H / kHorizonBandDeg, 0.0, 1.0);  // NaN H: NaN
     }
 }
 
@@ -65,6 +70,16 @@ std::vector<float> SkyView::openness() const {
 std::vector<float> SkyView::skyfactor() const {
     std::vector<float> out(hidden_sum_.size());
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(0.5 * (1.0 + up_[i]) - hidden_sum_[i] / n_);
+    return out;
+}
+
+std::vector<float> SkyView::horizon_band() const {
+    std::vector<float> out(band_weight_.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double sin_slope = std::sqrt(std::max(0.0, 1.0 - up_[i] * up_[i]));  // NaN up: NaN
+        const double open = band_weight_[i] > 0 ? band_open_[i] / band_weight_[i] : 1.0;
+        out[i] = float(std::isnan(hidden_sum_[i]) ? kNaN : sin_slope * open);
+    }
     return out;
 }
 

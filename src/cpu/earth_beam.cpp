@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hillshadow/irradiance.hpp"
+#include "cpu/sky_sums.hpp"
 #include "sun/surface_normal.hpp"
 
 namespace hillshadow::cpu {
@@ -84,12 +85,14 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
     }
 }
 
-void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r) const {
+void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r, SkySums* sky) const {
     if (!(lowest_m_ <= highest_m_)) return;  // no valid pixel
     const bool incidence = !r.normal_sum.empty();
     for (const EarthFrame& f : s.frames) {
         const BeamEnergy energy(s, f, products_, lowest_m_, highest_m_);
-        if (!energy.any()) continue;
+        const bool sun_up = !f.canonical.below_horizon && f.light.altitude_deg > 0;
+        const double circumsolar = sky && sun_up ? sky->add(s, f.light.altitude_deg, &f.block) : 0.0;
+        if (!energy.any() && !(circumsolar > 0)) continue;
         double sun[3];
         sun_vector(f.light.azimuth_deg, f.light.altitude_deg, sun);
         const double* t = energy.nodes();
@@ -106,6 +109,13 @@ void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask
                 const double e = (t[j] + weight_[i] * (t[j + 1] - t[j])) * lit;  // BeamEnergy::at
                 const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
                 beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
+            }
+            if (circumsolar > 0) {
+                double* circ = r.diffuse_sum.data();
+                for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
+                    const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
+                    circ[i] += mask[i] == kMaskLit && cos_theta > 0 ? circumsolar * cos_theta : 0.0;
+                }
             }
             if (incidence)
                 for (std::size_t i = first; i < first + std::size_t(block.width); ++i)

@@ -12,6 +12,8 @@
 
 namespace hillshadow::cpu {
 
+class SkySums;
+
 /// The energy (Wh/m^2 along the beam) a sample brings at a height: the DNI at whole metres,
 /// times the sample's weight, linear between them, so that the value at a height depends on
 /// nothing but the height, the sample and the frame.
@@ -53,7 +55,8 @@ public:
     /// frames: any sample's (the blocks are the same for every sample).
     EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
               const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products);
-    void add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r) const;
+    /// sky (may be null): the sky's sums, whose circumsolar part goes to r.diffuse_sum here.
+    void add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r, SkySums* sky = nullptr) const;
 
 private:
     int grid_x0_, grid_y0_;

@@ -3,6 +3,8 @@
 #include "hillshadow/points.hpp"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -13,6 +15,7 @@
 #include "core/smap.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "cpu/earth_beam.hpp"
+#include "cpu/sky_sums.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/irradiance.hpp"
@@ -217,10 +220,54 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
     }
 }
 
+namespace {
+
+/// A point's place in the real Earth's frames: the frame whose block holds its nearest pixel.
+const EarthFrame* frame_of_point(const SeriesSample& s, const GroundPoint& p) {
+    const int col = int(std::round(p.col)) + s.grid_x0, row = int(std::round(p.row)) + s.grid_y0;
+    for (const EarthFrame& f : s.frames)
+        if (f.block.contains({col, row, 1, 1})) return &f;
+    return nullptr;
+}
+
+/// The sky's sums of the points (cpu/sky_sums.hpp, as the rasters add them): per block of
+/// the real Earth's frames (one for a flat frame) the scalars, per point the circumsolar sum.
+class PointSky {
+public:
+    PointSky(const SeriesProducts& p, std::size_t points) : p_(p), circumsolar_(points, 0.0) {}
+    /// The circumsolar energy of a sample for the block whose origin is `origin` (each block's
+    /// scalars get each sample once, as SkySums::add).
+    double sample(const SeriesSample& s, double altitude_deg, std::pair<int, int> origin) {
+        const auto key = std::make_tuple(&s, origin.first, origin.second);
+        if (const auto it = seen_.find(key); it != seen_.end()) return it->second;
+        return seen_[key] = cpu::add_sky_sample(p_, s, altitude_deg, blocks_[origin]);
+    }
+    void add_circumsolar(std::size_t i, double v) { circumsolar_[i] += v; }
+    double diffuse(std::size_t i, std::pair<int, int> origin) const {
+        return cpu::diffuse_total(circumsolar_[i], scalars(origin), p_.sky->sky_view[i], p_.sky->horizon_band[i]);
+    }
+    double reflected(std::size_t i, std::pair<int, int> origin) const {
+        const std::vector<float>& a = p_.sky->albedo;
+        return cpu::reflected_total(scalars(origin), p_.sky->sky_view[i], a.size() == 1 ? a[0] : a[i]);
+    }
+
+private:
+    cpu::SkyScalars scalars(std::pair<int, int> origin) const {
+        const auto it = blocks_.find(origin);
+        return it == blocks_.end() ? cpu::SkyScalars{} : it->second;
+    }
+    const SeriesProducts& p_;
+    std::vector<double> circumsolar_;
+    std::map<std::pair<int, int>, cpu::SkyScalars> blocks_;
+    std::map<std::tuple<const SeriesSample*, int, int>, double> seen_;
+};
+
+}  // namespace
+
 PointSeriesResult run_point_series(const std::vector<float>& heights, int width, int height,
                                    const std::vector<GroundPoint>& points, const std::vector<SeriesSample>& samples,
                                    const LightParams& ground, const ShadowOptions& options, PointEngine engine,
-                                   bool timeline, const SeriesProducts* earth) {
+                                   bool timeline, const SeriesProducts* products) {
     PointShadowEngine e(heights, width, height, points, options, engine);
     const std::size_t n = points.size();
     std::vector<float> hours(n, 0.0f), first(n, float(kNaN)), last(n, float(kNaN));
@@ -230,17 +277,22 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     const sun::SurfaceNormal normal(heights, width, height, ground);
     std::vector<double> normals(3 * n, kNaN);
     // The real Earth: each point in its block's frame (the blocks are every sample's).
-    const bool frames = earth && !samples.empty() && !samples.front().frames.empty();
-    const auto frame_of = [&](const SeriesSample& s, std::size_t i) -> const EarthFrame* {
-        const int col = int(std::round(points[i].col)) + s.grid_x0, row = int(std::round(points[i].row)) + s.grid_y0;
-        for (const EarthFrame& f : s.frames)
-            if (f.block.contains({col, row, 1, 1})) return &f;
-        return nullptr;
+    const bool frames = products && !samples.empty() && !samples.front().frames.empty();
+    const bool sky = products && products->any_sky();
+    if (sky && (!products->sky || products->sky->sky_view.size() != n || products->sky->horizon_band.size() != n))
+        throw Error("run_point_series: the sky view does not match the points");
+    std::optional<PointSky> sky_sums;
+    if (sky) sky_sums.emplace(*products, n);
+    // The flat frame's one block; the real Earth's are each frame's (the same for every sample).
+    const auto origin_of = [&](std::size_t i) -> std::pair<int, int> {
+        if (!frames) return {0, 0};
+        const EarthFrame* f = frame_of_point(samples.front(), points[i]);
+        return f ? std::pair<int, int>{f->block.x0, f->block.y0} : std::pair<int, int>{-1, -1};
     };
     for (std::size_t i = 0; i < n; ++i) {
         if (e.status()[i] != PointStatus::Ok) continue;
         const int row = int(std::round(points[i].row)), col = int(std::round(points[i].col));
-        const EarthFrame* f = frames ? frame_of(samples.front(), i) : nullptr;
+        const EarthFrame* f = frames ? frame_of_point(samples.front(), points[i]) : nullptr;
         if (f) cpu::block_normal(heights, width, height, *f, ground, col, row, normals.data() + 3 * i);
         else normal.at(row, col, normals.data() + 3 * i);
     }
@@ -261,7 +313,15 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
         const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
         const double energy = s.dni_wm2 * s.weight_hours;
+        const double flat_circumsolar = sky && !frames ? sky_sums->sample(s, s.altitude_deg, {0, 0}) : 0.0;
         for (std::size_t i = 0; i < n; ++i) {
+            const EarthFrame* f = frames && e.status()[i] == PointStatus::Ok ? frame_of_point(s, points[i]) : nullptr;
+            // Every block's sky scalars get every sample, lit or not (as SkySums::add).
+            const bool f_up = f && !f->canonical.below_horizon && f->light.altitude_deg > 0;
+            const double circumsolar =
+                !sky ? 0.0 : !frames ? flat_circumsolar
+                           : f_up   ? sky_sums->sample(s, f->light.altitude_deg, {f->block.x0, f->block.y0})
+                                    : 0.0;
             if (states[i] != kMaskLit) continue;
             hours[i] += w;
             if (std::isnan(first[i])) first[i] = clock;
@@ -269,19 +329,19 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
             const double* nv = normals.data() + 3 * i;
             if (frames) {
                 // As cpu::EarthBeam does for the raster's pixel.
-                const EarthFrame* f = frame_of(s, i);
                 if (!f) continue;
-                const double z = e.ground_height()[i] * earth->metres_per_height_unit;
-                const double fe = cpu::beam_energy(s, *f, *earth, z);
-                if (!(fe > 0)) continue;
+                const double z = e.ground_height()[i] * products->metres_per_height_unit;
+                const double fe = cpu::beam_energy(s, *f, *products, z);
                 double fs[3];
                 sun_vector(f->light.azimuth_deg, f->light.altitude_deg, fs);
                 const double c = nv[0] * fs[0] + nv[1] * fs[1] + nv[2] * fs[2];
-                beam[i] += fe * (c > 0 ? c : 0.0);
+                if (fe > 0) beam[i] += fe * (c > 0 ? c : 0.0);
+                if (circumsolar > 0 && c > 0) sky_sums->add_circumsolar(i, circumsolar * c);
                 continue;
             }
             const double c = nv[0] * sun[0] + nv[1] * sun[1] + nv[2] * sun[2];
             if (s.dni_wm2 > 0 && c > 0) beam[i] += energy * c;
+            if (circumsolar > 0) sky_sums->add_circumsolar(i, circumsolar * (c > 0 ? c : 0.0));
         }
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -290,6 +350,11 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         out.firstlight.push_back(ok ? double(first[i]) : kNaN);
         out.lastlight.push_back(ok ? double(last[i]) : kNaN);
         out.beam.push_back(ok ? double(float(beam[i])) : kNaN);
+        if (!sky) continue;
+        const double d = sky_sums->diffuse(i, origin_of(i)), r = sky_sums->reflected(i, origin_of(i));
+        out.diffuse.push_back(ok ? double(float(d)) : kNaN);
+        out.reflected.push_back(ok ? double(float(r)) : kNaN);
+        out.global.push_back(ok ? double(float(beam[i] + d + r)) : kNaN);
     }
     return out;
 }

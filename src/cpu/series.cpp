@@ -13,6 +13,7 @@
 #include "core/buffer.hpp"
 #include "core/smap.hpp"
 #include "cpu/earth_beam.hpp"
+#include "cpu/sky_sums.hpp"
 #include "sun/surface_normal.hpp"
 
 namespace hillshadow {
@@ -113,80 +114,93 @@ private:
 /// The per-sample constants of one mask of a batch.
 struct BatchedSample {
     const std::uint8_t* mask;
-    double sun[3];  // unit vector toward the sun (x east, y north, z up)
-    double energy;  // dni_wm2 * weight_hours; 0 when the sample brings no beam
+    double sun[3];       // unit vector toward the sun (x east, y north, z up)
+    double energy;       // dni_wm2 * weight_hours; 0 when the sample brings no beam
+    double circumsolar;  // the sky's circumsolar energy per unit max(0, cos theta) (SkySums)
 };
 
-BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample& s) {
-    BatchedSample b{mask.data(), {}, 0.0};
-    if (s.dni_wm2 > 0) {
-        sun_vector(s.grid_azimuth_deg, s.altitude_deg, b.sun);
-        b.energy = s.dni_wm2 * s.weight_hours;
-    }
+BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample& s, cpu::SkySums* sky) {
+    BatchedSample b{mask.data(), {}, 0.0, sky ? sky->add(s, s.altitude_deg) : 0.0};
+    if (s.dni_wm2 > 0) b.energy = s.dni_wm2 * s.weight_hours;
+    if (b.energy > 0 || b.circumsolar > 0) sun_vector(s.grid_azimuth_deg, s.altitude_deg, b.sun);
     return b;
 }
 
+/// Where a batch's sums go: beam_sum always, normal_sum (incidence) and circumsolar (the sky's
+/// circumsolar part, SkySums) when their kernels ask for them.
+struct BatchSums {
+    double* beam;
+    double* normal;
+    double* circumsolar;
+};
+
 /// Adds a batch of masks, in time order, to one chunk's sums (count values from pixel first):
-/// lit pixels only, beam only where the surface faces the sun, incidence's weight wherever
-/// the sample has DNI (normal_sum, when kIncidence). Samples outside and pixels inside, so
-/// that the compiler vectorises across pixels (__restrict: the sums alias nothing else):
-/// each pixel's sums still get the same additions in the same order. Without branches (which
-/// the lit pattern mispredicts): an unlit sample, or a surface facing away, adds +0.0, which
-/// leaves a sum >= +0.0 unchanged.
-template <bool kIncidence>
+/// lit pixels only, beam and circumsolar only where the surface faces the sun, incidence's
+/// weight wherever the sample has DNI (normal_sum, when kIncidence). Samples outside and
+/// pixels inside, so that the compiler vectorises across pixels (__restrict: the sums alias
+/// nothing else): each pixel's sums still get the same additions in the same order. Without
+/// branches (which the lit pattern mispredicts): an unlit sample, or a surface facing away,
+/// adds +0.0, which leaves a sum >= +0.0 unchanged.
+template <bool kIncidence, bool kCircumsolar>
 [[gnu::always_inline]] inline void add_batch_body(const BatchedSample* batch, int samples, std::ptrdiff_t first,
-                                                  std::ptrdiff_t count, const double* normals,
-                                                  double* __restrict beam_sum, double* __restrict normal_sum) {
+                                                  std::ptrdiff_t count, const double* normals, BatchSums sums) {
     const double *const nx = normals, *const ny = normals + kChunk, *const nz = normals + 2 * kChunk;
+    double* __restrict const beam = sums.beam + first;
+    double* __restrict const normal = kIncidence ? sums.normal + first : nullptr;
+    double* __restrict const circumsolar = kCircumsolar ? sums.circumsolar + first : nullptr;
     for (int k = 0; k < samples; ++k) {
         const BatchedSample& s = batch[k];
-        if (!(s.energy > 0)) continue;  // it would add +0.0 everywhere
+        if (!(s.energy > 0) && !(kCircumsolar && s.circumsolar > 0)) continue;  // it would add +0.0 everywhere
         const std::uint8_t* const mask = s.mask + first;
-        const double sx = s.sun[0], sy = s.sun[1], sz = s.sun[2], e = s.energy;
+        const double sx = s.sun[0], sy = s.sun[1], sz = s.sun[2], e = s.energy, sc = s.circumsolar;
         for (std::ptrdiff_t i = 0; i < count; ++i) {
-            const double energy = e * double(mask[i] == kMaskLit);  // e or +0.0
+            const double lit = double(mask[i] == kMaskLit);  // 1 or +0.0
             const double c = nx[i] * sx + ny[i] * sy + nz[i] * sz;
-            const double facing = c > 0 ? c : 0.0;  // a select of values, no arithmetic in it
-            beam_sum[i] += energy * facing;
-            if (kIncidence) normal_sum[i] += energy;
+            const double facing = (c > 0 ? c : 0.0) * lit;  // a select of values, no arithmetic in it
+            beam[i] += e * facing;
+            if (kIncidence) normal[i] += e * lit;
+            if (kCircumsolar) circumsolar[i] += sc * facing;
         }
     }
 }
 
-// Compiled twice, as Pass0 is (core/smap_classify.cpp): for AVX2 and for the portable x86-64
-// baseline, chosen by the same switch (core::pass0_uses_avx2, which tests force to the
-// portable one). No FMA (-ffp-contract=off): both give the same bits, which Beam.* checks.
-using AddBatch = void (*)(const BatchedSample*, int, std::ptrdiff_t, std::ptrdiff_t, const double*, double*, double*);
-template <bool kIncidence>
+// Compiled for AVX2 and for the portable x86-64 baseline, as Pass0 is (core/smap_classify.cpp),
+// chosen by the same switch (core::pass0_uses_avx2, which tests force to the portable one). No
+// FMA (-ffp-contract=off): both give the same bits, which Beam.* checks.
+using AddBatch = void (*)(const BatchedSample*, int, std::ptrdiff_t, std::ptrdiff_t, const double*, BatchSums);
+template <bool kIncidence, bool kCircumsolar>
 void add_batch_portable(const BatchedSample* batch, int samples, std::ptrdiff_t first, std::ptrdiff_t count,
-                        const double* normals, double* beam_sum, double* normal_sum) {
-    add_batch_body<kIncidence>(batch, samples, first, count, normals, beam_sum, normal_sum);
+                        const double* normals, BatchSums sums) {
+    add_batch_body<kIncidence, kCircumsolar>(batch, samples, first, count, normals, sums);
 }
 #if defined(__x86_64__) || defined(__i386__)
-template <bool kIncidence>
+template <bool kIncidence, bool kCircumsolar>
 [[gnu::target("avx2")]] void add_batch_avx2(const BatchedSample* batch, int samples, std::ptrdiff_t first,
-                                            std::ptrdiff_t count, const double* normals, double* beam_sum,
-                                            double* normal_sum) {
-    add_batch_body<kIncidence>(batch, samples, first, count, normals, beam_sum, normal_sum);
+                                            std::ptrdiff_t count, const double* normals, BatchSums sums) {
+    add_batch_body<kIncidence, kCircumsolar>(batch, samples, first, count, normals, sums);
 }
-AddBatch add_batch_kernel(bool incidence) {
-    if (core::pass0_uses_avx2()) return incidence ? add_batch_avx2<true> : add_batch_avx2<false>;
-    return incidence ? add_batch_portable<true> : add_batch_portable<false>;
-}
-#else
-AddBatch add_batch_kernel(bool incidence) { return incidence ? add_batch_portable<true> : add_batch_portable<false>; }
 #endif
+template <bool kIncidence, bool kCircumsolar>
+AddBatch add_batch_variant() {
+#if defined(__x86_64__) || defined(__i386__)
+    if (core::pass0_uses_avx2()) return add_batch_avx2<kIncidence, kCircumsolar>;
+#endif
+    return add_batch_portable<kIncidence, kCircumsolar>;
+}
+AddBatch add_batch_kernel(bool incidence, bool circumsolar) {
+    if (incidence) return circumsolar ? add_batch_variant<true, true>() : add_batch_variant<true, false>();
+    return circumsolar ? add_batch_variant<false, true>() : add_batch_variant<false, false>();
+}
 
-/// Adds a batch of masks to beam_sum and normal_sum, chunk by chunk.
+/// Adds a batch of masks to the sums, chunk by chunk.
 void accumulate_beam(const std::vector<BatchedSample>& batch, const ChunkedNormals& normals, SeriesResult& r) {
-    const bool incidence = !r.normal_sum.empty();
-    const AddBatch add_batch = add_batch_kernel(incidence);
+    const bool incidence = !r.normal_sum.empty(), circumsolar = !r.diffuse_sum.empty();
+    const AddBatch add_batch = add_batch_kernel(incidence, circumsolar);
+    const BatchSums sums{r.beam_sum.data(), incidence ? r.normal_sum.data() : nullptr,
+                         circumsolar ? r.diffuse_sum.data() : nullptr};
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t chunk = 0; chunk < normals.chunks(); ++chunk) {
-        const std::ptrdiff_t first = chunk * kChunk;
-        add_batch(batch.data(), int(batch.size()), first, normals.count(chunk), normals.chunk(chunk),
-                  r.beam_sum.data() + first, incidence ? r.normal_sum.data() + first : nullptr);
-    }
+    for (std::ptrdiff_t chunk = 0; chunk < normals.chunks(); ++chunk)
+        add_batch(batch.data(), int(batch.size()), chunk * kChunk, normals.count(chunk), normals.chunk(chunk), sums);
 }
 
 void mark_nodata(const std::vector<std::uint8_t>& nodata, std::vector<float>& product) {
@@ -204,6 +218,13 @@ std::vector<float> incidence_of(const std::vector<double>& beam_sum, const std::
     return out;
 }
 
+std::vector<float> global_of(const std::vector<double>& beam_sum, const std::vector<double>& diffuse_sum,
+                             const std::vector<double>& reflected_sum) {
+    std::vector<float> out(beam_sum.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(beam_sum[i] + diffuse_sum[i] + reflected_sum[i]);
+    return out;
+}
+
 SeriesResult run_series(const std::vector<float>& heights, int width, int height, const PixelWindow& target,
                         const std::vector<SeriesSample>& samples, const SeriesProducts& products,
                         const ShadowOptions& options,
@@ -214,7 +235,9 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     if (products.sunhours) r.sunhours.assign(n, 0.0f);
     if (products.firstlight) r.firstlight.assign(n, kNaN);
     if (products.lastlight) r.lastlight.assign(n, kNaN);
-    const bool beam = products.beam || products.incidence;
+    // The sky's circumsolar part is shadowed like the beam: it rides the beam's loops.
+    const bool sky = products.any_sky();
+    const bool beam = products.beam || products.incidence || sky;
     // The real Earth's samples carry frames: each pixel's sun and DNI are its frame's (EarthBeam).
     const bool earth_beam = beam && !samples.empty() && !samples.front().frames.empty();
     std::optional<ChunkedNormals> normals;
@@ -227,6 +250,12 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
             normals.emplace(heights, width, height, target, products.ground);
         r.beam_sum.assign(n, 0.0);
         if (products.incidence) r.normal_sum.assign(n, 0.0);
+    }
+    std::optional<cpu::SkySums> sky_sums;
+    if (sky) {
+        sky_sums.emplace(products, target, samples.empty() ? 0 : samples.front().grid_x0,
+                         samples.empty() ? 0 : samples.front().grid_y0);
+        r.diffuse_sum.assign(n, 0.0);
     }
     ShadowOptions quiet = options;
     quiet.progress = nullptr;  // progress is per sample here
@@ -249,8 +278,9 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         }
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);
-        if (earth_beam) earth_sums->add(s, mask, r);
-        if (beam && !earth_beam) batch.push_back(batched(mask, samples[k]));
+        cpu::SkySums* const sky_of_sample = sky_sums ? &*sky_sums : nullptr;
+        if (earth_beam) earth_sums->add(s, mask, r, sky_of_sample);
+        if (beam && !earth_beam) batch.push_back(batched(mask, samples[k], sky_of_sample));
         if (beam && !earth_beam && (batch.size() == masks.size() || k + 1 == total)) {
             accumulate_beam(batch, *normals, r);
             batch.clear();
@@ -269,6 +299,15 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     if (products.incidence) r.incidence = incidence_of(r.beam_sum, r.normal_sum);
     mark_nodata(nodata, r.beam);
     mark_nodata(nodata, r.incidence);
+    if (sky) {
+        sky_sums->finish(r);
+        if (products.diffuse) r.diffuse.assign(r.diffuse_sum.begin(), r.diffuse_sum.end());
+        if (products.reflected) r.reflected.assign(r.reflected_sum.begin(), r.reflected_sum.end());
+        if (products.global) r.global = global_of(r.beam_sum, r.diffuse_sum, r.reflected_sum);
+        mark_nodata(nodata, r.diffuse);
+        mark_nodata(nodata, r.reflected);
+        mark_nodata(nodata, r.global);
+    }
     return r;
 }
 

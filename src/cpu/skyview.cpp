@@ -6,6 +6,7 @@
 #include "cpu/earth_beam.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/horizon.hpp"
+#include "hillshadow/points.hpp"
 #include "sun/surface_normal.hpp"
 
 namespace hillshadow {
@@ -63,7 +64,70 @@ std::vector<double> along(const std::vector<double>& normals, const PixelWindow&
     return a;
 }
 
+/// The frame whose block holds a pixel of the input grid, or null.
+const EarthFrame* frame_holding(const std::vector<EarthFrame>& frames, int col, int row) {
+    for (const EarthFrame& f : frames)
+        if (f.block.contains({col, row, 1, 1})) return &f;
+    return nullptr;
+}
+
+/// Per point of `placed`, the unit normal of its nearest pixel (NaN unless Ok) and, per
+/// direction, its component along the direction (the frame's of the pixel's block).
+struct PointNormals {
+    std::vector<double> normals;  // three per point
+    std::vector<double> up;
+};
+PointNormals point_normals(const std::vector<float>& heights, int width, int height, const PlacedPoints& placed,
+                           const SkyViewRequest& r, const std::vector<EarthFrame>& frames) {
+    const std::size_t n = placed.points.size();
+    PointNormals out{std::vector<double>(3 * n, std::nan("")), std::vector<double>(n, std::nan(""))};
+    const sun::SurfaceNormal flat(heights, width, height, r.ground);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (placed.status[i] != PointStatus::Ok) continue;
+        const int col = int(std::round(placed.points[i].col)), row = int(std::round(placed.points[i].row));
+        const EarthFrame* f = frames.empty() ? nullptr : frame_holding(frames, col, row);
+        if (f) cpu::block_normal(heights, width, height, *f, r.ground, col, row, out.normals.data() + 3 * i);
+        else flat.at(row, col, out.normals.data() + 3 * i);
+        out.up[i] = out.normals[3 * i + 2];
+    }
+    return out;
+}
+
 }  // namespace
+
+SkyView sky_view_at_points(const std::vector<float>& heights, int width, int height,
+                           const std::vector<GroundPoint>& points, const SkyViewRequest& r,
+                           const HorizonOptions& options) {
+    if (r.directions < 1) throw UsageError("the sky view needs at least one direction");
+    const PlacedPoints placed = place_points(heights, width, height, points);
+    SkyView view(points.size(), r.directions);
+    PointNormals normals;
+    for (int d = 0; d < r.directions; ++d) {
+        const double phi = 360.0 * d / r.directions, psi = phi - r.convergence_deg;
+        std::vector<EarthFrame> frames;
+        std::vector<float> horizon;
+        if (r.georef) {
+            frames = earth_horizon_frames(*r.georef, {0, 0, width, height}, phi, r.model, r.ground, r.max_distance_m);
+            horizon = earth_horizon_at_points(heights, width, height, 0, 0, points, frames, options);
+        } else {
+            LightParams l = r.ground;
+            l.azimuth_deg = psi;
+            horizon = horizon_at_points(heights, width, height, points, l, options);
+        }
+        if (d == 0) normals = point_normals(heights, width, height, placed, r, frames);
+        std::vector<double> along(points.size(), std::nan(""));
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (placed.status[i] != PointStatus::Ok) continue;
+            const EarthFrame* f = frames.empty() ? nullptr
+                                                 : frame_holding(frames, int(std::round(placed.points[i].col)),
+                                                                 int(std::round(placed.points[i].row)));
+            const double a = (f ? f->light.azimuth_deg : psi) * kDeg;
+            along[i] = normals.normals[3 * i] * std::sin(a) + normals.normals[3 * i + 1] * std::cos(a);
+        }
+        view.add(horizon, along, normals.up);
+    }
+    return view;
+}
 
 SkyView sky_view(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                  const PixelWindow& target, const SkyViewRequest& r, const HorizonOptions& options) {

@@ -4,6 +4,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/cpu/shadow_mask.cpp
   src/cpu/earth_mask.cpp
   src/cpu/earth_beam.cpp
+  src/cpu/sky_sums.cpp
   src/cpu/series.cpp
   src/cpu/points.cpp
   src/cpu/horizon.cpp

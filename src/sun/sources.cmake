@@ -14,6 +14,8 @@ list(APPEND HILLSHADOW_SOURCES
   src/sun/sunrise.cpp
   src/sun/time.cpp
   src/sun/irradiance.cpp
+  src/sun/diffuse.cpp
+  src/sun/irradiance_series.cpp
   src/sun/sun_resolution.cpp
   src/sun/earth_frames.cpp
 )
