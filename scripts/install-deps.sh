@@ -29,6 +29,7 @@ packages=(
   llvm-14       # llvm-symbolizer: sanitizer stacks with function names, which tests/fuzz/lsan.supp matches
                 # (clang's recommends, left out by --no-install-recommends)
   debootstrap   # scripts/bare-check.sh: the README's commands in a bare Debian 12 chroot
+  python3-venv  # .oracle-venv: pvlib, the test-only oracle of cli.irradiance_pvlib (from PyPI, below)
 )
 
 missing=()
@@ -37,11 +38,25 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# The test-only oracle: pvlib from PyPI, pinned, in a virtual environment beside the sources
+# (git ignores it). Only the tests use it; the product depends on Debian packages alone.
+root=$(cd "$(dirname "$0")/.." && pwd)
+venv="$root/.oracle-venv"
+requirements="$root/scripts/oracle-requirements.txt"
+if ! "$venv/bin/python" -c 'import pvlib' 2>/dev/null || ! cmp -s "$requirements" "$venv/requirements.txt"; then
+  echo "install-deps: creating $venv (pvlib, the test oracle)"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"
+  cp "$requirements" "$venv/requirements.txt"
+else
+  echo "install-deps: $venv already holds the pinned oracle"
+fi

@@ -131,6 +131,15 @@ add_test(NAME cli.horizon_skyview COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/
          ${HILLSHADOW_SHARED_DEM_DIR})
 add_test(NAME cli.plateau_sunrise COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/plateau_sunrise.py ${HS} ${OUT})
 add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
+# The sky's light (diffuse, reflected, global) against pvlib's plane-of-array models on planes,
+# a plain and a V-valley; time stamps; bad rows. pvlib is the test-only oracle that
+# scripts/install-deps.sh puts in .oracle-venv (the test fails, never skips, without it).
+add_test(NAME cli.irradiance_pvlib COMMAND sh -c "test -x \"$1\" || { echo \"no $1: run scripts/install-deps.sh\"; exit 1; }; exec \"$@\""
+         oracle ${CMAKE_SOURCE_DIR}/.oracle-venv/bin/python ${CMAKE_SOURCE_DIR}/tests/cli/irradiance_pvlib.py ${HS} ${OUT})
+hillshadow_cli_test(series_sky_with_dni 2 "need the sky's diffuse light.*not --dni" series ${SAMPLE} --date 2026-06-21 --step 1h --products global --dni ${CMAKE_SOURCE_DIR}/README.md -o ${OUT}/series_sky_dni)
+hillshadow_cli_test(series_bad_albedo 2 "--albedo.*\\[0, 1\\]" series ${SAMPLE} --date 2026-06-21 --step 1h --products global --albedo 1.5 -o ${OUT}/series_bad_albedo)
+hillshadow_cli_test(series_bad_diffuse_model 2 "--diffuse-model" series ${SAMPLE} --date 2026-06-21 --step 1h --products diffuse --diffuse-model muneer -o ${OUT}/series_bad_model)
+hillshadow_cli_test(points_products_with_time 2 "--products and --timeline go with --date" points ${SAMPLE} ${CMAKE_SOURCE_DIR}/tests/data/points/good.csv --time 2026-06-21T12:00Z --products global)
 hillshadow_cli_test(series_bad_step 2 "error: --step '0m'" series ${SAMPLE} --date 2026-06-21 --step 0m -o ${OUT}/series_bad_step)
 hillshadow_cli_test(series_bad_product 2 "unknown product 'shade'" series ${SAMPLE} --date 2026-06-21 --step 1h --products shade -o ${OUT}/series_bad_product)
 hillshadow_cli_test(series_no_output 2 "--outdir or -o" series ${SAMPLE} --date 2026-06-21 --step 1h)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `hillshadow points` at pixel centres (height 0) gives exactly what the rasters of `series`
-# (sunhours, firstlight, lastlight, beam) and of `mask --time` hold at those pixels (read with
+# (sunhours, firstlight, lastlight, beam, and the sky's diffuse, reflected, global) and of `mask --time` hold at those pixels (read with
 # gdallocationinfo); lon,lat, GeoJSON and JSON lines give the same table; a point outside the
 # DEM is reported, not dropped. With SHARED_DEM_DIR, on a UTM DEM: x,y -> lon,lat -> x,y.
 # usage: points_match_series.sh HILLSHADOW DEM OUT_DIR [SHARED_DEM_DIR]
@@ -25,13 +25,14 @@ with open(sys.argv[1], "w") as f, open(sys.argv[1] + ".pix", "w") as p:
 }
 centres "$dem" "$out/pts.csv" 60
 
-day=(--date 2026-06-21 --tz America/New_York --step 20m --linke 3.5)
-"$hs" series "$dem" "${day[@]}" --products sunhours,firstlight,lastlight,beam -o "$out/s" -q
-"$hs" points "$dem" "$out/pts.csv" "${day[@]}" -o "$out/day.csv" -q
+day=(--date 2026-06-21 --tz America/New_York --step 20m --linke 3.5 --directions 8)
+products=sunhours,firstlight,lastlight,beam,diffuse,reflected,global
+"$hs" series "$dem" "${day[@]}" --products $products -o "$out/s" -q
+"$hs" points "$dem" "$out/pts.csv" "${day[@]}" --products $products -o "$out/day.csv" -q
 t=2026-06-21T07:10
 "$hs" mask "$dem" "$out/m.tif" --time $t --tz America/New_York -q
 "$hs" points "$dem" "$out/pts.csv" --time $t --tz America/New_York -o "$out/instant.csv" -q
-for p in sunhours firstlight lastlight beam; do gdallocationinfo -valonly "$out/s_$p.tif" <"$out/pts.csv.pix" >"$out/$p.txt"; done
+for p in ${products//,/ }; do gdallocationinfo -valonly "$out/s_$p.tif" <"$out/pts.csv.pix" >"$out/$p.txt"; done
 gdallocationinfo -valonly "$out/m.tif" <"$out/pts.csv.pix" >"$out/mask.txt"
 
 python3 - "$out" <<'EOF'
@@ -44,7 +45,7 @@ def same(a, b):
     return (math.isnan(a) and math.isnan(b)) or a == b
 rows = list(csv.DictReader(open(out + "/day.csv")))
 bad = 0
-for p in ("sunhours", "firstlight", "lastlight", "beam"):
+for p in ("sunhours", "firstlight", "lastlight", "beam", "diffuse", "reflected", "global"):
     ref = [f32(l) for l in open("%s/%s.txt" % (out, p))]
     assert len(ref) == len(rows), (p, len(ref), len(rows))
     diff = [k for k, r in enumerate(rows) if not same(f32(r[p]), ref[k])]
@@ -73,8 +74,8 @@ feats = [{"type": "Feature", "id": r["id"], "properties": {},
           "geometry": {"type": "Point", "coordinates": [float(r["x"]), float(r["y"])]}} for r in rows]
 json.dump({"type": "FeatureCollection", "features": feats}, open(out + "/pts.geojson", "w"), indent=1)
 EOF
-"$hs" points "$dem" "$out/ll.csv" "${day[@]}" -o "$out/day_ll.csv" -q
-"$hs" points "$dem" "$out/pts.geojson" "${day[@]}" -o "$out/day_gj.csv" -q
+"$hs" points "$dem" "$out/ll.csv" "${day[@]}" --products $products -o "$out/day_ll.csv" -q
+"$hs" points "$dem" "$out/pts.geojson" "${day[@]}" --products $products -o "$out/day_gj.csv" -q
 cmp "$out/day.csv" "$out/day_ll.csv" || { echo "FAIL: lon,lat differs from x,y"; exit 1; }
 cmp "$out/day.csv" "$out/day_gj.csv" || { echo "FAIL: GeoJSON differs from CSV"; exit 1; }
 "$hs" points "$dem" "$out/pts.csv" "${day[@]}" --format jsonl --timeline -q >"$out/day.jsonl"
