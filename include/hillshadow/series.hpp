@@ -76,10 +76,14 @@ struct SeriesProducts {
     bool incidence = false;
     bool diffuse = false, reflected = false, global = false;
     DiffuseModel diffuse_model = DiffuseModel::Perez;
-    /// The sky's irradiances at a sample's instant for a sun at altitude_deg (required for
-    /// diffuse, reflected and global), and the solar constant of the extraterrestrial
-    /// irradiance of Hay-Davies and Perez.
-    std::function<SkyIrradiance(const SeriesSample&, double altitude_deg)> sky_at;
+    /// The sky's irradiances at a sample's instant for a sun at altitude_deg seen from height_m
+    /// metres (required for diffuse, reflected and global), and the solar constant of the
+    /// extraterrestrial irradiance of Hay-Davies and Perez. A flat frame asks once per sample
+    /// with height_m NaN (the caller's reference height); on the real Earth, where
+    /// sky_varies_with_height, at every whole metre between the target's lowest and highest
+    /// heights (each pixel linear between them, as dni_at's beam), else once per frame.
+    std::function<SkyIrradiance(const SeriesSample&, double altitude_deg, double height_m)> sky_at;
+    bool sky_varies_with_height = false;
     double solar_constant_wm2 = 1367.0;
     const SkySurface* sky = nullptr;  ///< required for diffuse, reflected and global
     bool any_sky() const { return diffuse || reflected || global; }

@@ -256,6 +256,7 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     SkySurface surface;
     if (products.any_sky()) {
         products.sky_at = sky_at(source);
+        products.sky_varies_with_height = earth && !source->measured_sky();
         products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
         surface = point_sky_surface(o, dem, ground, sun, earth.has_value());
         products.sky = &surface;

@@ -367,6 +367,7 @@ int run_series_command(const SeriesOptions& o) {
     }
     if (sky) {
         w.products.sky_at = sky_at(source);
+        w.products.sky_varies_with_height = earth && !source->measured_sky();
         w.products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
         report_closure(*source, sun, o.engine);
     }

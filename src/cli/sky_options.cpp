@@ -72,13 +72,13 @@ double SkySource::dni(double t, double altitude_deg, double height_m) const {
     return esra_dni(altitude_deg, day_of_year_utc(t), model);
 }
 
-SkyIrradiance SkySource::sky(double t, double altitude_deg) const {
+SkyIrradiance SkySource::sky(double t, double altitude_deg, double height_m) const {
     if (dni_) throw UsageError("diffuse, reflected and global need the sky's diffuse light: --irradiance or the clear sky, not --dni");
     if (!(altitude_deg > 0)) return {};
     if (irradiance_) return complete_irradiance(irradiance_->at(t), altitude_deg);
     EsraClearSky model;
     model.linke = linke_;
-    model.elevation_m = height_m_;
+    model.elevation_m = std::isnan(height_m) ? height_m_ : height_m;
     return esra_clear_sky(altitude_deg, day_of_year_utc(t), model);
 }
 
@@ -114,8 +114,10 @@ std::function<double(const SeriesSample&, double, double)> earth_dni(std::shared
     };
 }
 
-std::function<SkyIrradiance(const SeriesSample&, double)> sky_at(std::shared_ptr<const SkySource> source) {
-    return [source](const SeriesSample& s, double altitude_deg) { return source->sky(s.unix_seconds, altitude_deg); };
+std::function<SkyIrradiance(const SeriesSample&, double, double)> sky_at(std::shared_ptr<const SkySource> source) {
+    return [source](const SeriesSample& s, double altitude_deg, double height_m) {
+        return source->sky(s.unix_seconds, altitude_deg, height_m);
+    };
 }
 
 std::vector<float> albedo_values(const std::string& albedo, int input_width, int input_height,

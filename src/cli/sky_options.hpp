@@ -47,9 +47,9 @@ public:
               double reference_height_m);
     /// The beam at an instant for a sun at altitude_deg seen from height_m (0 with the sun down).
     double dni(double unix_seconds, double altitude_deg, double height_m) const;
-    /// The sky's three irradiances at the reference height. @exception UsageError  a --dni series
-    /// (it has no DHI).
-    SkyIrradiance sky(double unix_seconds, double altitude_deg) const;
+    /// The sky's three irradiances seen from height_m (NaN: the reference height; a measured
+    /// series is the same at every height). @exception UsageError  a --dni series (no DHI).
+    SkyIrradiance sky(double unix_seconds, double altitude_deg, double height_m) const;
     /// With all three columns given: how many rows break the closure GHI = DNI cos Z + DHI by
     /// more than 10 W/m^2 + 5 % of GHI, the first row's line and values, for a sun whose
     /// elevation at an instant is elevation_at (the DEM centre's). "" when none does.
@@ -69,7 +69,7 @@ void set_dni(std::vector<DayPlan>& days, const SkySource& source);
 /// The real Earth's DNI at each height (SeriesProducts::dni_at) from the source.
 std::function<double(const SeriesSample&, double, double)> earth_dni(std::shared_ptr<const SkySource> source);
 /// SeriesProducts::sky_at from the source.
-std::function<SkyIrradiance(const SeriesSample&, double)> sky_at(std::shared_ptr<const SkySource> source);
+std::function<SkyIrradiance(const SeriesSample&, double, double)> sky_at(std::shared_ptr<const SkySource> source);
 
 /// The albedo of --albedo: one value, or the pixels of `window` (input grid) of a raster on the
 /// input's grid (its size; NaN where it is nodata). @exception UsageError  a raster of another

@@ -91,8 +91,8 @@ void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask
     for (const EarthFrame& f : s.frames) {
         const BeamEnergy energy(s, f, products_, lowest_m_, highest_m_);
         const bool sun_up = !f.canonical.below_horizon && f.light.altitude_deg > 0;
-        const double circumsolar = sky && sun_up ? sky->add(s, f.light.altitude_deg, &f.block) : 0.0;
-        if (!energy.any() && !(circumsolar > 0)) continue;
+        const SkyTable* circumsolar = sky && sun_up ? sky->add(s, f.light.altitude_deg, &f.block) : nullptr;
+        if (!energy.any() && !circumsolar) continue;
         double sun[3];
         sun_vector(f.light.azimuth_deg, f.light.altitude_deg, sun);
         const double* t = energy.nodes();
@@ -110,11 +110,16 @@ void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask
                 const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
                 beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
             }
-            if (circumsolar > 0) {
+            if (circumsolar) {
+                // The circumsolar table at the pixel's height: the beam's nodes and weights (the
+                // sky's nodes start at the same floor of the lowest height), or its one value.
+                const std::vector<double>& c = circumsolar->circumsolar;
                 double* circ = r.diffuse_sum.data();
                 for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
                     const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
-                    circ[i] += mask[i] == kMaskLit && cos_theta > 0 ? circumsolar * cos_theta : 0.0;
+                    if (mask[i] != kMaskLit || !(cos_theta > 0)) continue;
+                    const double k = c.size() == 1 ? c[0] : c[std::size_t(node_[i])] + weight_[i] * (c[std::size_t(node_[i]) + 1] - c[std::size_t(node_[i])]);
+                    circ[i] += k * cos_theta;
                 }
             }
             if (incidence)

@@ -230,36 +230,60 @@ const EarthFrame* frame_of_point(const SeriesSample& s, const GroundPoint& p) {
     return nullptr;
 }
 
-/// The sky's sums of the points (cpu/sky_sums.hpp, as the rasters add them): per block of
-/// the real Earth's frames (one for a flat frame) the scalars, per point the circumsolar sum.
+/// The sky's sums of the points, as cpu::SkySums adds them for the rasters (cpu/sky_sums.hpp):
+/// per point the sums of its block's terms at the whole metres below and above its height (one
+/// node where they do not vary with it), and its circumsolar sum.
 class PointSky {
 public:
-    PointSky(const SeriesProducts& p, std::size_t points) : p_(p), circumsolar_(points, 0.0) {}
-    /// The circumsolar energy of a sample for the block whose origin is `origin` (each block's
-    /// scalars get each sample once, as SkySums::add).
-    double sample(const SeriesSample& s, double altitude_deg, std::pair<int, int> origin) {
-        const auto key = std::make_tuple(&s, origin.first, origin.second);
-        if (const auto it = seen_.find(key); it != seen_.end()) return it->second;
-        return seen_[key] = cpu::add_sky_sample(p_, s, altitude_deg, blocks_[origin]);
+    PointSky(const SeriesProducts& p, std::size_t points) : p_(p), below_(points), above_(points), circumsolar_(points) {}
+    /// Adds a sample's terms for point i (of a frame's block, or the flat frame's: f null), at
+    /// height z (metres); returns its circumsolar energy per unit of lit max(0, cos theta).
+    double add(std::size_t i, const SeriesSample& s, double altitude_deg, const EarthFrame* f, double z) {
+        const bool by_height = f && p_.sky_varies_with_height;
+        const double node = by_height ? std::floor(z) : 0.0;
+        const cpu::SkyTerms a = by_height ? terms(s, altitude_deg, f, node) : terms(s, altitude_deg, f, std::nan(""), -1e300);
+        add_to(below_[i], a);
+        if (!by_height) return a.circumsolar;
+        const cpu::SkyTerms b = terms(s, altitude_deg, f, node + 1.0);
+        add_to(above_[i], b);
+        return a.circumsolar + (z - node) * (b.circumsolar - a.circumsolar);
     }
     void add_circumsolar(std::size_t i, double v) { circumsolar_[i] += v; }
-    double diffuse(std::size_t i, std::pair<int, int> origin) const {
-        return cpu::diffuse_total(circumsolar_[i], scalars(origin), p_.sky->sky_view[i], p_.sky->horizon_band[i]);
+    /// The point's diffuse and reflected sums (f: its block's frame, null for a flat frame).
+    double diffuse(std::size_t i, const EarthFrame* f, double z) const {
+        return circumsolar_[i] + (double(p_.sky->sky_view[i]) * at(i, &cpu::SkyTerms::isotropic, f, z) +
+                                  double(p_.sky->horizon_band[i]) * at(i, &cpu::SkyTerms::horizon, f, z));
     }
-    double reflected(std::size_t i, std::pair<int, int> origin) const {
+    double reflected(std::size_t i, const EarthFrame* f, double z) const {
         const std::vector<float>& a = p_.sky->albedo;
-        return cpu::reflected_total(scalars(origin), p_.sky->sky_view[i], a.size() == 1 ? a[0] : a[i]);
+        return double(a.size() == 1 ? a[0] : a[i]) * (1.0 - double(p_.sky->sky_view[i])) * at(i, &cpu::SkyTerms::ghi, f, z);
     }
+    /// A new sample: its terms are evaluated once per block and node.
+    void next_sample() { cache_.clear(); }
 
 private:
-    cpu::SkyScalars scalars(std::pair<int, int> origin) const {
-        const auto it = blocks_.find(origin);
-        return it == blocks_.end() ? cpu::SkyScalars{} : it->second;
+    /// key: the node's, or a height no node has for the one value of a flat frame (NaN, which
+    /// the table's order cannot hold).
+    cpu::SkyTerms terms(const SeriesSample& s, double altitude_deg, const EarthFrame* f, double node) {
+        return terms(s, altitude_deg, f, node, node);
+    }
+    cpu::SkyTerms terms(const SeriesSample& s, double altitude_deg, const EarthFrame* f, double node, double key_node) {
+        const auto key = std::make_tuple(f ? f->block.x0 : 0, f ? f->block.y0 : 0, key_node);
+        if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
+        return cache_[key] = cpu::sky_terms(p_, s, altitude_deg, node);
+    }
+    static void add_to(cpu::SkyTerms& sum, const cpu::SkyTerms& t) {
+        sum.isotropic += t.isotropic, sum.horizon += t.horizon, sum.ghi += t.ghi;
+    }
+    double at(std::size_t i, double cpu::SkyTerms::*term, const EarthFrame* f, double z) const {
+        if (!(f && p_.sky_varies_with_height)) return below_[i].*term;
+        const double node = std::floor(z);
+        return below_[i].*term + (z - node) * (above_[i].*term - below_[i].*term);
     }
     const SeriesProducts& p_;
+    std::vector<cpu::SkyTerms> below_, above_;
     std::vector<double> circumsolar_;
-    std::map<std::pair<int, int>, cpu::SkyScalars> blocks_;
-    std::map<std::tuple<const SeriesSample*, int, int>, double> seen_;
+    std::map<std::tuple<int, int, double>, cpu::SkyTerms> cache_;
 };
 
 }  // namespace
@@ -283,12 +307,8 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         throw Error("run_point_series: the sky view does not match the points");
     std::optional<PointSky> sky_sums;
     if (sky) sky_sums.emplace(*products, n);
-    // The flat frame's one block; the real Earth's are each frame's (the same for every sample).
-    const auto origin_of = [&](std::size_t i) -> std::pair<int, int> {
-        if (!frames) return {0, 0};
-        const EarthFrame* f = frame_of_point(samples.front(), points[i]);
-        return f ? std::pair<int, int>{f->block.x0, f->block.y0} : std::pair<int, int>{-1, -1};
-    };
+    // A point's height in metres (the real Earth's sky terms vary with it).
+    const auto metres = [&](std::size_t i) { return e.ground_height()[i] * (products ? products->metres_per_height_unit : 1.0); };
     for (std::size_t i = 0; i < n; ++i) {
         if (e.status()[i] != PointStatus::Ok) continue;
         const int row = int(std::round(points[i].row)), col = int(std::round(points[i].col));
@@ -313,15 +333,14 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
         const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
         const double energy = s.dni_wm2 * s.weight_hours;
-        const double flat_circumsolar = sky && !frames ? sky_sums->sample(s, s.altitude_deg, {0, 0}) : 0.0;
+        if (sky) sky_sums->next_sample();
         for (std::size_t i = 0; i < n; ++i) {
             const EarthFrame* f = frames && e.status()[i] == PointStatus::Ok ? frame_of_point(s, points[i]) : nullptr;
-            // Every block's sky scalars get every sample, lit or not (as SkySums::add).
-            const bool f_up = f && !f->canonical.below_horizon && f->light.altitude_deg > 0;
-            const double circumsolar =
-                !sky ? 0.0 : !frames ? flat_circumsolar
-                           : f_up   ? sky_sums->sample(s, f->light.altitude_deg, {f->block.x0, f->block.y0})
-                                    : 0.0;
+            // The sky's sums get every sample with the sun up, lit or not (as SkySums::add).
+            const bool sun_up = frames ? f && !f->canonical.below_horizon && f->light.altitude_deg > 0 : true;
+            const double circumsolar = sky && e.status()[i] == PointStatus::Ok && sun_up
+                                           ? sky_sums->add(i, s, frames ? f->light.altitude_deg : s.altitude_deg, f, metres(i))
+                                           : 0.0;
             if (states[i] != kMaskLit) continue;
             hours[i] += w;
             if (std::isnan(first[i])) first[i] = clock;
@@ -351,7 +370,8 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         out.lastlight.push_back(ok ? double(last[i]) : kNaN);
         out.beam.push_back(ok ? double(float(beam[i])) : kNaN);
         if (!sky) continue;
-        const double d = sky_sums->diffuse(i, origin_of(i)), r = sky_sums->reflected(i, origin_of(i));
+        const EarthFrame* f = frames && ok ? frame_of_point(samples.front(), points[i]) : nullptr;
+        const double d = ok ? sky_sums->diffuse(i, f, metres(i)) : kNaN, r = ok ? sky_sums->reflected(i, f, metres(i)) : kNaN;
         out.diffuse.push_back(ok ? double(float(d)) : kNaN);
         out.reflected.push_back(ok ? double(float(r)) : kNaN);
         out.global.push_back(ok ? double(float(beam[i] + d + r)) : kNaN);

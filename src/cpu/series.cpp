@@ -120,7 +120,8 @@ struct BatchedSample {
 };
 
 BatchedSample batched(const std::vector<std::uint8_t>& mask, const SeriesSample& s, cpu::SkySums* sky) {
-    BatchedSample b{mask.data(), {}, 0.0, sky ? sky->add(s, s.altitude_deg) : 0.0};
+    const cpu::SkyTable* table = sky ? sky->add(s, s.altitude_deg) : nullptr;  // one node: a flat frame's
+    BatchedSample b{mask.data(), {}, 0.0, table ? table->circumsolar[0] : 0.0};
     if (s.dni_wm2 > 0) b.energy = s.dni_wm2 * s.weight_hours;
     if (b.energy > 0 || b.circumsolar > 0) sun_vector(s.grid_azimuth_deg, s.altitude_deg, b.sun);
     return b;
@@ -253,7 +254,7 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     }
     std::optional<cpu::SkySums> sky_sums;
     if (sky) {
-        sky_sums.emplace(products, target, samples.empty() ? 0 : samples.front().grid_x0,
+        sky_sums.emplace(products, heights, width, target, samples.empty() ? 0 : samples.front().grid_x0,
                          samples.empty() ? 0 : samples.front().grid_y0);
         r.diffuse_sum.assign(n, 0.0);
     }

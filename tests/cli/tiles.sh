@@ -114,19 +114,21 @@ for p in masks sunhours firstlight lastlight; do
 done
 echo "ok: series masks, sunhours, firstlight, lastlight ($(gdalinfo "$out/whole_day_masks.tif" | grep -c '^Band ') samples)"
 
-# The real Earth's day: no fixed place, no forced pixel size; every product, beam and incidence
-# included (each pixel's frame's sun, the DNI at its own height), equals the whole run.
-earth_day=(--date 2026-06-21 --tz UTC --step "${SERIES_STEP:-30m}" --products masks,sunhours,firstlight,lastlight,beam,incidence)
+# The real Earth's day: no fixed place, no forced pixel size; every product, beam, incidence and
+# the sky's included (each pixel's frame's sun, the DNI and the sky at its own height, the sky
+# view read through the context), equals the whole run.
+earth_day=(--date 2026-06-21 --tz UTC --step "${SERIES_STEP:-30m}" --directions 3
+           --products masks,sunhours,firstlight,lastlight,beam,incidence,diffuse,reflected,global)
 "$hs" series "$out/whole.tif" -o "$out/whole_earth" "${earth_day[@]}" -q
 rm -rf "$out/earth"; mkdir -p "$out/earth"
 for t in "${tiles[@]}"; do
   "$hs" series "$t" -o "$out/earth/$(basename "$t" .tif)" "${earth_day[@]}" -q --context "$out/tiles.vrt" || fail "real-Earth series failed on $t"
 done
-for p in masks sunhours firstlight lastlight beam incidence; do
+for p in masks sunhours firstlight lastlight beam incidence diffuse reflected global; do
   gdalbuildvrt -q -overwrite "$out/earth_$p.vrt" "$out"/earth/*_$p.tif
   same_pixels "$out/earth_$p.vrt" "$out/whole_earth_$p.tif" || fail "real-Earth series $p: the tiled mosaic differs from the whole run"
 done
-echo "ok: real-Earth series masks, sunhours, firstlight, lastlight, beam, incidence ($(gdalinfo "$out/whole_earth_masks.tif" | grep -c '^Band ') samples)"
+echo "ok: real-Earth series masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, reflected, global ($(gdalinfo "$out/whole_earth_masks.tif" | grep -c '^Band ') samples)"
 
 # --srcwin and --projwin: a window of the whole DEM, the rest of it as context.
 read -r X0 Y0 WW WH <<<"$((W / 3 + 1)) $((H / 4 + 3)) $((W / 3)) $((H / 2))"
