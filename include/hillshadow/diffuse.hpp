@@ -30,9 +30,9 @@
 //                 1990, Solar Energy 44(5), table 6)
 //    which on an open plane (V = (1 + cos S)/2, B = 1, lit = 1) are pvlib's isotropic, haydavies
 //    and perez (get_total_irradiance) term for term, except pvlib's clamp of Perez's total at
-//    0, which is left out so that the terms add up over samples (it binds only where the
-//    horizon term outweighs the rest, which the coefficients allow on walls steeper than about
-//    80 degrees under an overcast low sun).
+//    0, which is left out so that the terms add up over samples (over every bin, zenith angle,
+//    Delta up to 0.6 and sun azimuth, it binds only on slopes steeper than 61 degrees with the
+//    sun behind them, where a negative F2 sin S outweighs the rest).
 //  * Ground-reflected: R = albedo GHI (1 - V): the part of the surface's view that is not sky,
 //    taken as ground that reflects, lambertian, the GHI of an open horizontal surface with the
 //    pixel's own albedo, once (no inter-reflection). On an open plane that is pvlib's

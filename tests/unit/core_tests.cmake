@@ -10,5 +10,6 @@ hillshadow_add_unit_test(hillshadow_core_tests
   tests/unit/test_series.cpp
   tests/unit/test_above_ground.cpp
   tests/unit/test_beam.cpp
+  tests/unit/test_sky.cpp
   tests/unit/test_points.cpp
 )
