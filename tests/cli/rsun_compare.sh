@@ -36,6 +36,13 @@ doy=$(date -u -d "$date" +%-j)
 
 "$hs" series "$out/dem.tif" --date "$date" --tz Europe/Paris --step 3m --linke $linke \
   --products sunhours,beam -o "$out/hs" -q
+# The sky's light of the same day (rsun_sky_compare.py): isotropic, the model closest to r.sun's
+# on open ground, and the default perez; the sky view (skyfactor) that weighs them.
+for model in isotropic perez; do
+  "$hs" series "$out/dem.tif" --date "$date" --tz Europe/Paris --step 3m --linke $linke \
+    --products diffuse,reflected,global --diffuse-model $model -o "$out/hs_$model" -q
+done
+"$hs" skyview "$out/dem.tif" "$out/hs_skyview.tif" --products skyfactor -q
 # The same beam with no terrain shadow: every pixel tested 100 km above the ground (the normals
 # stay the ground's), so that "never terrain-shadowed" is known pixel by pixel for hillshadow.
 "$hs" series "$out/dem.tif" --date "$date" --tz Europe/Paris --step 3m --linke $linke \
@@ -58,11 +65,11 @@ g.region raster=dem_ring
 r.slope.aspect elevation=dem_ring slope=slope aspect=aspect --quiet
 g.region raster=dem
 r.sun elevation=dem slope=slope aspect=aspect linke_value=$linke day=$doy step=$step_h \
-  beam_rad=beam insol_time=insol --quiet
+  beam_rad=beam insol_time=insol diff_rad=diff refl_rad=refl glob_rad=glob --quiet
 r.sun -p elevation=dem slope=slope aspect=aspect linke_value=$linke day=$doy step=$step_h \
   beam_rad=beam_open --quiet
 r.info -h beam >"$out/rsun_history.txt"
-for m in beam insol beam_open slope aspect; do
+for m in beam insol beam_open slope aspect diff refl glob; do
   r.out.gdal -c input=\$m output="$out/rs_\$m.tif" format=GTiff type=Float32 --quiet
 done
 EOF
@@ -71,10 +78,13 @@ grass "$out/grassdb/loc/PERMANENT" --exec bash "$out/rsun_job.sh" >>"$out/grass.
 grep -E 'Declination|Extraterrestrial|Sunrise|Sunset|Latitude' "$out/rsun_history.txt" | sed 's/^ */rsun: r.sun history: /'
 
 # Every raster as raw Float32 (native byte order, ENVI), read by the plain-Python comparison.
-for r in hs_beam hs_sunhours hs_open_beam rs_beam rs_insol rs_beam_open rs_slope rs_aspect dem; do
+for r in hs_beam hs_sunhours hs_open_beam rs_beam rs_insol rs_beam_open rs_slope rs_aspect dem \
+         rs_diff rs_refl rs_glob hs_isotropic_diffuse hs_isotropic_reflected hs_isotropic_global \
+         hs_perez_diffuse hs_perez_reflected hs_perez_global hs_skyview; do
   gdal_translate -q -of ENVI -ot Float32 "$out/$r.tif" "$out/$r.f32"
 done
 status=0
 python3 "$(dirname "$0")/rsun_compare.py" "$out" "$doy" "$linke" || status=$?
+python3 "$(dirname "$0")/rsun_sky_compare.py" "$out" || status=$?
 echo "rsun: run time $((SECONDS - start)) s"
 exit $status
