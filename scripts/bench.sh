@@ -12,6 +12,8 @@
 #     tiling of the largest shared DEM at 10 and 30 degrees, with the windows read;
 #  9. horizons and sky view: one `horizon` direction and `skyview --directions 16` against a
 #     `mask` of the same DEM, and `horizon --points` with 10 000 points and 48 directions;
+# 10. the sky's light: global (beam, diffuse through the sky view of 16 directions, reflected)
+#     on top of a sun-hours day series, and 10 000 points with global against that series;
 #  8. scale: `mask` time and peak RSS from 1024^2 to 16384^2 fBm (8192^2 with --quick), with
 #     the per-pixel targets and a log-log plot, bench-scale.png (scripts/bench-scale.sh).
 # DEMs: a 2048x2048 synthetic fBm (Float32, and an Int16 copy for section 2) and the largest
@@ -182,6 +184,19 @@ mask, hz, hz_flat, sky, pts = map(float, sys.argv[1:6])
 print(f"   mask {mask:.2f} s; horizon, one direction {hz:.2f} s = {hz / mask:.1f}x a mask (--flat-earth {hz_flat / mask:.1f}x; target <= 3x)")
 print(f"   skyview --directions 16: {sky:.2f} s = {sky / mask:.1f}x a mask (target <= 40x)")
 print(f"   horizon --points, 10 000 points x 48 directions: {pts:.2f} s (target <= 5 s)")
+PY
+
+echo
+echo "== 10. the sky's light, $(basename "$fbm"), the day of section 7 (best of 2, interleaved)"
+{ read -r g_hours _; read -r g_global _; read -r g_points _; } < <(scripts/measure.py 2 \
+  $hs series "$fbm" "${day[@]}" --products sunhours -o "$work/g1" \
+  :: $hs series "$fbm" "${day[@]}" --products sunhours,global -o "$work/g2" \
+  :: $hs points "$fbm" "$work/points.csv" "${day[@]}" --products sunhours,beam,global -o "$work/g_points.csv")
+python3 - "$g_hours" "$g_global" "$g_points" <<'PY'
+import sys
+hours, glob, pts = map(float, sys.argv[1:4])
+print(f"   series sunhours {hours:.2f} s, with global {glob:.2f} s: global adds {100 * (glob / hours - 1):.1f} % (target <= 30 %)")
+print(f"   points, 10 000 points with global: {pts:.2f} s = {100 * pts / hours:.1f} % of the series (target <= 10 %)")
 PY
 
 if [ -x build/tests/hillshadow_bench_vulkan ]; then
