@@ -1,6 +1,7 @@
 // `hillshadow points INPUT POINTS (--time T | --date D | --date-range R --step S) ...`: the
 // shadow state of points (a CSV or GeoJSON) at an instant, or their sun hours, first and last
-// light and beam irradiation over a day, as a CSV or JSON lines table. At pixel centres at
+// light, beam and the sky's diffuse, reflected and global irradiation over a day, as a CSV or
+// JSON lines table. At pixel centres at
 // height 0 every value equals what `mask --time` and `series` give at that pixel.
 #include <algorithm>
 #include <cmath>
@@ -234,7 +235,7 @@ SkySurface point_sky_surface(const PointsOptions& o, const Dem& dem, const std::
     return s;
 }
 
-/// --date / --date-range: per point and day, sun hours, first and last light, beam.
+/// --date / --date-range: per point and day, the --products columns.
 std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& file,
                      const std::vector<PlacedPoint>& placed) {
     SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
@@ -258,6 +259,7 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
         products.sky_at = sky_at(source);
         products.sky_varies_with_height = earth && !source->measured_sky();
         products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
+        report_closure(*source, sun, o.engine);
         surface = point_sky_surface(o, dem, ground, sun, earth.has_value());
         products.sky = &surface;
     }
@@ -318,7 +320,7 @@ int run_points_command(const PointsOptions& o) {
 Command setup_points(CLI::App& parent) {
     auto o = std::make_shared<PointsOptions>();
     CLI::App* app = parent.add_subcommand(
-        "points", "Shadow, sun hours, first and last light and beam at points of a CSV or GeoJSON");
+        "points", "Shadow, sun hours, first and last light, beam and global irradiation at points of a CSV or GeoJSON");
     add_input_options(app, o->input);
     app->add_option("POINTS", o->points_path,
                     "Points: a CSV with x,y (the DEM's CRS) or lon,lat columns, or a GeoJSON of Points")

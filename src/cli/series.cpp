@@ -1,5 +1,6 @@
 // `hillshadow series INPUT --date YYYY-MM-DD --step DURATION ...`: the shadows of a day (or of
-// every day of --date-range) every step, and per-pixel sun hours, first and last light.
+// every day of --date-range) every step, and per-pixel sun hours, first and last light, beam,
+// and the sky's diffuse, reflected and global light.
 // Every product equals what composing `mask --time` at each sample gives.
 #include <unistd.h>
 
@@ -25,7 +26,6 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/horizon.hpp"
-#include "hillshadow/sun.hpp"
 #include "hillshadow/io.hpp"
 #include "hillshadow/irradiance.hpp"
 #include "hillshadow/raster.hpp"
@@ -294,20 +294,39 @@ double series_bytes_per_pixel(const Wanted& w, const DayWindow& window, bool sep
     return bytes;
 }
 
-/// A measured series with all three columns that breaks the closure: one warning.
-void report_closure(const SkySource& source, const SunContext& sun, const EngineOptions& engine) {
-    const std::string report = source.closure_report([&](double t) {
-        SolarInput in;
-        in.unix_seconds = t;
-        in.latitude_deg = sun.lat;
-        in.longitude_deg = sun.lon;
-        in.elevation_m = sun.elevation_m;
-        in.pressure_mbar = sun.pressure_mbar;
-        in.temperature_c = sun.temperature_c;
-        in.delta_t_s = sun.delta_t_s;
-        return solar_position(in).elevation_deg;
-    });
-    if (!report.empty()) warn(engine, report);
+/// --date-range: the totals over every day of the products that add up (as PREFIX_<product>).
+void write_range_totals(const ContextGrid& grid, const Georef& georef, const SeriesOptions& o, const Wanted& w,
+                        const BeamTotals& totals, const std::string& prefix, OutputBatch& batch) {
+    const auto total = [&](bool wanted, const char* name, std::vector<float> sum) {
+        if (!wanted) return;
+        mark_nodata(grid, sum);
+        batch.write_raster(prefix + "_" + name + extension(o),
+                           OutputRaster::floats(grid.target.width, grid.target.height, std::move(sum)), georef, writer(o));
+    };
+    const SeriesProducts& p = w.products;
+    total(p.beam, "beam", {totals.beam_sum.begin(), totals.beam_sum.end()});
+    if (p.incidence) total(true, "incidence", incidence_of(totals.beam_sum, totals.normal_sum));
+    total(p.diffuse, "diffuse", {totals.diffuse_sum.begin(), totals.diffuse_sum.end()});
+    total(p.reflected, "reflected", {totals.reflected_sum.begin(), totals.reflected_sum.end()});
+    if (p.global) total(true, "global", global_of(totals.beam_sum, totals.diffuse_sum, totals.reflected_sum));
+}
+
+/// Where the run's light comes from (the clear sky, --dni or --irradiance): every sample's DNI,
+/// the real Earth's at each height, and the sky's irradiances and model.
+void set_up_light(Wanted& w, std::vector<DayPlan>& days, const SeriesOptions& o, const SunContext& sun, bool earth,
+                  const Georef& input_georef) {
+    const auto source = std::make_shared<const SkySource>(o.dni, o.sky.irradiance, o.linke, o.tz, sun.elevation_m);
+    set_dni(days, *source);
+    w.products.ground = sun.base;
+    if (earth) {
+        w.products.dni_at = earth_dni(source);
+        w.products.metres_per_height_unit = 1.0 / height_units_per_metre(input_georef);
+    }
+    if (!w.products.any_sky()) return;
+    w.products.sky_at = sky_at(source);
+    w.products.sky_varies_with_height = earth && !source->measured_sky();
+    w.products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
+    report_closure(*source, sun, o.engine);
 }
 
 /// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground
@@ -356,21 +375,7 @@ int run_series_command(const SeriesOptions& o) {
     }
     const bool sky = w.products.any_sky();
     const bool beam = w.products.beam || w.products.incidence || sky;
-    const auto source = std::make_shared<const SkySource>(o.dni, o.sky.irradiance, o.linke, o.tz, sun.elevation_m);
-    if (beam) {
-        set_dni(days, *source);
-        w.products.ground = sun.base;
-        if (earth) {
-            w.products.dni_at = earth_dni(source);
-            w.products.metres_per_height_unit = 1.0 / height_units_per_metre(target.mosaic.input().georef);
-        }
-    }
-    if (sky) {
-        w.products.sky_at = sky_at(source);
-        w.products.sky_varies_with_height = earth && !source->measured_sky();
-        w.products.diffuse_model = diffuse_model_of(o.sky.diffuse_model);
-        report_closure(*source, sun, o.engine);
-    }
+    if (beam) set_up_light(w, days, o, sun, earth.has_value(), target.mosaic.input().georef);
     // The surface normals of the target's edge pixels need their neighbours: one pixel more.
     // The sky view reads every direction's reach as well (skyview's, up to --max-distance).
     const double lowest = lowest_valid(target.dem.heights);
@@ -428,35 +433,11 @@ int run_series_command(const SeriesOptions& o) {
     BeamTotals totals;
     // All or nothing: every product of every day is renamed into place together, at the end.
     OutputBatch batch;
-    const auto write_raster = [&](const std::string& path, const OutputRaster& raster, const Georef& gr,
-                                  const WriteOptions& options) { batch.write_raster(path, raster, gr, options); };
     for (const DayPlan& day : days) {
         const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
         run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done, totals, batch);
     }
-    if (dates.size() > 1 && beam) {
-        // --date-range: the totals over every day as well.
-        const int width = grid.target.width, height = grid.target.height;
-        if (w.products.beam) {
-            std::vector<float> sum(totals.beam_sum.begin(), totals.beam_sum.end());
-            mark_nodata(grid, sum);
-            write_raster(prefix + "_beam" + extension(o), OutputRaster::floats(width, height, std::move(sum)),
-                         target.dem.georef, writer(o));
-        }
-        if (w.products.incidence)
-            write_raster(prefix + "_incidence" + extension(o),
-                         OutputRaster::floats(width, height, incidence_of(totals.beam_sum, totals.normal_sum)),
-                         target.dem.georef, writer(o));
-        const auto total_product = [&](bool wanted, const char* name, std::vector<float> sum) {
-            if (!wanted) return;
-            mark_nodata(grid, sum);
-            write_raster(prefix + "_" + name + extension(o), OutputRaster::floats(width, height, std::move(sum)),
-                         target.dem.georef, writer(o));
-        };
-        total_product(w.products.diffuse, "diffuse", {totals.diffuse_sum.begin(), totals.diffuse_sum.end()});
-        total_product(w.products.reflected, "reflected", {totals.reflected_sum.begin(), totals.reflected_sum.end()});
-        if (w.products.global) total_product(true, "global", global_of(totals.beam_sum, totals.diffuse_sum, totals.reflected_sum));
-    }
+    if (dates.size() > 1 && beam) write_range_totals(grid, target.dem.georef, o, w, totals, prefix, batch);
     batch.commit();
     return 0;
 }
@@ -466,7 +447,7 @@ int run_series_command(const SeriesOptions& o) {
 Command setup_series(CLI::App& parent) {
     auto o = std::make_shared<SeriesOptions>();
     CLI::App* app = parent.add_subcommand(
-        "series", "Shadows over a day every step: masks, hours of direct sun, terrain sunrise and sunset");
+        "series", "Shadows over a day every step: masks, hours of direct sun, terrain sunrise and sunset, irradiation");
     add_input_options(app, o->input);
     auto* date = app->add_option("--date", o->date, "The day, YYYY-MM-DD (local to --tz)");
     auto* range = app->add_option("--date-range", o->date_range, "Every day FROM..TO (YYYY-MM-DD..YYYY-MM-DD)");

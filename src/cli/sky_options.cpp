@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "hillshadow/error.hpp"
+#include "hillshadow/sun.hpp"
 
 namespace hillshadow::cli {
 
@@ -101,6 +102,21 @@ std::string SkySource::closure_report(const std::function<double(double)>& eleva
     return irradiance_->name + ": " + std::to_string(count) +
            " rows break ghi = dni cos Z + dhi by more than 10 W/m2 + 5 % at the DEM centre (first " + first +
            "); the three are used as given";
+}
+
+void report_closure(const SkySource& source, const SunContext& sun, const EngineOptions& engine) {
+    const std::string report = source.closure_report([&](double t) {
+        SolarInput in;
+        in.unix_seconds = t;
+        in.latitude_deg = sun.lat;
+        in.longitude_deg = sun.lon;
+        in.elevation_m = sun.elevation_m;
+        in.pressure_mbar = sun.pressure_mbar;
+        in.temperature_c = sun.temperature_c;
+        in.delta_t_s = sun.delta_t_s;
+        return solar_position(in).elevation_deg;
+    });
+    if (!report.empty()) warn(engine, report);
 }
 
 void set_dni(std::vector<DayPlan>& days, const SkySource& source) {

@@ -64,6 +64,10 @@ private:
     double linke_, height_m_;
 };
 
+/// A measured series with all three columns that breaks the closure at the sun of `sun`'s
+/// place: one warning (SkySource::closure_report), unless quiet.
+void report_closure(const SkySource& source, const SunContext& sun, const EngineOptions& engine);
+
 /// Sets every sample's dni_wm2 (the flat frame's beam) from the source.
 void set_dni(std::vector<DayPlan>& days, const SkySource& source);
 /// The real Earth's DNI at each height (SeriesProducts::dni_at) from the source.

@@ -12,7 +12,9 @@ plane-of-array models of photovoltaic practice, on terrain that casts no shadow:
  * a V-valley floor (isotropic): diffuse is DHI's sum times the floor's analytic sky view
    factor, and reflected > 0;
  * the same series stamped in UTC, with an offset, and in local time with --tz give the same
-   rasters; a bad row and a gap name their lines.
+   rasters; a bad row and a gap name their lines;
+ * --albedo FILE scales the reflected light; a raster of another size is refused; three
+   columns that break the closure are reported.
 The samples with the sun at or below the horizon bring nothing (hillshadow's convention, as
 r.sun), so pvlib's sums run over the samples with the sun above it.
 usage: irradiance_pvlib.py HILLSHADOW OUT_DIR"""
@@ -223,5 +225,28 @@ if r.returncode == 0 or not re.search(r"gap in the irradiance series .*\(line 2\
 for name in ("bad", "gap"):
     if os.path.exists(os.path.join(out, name + "_global.tif")):
         fail(f"the failed run '{name}' left an output")
+
+# 6. --albedo FILE: a raster on the DEM's grid scales the reflected light pixel by pixel; one
+# of another size is refused; all three columns that break the closure are reported.
+albedo = make_dem("albedo_half", lambda e, n: 0.5)
+half, _ = series(dem, "perez", "albedo_file", extra=("--albedo", albedo))
+fifth, _ = series(dem, "perez", "albedo_fifth", extra=("--albedo", "0.2"))
+if not abs(half["reflected"] - 2.5 * fifth["reflected"]) <= 1e-5 * half["reflected"] or half["diffuse"] != fifth["diffuse"]:
+    fail(f"--albedo raster of 0.5: reflected {half['reflected']} against 2.5 x {fifth['reflected']}")
+small = os.path.join(out, "albedo_small.tif")
+subprocess.run(["gdal_translate", "-q", "-srcwin", "0", "0", "10", "10", albedo, small], check=True)
+r = run("series", dem, "--date", DATE, "--step", "1h", "--products", "reflected", "--albedo", small, "-o",
+        os.path.join(out, "albedo_small"), check=False)
+if r.returncode != 2 or "10 x 10 pixels; the DEM's grid is 41 x 41" not in r.stderr:
+    fail(f"an albedo raster of another size: exit {r.returncode}, {r.stderr.strip()!r}")
+three = os.path.join(out, "three.csv")
+with open(three, "w") as f:
+    f.write("time,ghi,dni,dhi\n")
+    for t in pd.date_range(DATE + " 00:00", periods=25, freq="1h", tz="UTC"):
+        f.write(f"{t.strftime('%Y-%m-%dT%H:%M:%SZ')},500,{DNI},{DHI}\n")
+r = run("series", dem, "--date", DATE, "--step", "1h", "--from", FROM, "--to", TO, "--flat-earth", "--products",
+        "global", "--irradiance", three, "-o", os.path.join(out, "three"), check=False)
+if r.returncode != 0 or not re.search(r"three\.csv: \d+ rows break ghi = dni cos Z \+ dhi .*first line \d+", r.stderr):
+    fail(f"an inconsistent third column: exit {r.returncode}, {r.stderr.strip()!r}")
 
 sys.exit(1 if failures else 0)
