@@ -65,6 +65,12 @@ in_root() {  # in_root LOG COMMAND: a login-like clean environment, as root
 }
 in_root setup "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends git ca-certificates" ||
   { tail -20 "$logs/setup.log"; exit 1; }
+# The chroot shares the host's network (its resolv.conf above), so it trusts what the host
+# trusts: the host's local CAs (a proxy's, where its network has one), for HTTPS to PyPI.
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+  cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+  in_root setup "update-ca-certificates" || { tail -20 "$logs/setup.log"; exit 1; }
+fi
 mkdir -p "$root/work"
 git clone --quiet "$repo" "$root/work/hillshadow"
 say "clone of $(git -C "$repo" rev-parse --short HEAD) ($(git -C "$repo" log -1 --format=%s | cut -c1-60))"

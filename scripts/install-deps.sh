@@ -55,6 +55,12 @@ requirements="$root/scripts/oracle-requirements.txt"
 if ! "$venv/bin/python" -c 'import pvlib' 2>/dev/null || ! cmp -s "$requirements" "$venv/requirements.txt"; then
   echo "install-deps: creating $venv (pvlib, the test oracle)"
   python3 -m venv "$venv"
+  # pip trusts its own certificate bundle unless told otherwise: point it at Debian's store
+  # (which holds the machine's local CAs, a proxy's for one) unless pip is configured already.
+  if [ -z "${PIP_CERT:-}" ] && ! "$venv/bin/pip" config get global.cert >/dev/null 2>&1 &&
+     [ -f /etc/ssl/certs/ca-certificates.crt ]; then
+    export PIP_CERT=/etc/ssl/certs/ca-certificates.crt
+  fi
   "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"
   cp "$requirements" "$venv/requirements.txt"
 else
