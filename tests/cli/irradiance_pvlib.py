@@ -14,7 +14,8 @@ plane-of-array models of photovoltaic practice, on terrain that casts no shadow:
  * the same series stamped in UTC, with an offset, and in local time with --tz give the same
    rasters; a bad row and a gap name their lines;
  * --albedo FILE scales the reflected light; a raster of another size is refused; three
-   columns that break the closure are reported.
+   columns that break the closure are reported;
+ * --date-range writes each day's products and their totals.
 The samples with the sun at or below the horizon bring nothing (hillshadow's convention, as
 r.sun), so pvlib's sums run over the samples with the sun above it.
 usage: irradiance_pvlib.py HILLSHADOW OUT_DIR"""
@@ -248,5 +249,19 @@ r = run("series", dem, "--date", DATE, "--step", "1h", "--from", FROM, "--to", T
         "global", "--irradiance", three, "-o", os.path.join(out, "three"), check=False)
 if r.returncode != 0 or not re.search(r"three\.csv: \d+ rows break ghi = dni cos Z \+ dhi .*first line \d+", r.stderr):
     fail(f"an inconsistent third column: exit {r.returncode}, {r.stderr.strip()!r}")
+
+# 7. --date-range: each day's products and their totals (the sums of the days' sums).
+two_days = os.path.join(out, "two_days.csv")
+with open(two_days, "w") as f:
+    f.write("time,dni,dhi\n")
+    for t in pd.date_range(DATE + " 00:00", periods=97, freq="30min", tz="UTC"):
+        f.write(f"{t.strftime('%Y-%m-%dT%H:%M:%SZ')},{DNI},{DHI}\n")
+run("series", dem, "--date-range", "2026-06-21..2026-06-22", "--step", "10m", "--from", FROM, "--to", TO, "--flat-earth",
+    "--products", "diffuse,reflected,global", "--irradiance", two_days, "-o", os.path.join(out, "range"), "-q")
+for p in ("diffuse", "reflected", "global"):
+    days = [centre(os.path.join(out, f"range_{d}_{p}.tif")) for d in ("20260621", "20260622")]
+    total = centre(os.path.join(out, f"range_{p}.tif"))
+    if not (abs(total - sum(days)) <= 1e-6 * total and min(days) > 0):
+        fail(f"--date-range {p}: total {total} against the days' {days}")
 
 sys.exit(1 if failures else 0)

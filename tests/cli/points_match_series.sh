@@ -62,6 +62,38 @@ assert all(r["status"] == "ok" for r in rows)
 sys.exit(1 if bad else 0)
 EOF
 
+# A measured series (GHI and DHI stamped in UTC, DNI by closure: the same at every height, one
+# value per frame) with Hay-Davies: the points still equal the rasters bit for bit.
+python3 - "$out/sky.csv" <<'EOF'
+import math, sys
+with open(sys.argv[1], "w") as f:
+    f.write("time,ghi,dhi\n")
+    for h in range(25):
+        up = max(0.0, math.sin(math.pi * (h - 9.5) / 15))
+        f.write("2026-06-%02dT%02d:00:00Z,%.1f,%.1f\n" % (21 + h // 24, h % 24, 820 * up, 60 + 90 * up))
+    f.write("2026-06-22T03:00:00Z,0,0\n2026-06-22T06:00:00Z,0,0\n")
+EOF
+measured=(--irradiance "$out/sky.csv" --diffuse-model haydavies)
+"$hs" series "$dem" "${day[@]}" "${measured[@]}" --products diffuse,reflected,global -o "$out/m" -q
+"$hs" points "$dem" "$out/pts.csv" "${day[@]}" "${measured[@]}" --products diffuse,reflected,global -o "$out/day_m.csv" -q
+for p in diffuse reflected global; do gdallocationinfo -valonly "$out/m_$p.tif" <"$out/pts.csv.pix" >"$out/m_$p.txt"; done
+python3 - "$out" <<'EOF'
+import csv, math, struct, sys
+out = sys.argv[1]
+def f32(text):
+    v = float(text) if text.strip() not in ("", "nan", "-nan") else float("nan")
+    return struct.unpack("f", struct.pack("f", v))[0]
+rows = list(csv.DictReader(open(out + "/day_m.csv")))
+bad = 0
+for p in ("diffuse", "reflected", "global"):
+    ref = [f32(l) for l in open("%s/m_%s.txt" % (out, p))]
+    diff = [k for k, r in enumerate(rows) if not (f32(r[p]) == ref[k] or (math.isnan(f32(r[p])) and math.isnan(ref[k])))]
+    print("measured %s: %d of %d points differ from the series raster" % (p, len(diff), len(rows)))
+    bad += len(diff)
+assert any(f32(r["global"]) > 0 for r in rows)
+sys.exit(1 if bad else 0)
+EOF
+
 # The same points as lon,lat (the DEM is geographic), as GeoJSON, and as JSON lines.
 python3 - "$out" <<'EOF'
 import csv, json, sys
