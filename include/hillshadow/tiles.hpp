@@ -33,6 +33,10 @@
 
 namespace hillshadow {
 
+namespace io {
+struct TiffProbe;
+}
+
 /// An upper bound of every terrain height on the Earth, metres: Everest is 8849 m above the
 /// geoid, the geoid is at most 85 m above the ellipsoid, and the rest is margin. Never wrong
 /// for orthometric or ellipsoidal heights of real terrain, buildings and snow included.
@@ -131,7 +135,8 @@ public:
     double peak_bytes_per_pixel() const { return peak_bytes_per_pixel_; }
 
 private:
-    void add_tiff(const std::string& path, const std::string& band);
+    /// probe: the tile's tags read directly (io/tiff_probe.hpp), null where they could not be.
+    void add_tiff(const std::string& path, const std::string& band, const io::TiffProbe* probe);
     void add_vrt(const std::string& path, const std::string& band);
     /// A context source's CRS, grid and extent, when it is read.
     void check_source(const Dem& header, const MosaicSource& source) const;

@@ -1,5 +1,9 @@
 // read_dem: TIFFs through libtiff/libgeotiff here; every other raster through the OpenImageIO
 // module, loaded only then (see oiio_module_api.hpp for why it is a separate module).
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -15,22 +19,21 @@ namespace io {
 namespace fs = std::filesystem;
 
 void require_regular_file(const std::string& path) {
-    // Decided by stat() alone, before anything opens the path: opening a FIFO blocks until a
-    // writer appears, and a device such as /dev/zero never ends.
-    std::error_code ec;
-    const auto status = fs::status(path, ec);
-    switch (status.type()) {
-        case fs::file_type::not_found: throw Error(path + ": no such file");
-        case fs::file_type::regular: break;
-        case fs::file_type::directory: throw Error(path + ": is a directory, not a raster");
-        case fs::file_type::fifo: throw Error(path + ": is a FIFO (named pipe), not a regular file");
-        case fs::file_type::character: throw Error(path + ": is a character device, not a regular file");
-        case fs::file_type::block: throw Error(path + ": is a block device, not a regular file");
-        case fs::file_type::socket: throw Error(path + ": is a socket, not a regular file");
-        default:
-            throw Error(path + (ec ? ": cannot access: " + ec.message() : std::string(": not a regular file")));
+    // Decided by one stat() alone, before anything opens the path: opening a FIFO blocks until
+    // a writer appears, and a device such as /dev/zero never ends. (One call gives the type and
+    // the size: a 900-tile --context asks it of every tile.)
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) throw Error(path + ": no such file");
+        throw Error(path + ": cannot access: " + std::strerror(errno));
     }
-    if (fs::file_size(path, ec) == 0 && !ec) throw Error(path + ": empty file, not a raster");
+    if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory, not a raster");
+    if (S_ISFIFO(st.st_mode)) throw Error(path + ": is a FIFO (named pipe), not a regular file");
+    if (S_ISCHR(st.st_mode)) throw Error(path + ": is a character device, not a regular file");
+    if (S_ISBLK(st.st_mode)) throw Error(path + ": is a block device, not a regular file");
+    if (S_ISSOCK(st.st_mode)) throw Error(path + ": is a socket, not a regular file");
+    if (!S_ISREG(st.st_mode)) throw Error(path + ": not a regular file");
+    if (st.st_size == 0) throw Error(path + ": empty file, not a raster");
 }
 
 }  // namespace io

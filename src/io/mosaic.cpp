@@ -11,6 +11,7 @@
 #include "hillshadow/tiles.hpp"
 #include "io/input_file.hpp"
 #include "io/raster_budget.hpp"
+#include "io/tiff_probe.hpp"
 #include "io/tiff_reader.hpp"
 #include "io/tiff_sanity.hpp"
 #include "io/vrt.hpp"
@@ -123,8 +124,10 @@ DemMosaic::DemMosaic(const std::string& input, const std::string& band, const st
     for (const std::string& path : context) {
         io::require_regular_file(path);
         if (same_file(path, input)) continue;  // a glob of the tile folder holds the input too
-        if (io::is_vrt(path)) add_vrt(path, band);
-        else add_tiff(path, band);
+        // A TIFF's first bytes say so: one open per tile of a glob (is_vrt would be another).
+        std::optional<io::TiffProbe> probe = io::probe_tiff(path);
+        if (!probe && io::is_vrt(path)) add_vrt(path, band);
+        else add_tiff(path, band, probe ? &*probe : nullptr);
     }
     MosaicSource own;
     own.path = input;
@@ -134,13 +137,27 @@ DemMosaic::DemMosaic(const std::string& input, const std::string& band, const st
     for (const MosaicSource& s : sources_) extent_ = window_union(extent_, {s.x0, s.y0, s.file_window.width, s.file_window.height});
 }
 
-void DemMosaic::add_tiff(const std::string& path, const std::string& band) {
-    const Dem h = context_header(path, band, input_);
+void DemMosaic::add_tiff(const std::string& path, const std::string& band, const io::TiffProbe* probe) {
     MosaicSource s;
     s.path = path;
     s.band = band;
-    s.file_window = {0, 0, h.width, h.height};
-    place_on_lattice(*input_.georef.geotransform, *h.georef.geotransform, path, s.x0, s.y0);
+    // A tile whose GeoKeys are the input's, verbatim (the tiles of one folder), is placed from
+    // its tags alone, and opened and checked in full only when a read meets it, as a VRT's
+    // sources are: a job over a folder's glob then costs a few small reads per tile, not a
+    // libtiff open (measured: a 900-tile glob 2.6x the 3x3 tiles' job, most of it those opens).
+    // Any other tile is opened and checked now.
+    const bool fits = probe && probe->width <= 0x7fffffffu && probe->height <= 0x7fffffffu;
+    const auto gt = fits && probe->tags.same_geokeys(input_.georef.tags)
+                        ? io::geotransform_of(probe->tags, input_.georef.pixel_is_point, path)
+                        : std::nullopt;
+    if (gt) {
+        s.file_window = {0, 0, int(probe->width), int(probe->height)};
+        place_on_lattice(*input_.georef.geotransform, *gt, path, s.x0, s.y0);
+    } else {
+        const Dem h = context_header(path, band, input_);
+        s.file_window = {0, 0, h.width, h.height};
+        place_on_lattice(*input_.georef.geotransform, *h.georef.geotransform, path, s.x0, s.y0);
+    }
     sources_.push_back(s);
 }
 

@@ -18,6 +18,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/io/tiff_pixels.cpp
   src/io/tiff_predictor.cpp
   src/io/tiff_reader.cpp
+  src/io/tiff_probe.cpp
   src/io/tiff_sanity.cpp
   src/io/tiff_tags.cpp
   src/io/vrt.cpp

@@ -5,6 +5,7 @@ hillshadow_add_unit_test(hillshadow_io_tests
   tests/unit/test_io_georef.cpp
   tests/unit/test_io_module.cpp
   tests/unit/test_io_reader.cpp
+  tests/unit/test_io_probe.cpp
   tests/unit/test_io_shared_dems.cpp
   tests/unit/test_io_writer.cpp
 )
