@@ -47,18 +47,6 @@ double local_instant(const CivilDate& date, int minutes, const std::string& tz) 
     return parse_time(text, tz).unix_seconds;
 }
 
-SolarInput place_of(const SunContext& sun, double unix_seconds) {
-    SolarInput in;
-    in.unix_seconds = unix_seconds;
-    in.latitude_deg = sun.lat;
-    in.longitude_deg = sun.lon;
-    in.elevation_m = sun.elevation_m;
-    in.pressure_mbar = sun.pressure_mbar;
-    in.temperature_c = sun.temperature_c;
-    in.delta_t_s = sun.delta_t_s;
-    return in;
-}
-
 /// Hours after local midnight of the date, on the local clock at that instant.
 double clock_hours(double unix_seconds, const CivilDate& date, const std::string& tz) {
     const double local = unix_seconds + 60.0 * offset_at(unix_seconds, tz);
@@ -74,6 +62,18 @@ LightParams light_at(double unix_seconds, const SunContext& sun) {
 }
 
 }  // namespace
+
+SolarInput place_of(const SunContext& sun, double unix_seconds) {
+    SolarInput in;
+    in.unix_seconds = unix_seconds;
+    in.latitude_deg = sun.lat;
+    in.longitude_deg = sun.lon;
+    in.elevation_m = sun.elevation_m;
+    in.pressure_mbar = sun.pressure_mbar;
+    in.temperature_c = sun.temperature_c;
+    in.delta_t_s = sun.delta_t_s;
+    return in;
+}
 
 std::optional<double> parse_duration(const std::string& text) {
     static const std::regex re(R"(^\s*([0-9]*\.?[0-9]+)\s*(s|sec|secs|second|seconds|m|min|mins|minute|minutes|h|hr|hrs|hour|hours)\s*$)");

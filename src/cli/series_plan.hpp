@@ -12,6 +12,7 @@
 #include "cli/sun_options.hpp"
 #include "hillshadow/light.hpp"
 #include "hillshadow/series.hpp"
+#include "hillshadow/sun.hpp"
 #include "hillshadow/time.hpp"
 
 namespace hillshadow::cli {
@@ -59,6 +60,9 @@ struct SunContext {
     /// corners of the input's mosaic grown by a lattice block); empty for the flat model.
     std::vector<GeoPoint> window_places;
 };
+
+/// The observer of the run's sun at an instant: the place, its height, refraction, delta T.
+SolarInput place_of(const SunContext& sun, double unix_seconds);
 
 struct DayPlan {
     CivilDate date;

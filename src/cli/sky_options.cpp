@@ -105,17 +105,8 @@ std::string SkySource::closure_report(const std::function<double(double)>& eleva
 }
 
 void report_closure(const SkySource& source, const SunContext& sun, const EngineOptions& engine) {
-    const std::string report = source.closure_report([&](double t) {
-        SolarInput in;
-        in.unix_seconds = t;
-        in.latitude_deg = sun.lat;
-        in.longitude_deg = sun.lon;
-        in.elevation_m = sun.elevation_m;
-        in.pressure_mbar = sun.pressure_mbar;
-        in.temperature_c = sun.temperature_c;
-        in.delta_t_s = sun.delta_t_s;
-        return solar_position(in).elevation_deg;
-    });
+    const std::string report =
+        source.closure_report([&](double t) { return solar_position(place_of(sun, t)).elevation_deg; });
     if (!report.empty()) warn(engine, report);
 }
 

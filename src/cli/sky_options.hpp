@@ -55,7 +55,6 @@ public:
     /// elevation at an instant is elevation_at (the DEM centre's). "" when none does.
     std::string closure_report(const std::function<double(double)>& elevation_at) const;
     bool measured_sky() const { return bool(irradiance_); }
-    bool beam_only() const { return bool(dni_); }
     double reference_height_m() const { return height_m_; }
 
 private:

@@ -43,6 +43,12 @@ LightParams block_ground(const LightParams& ground, const EarthFrame& f) {
     return g;
 }
 
+const EarthFrame* frame_holding(const std::vector<EarthFrame>& frames, int col, int row) {
+    for (const EarthFrame& f : frames)
+        if (f.block.contains({col, row, 1, 1})) return &f;
+    return nullptr;
+}
+
 void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,
                   const LightParams& ground, int col, int row, double out[3]) {
     sun::SurfaceNormal(heights, width, height, block_ground(ground, f)).at(row, col, out);

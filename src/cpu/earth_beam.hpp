@@ -43,6 +43,9 @@ double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProdu
 /// pixel sizes at the block's centre (their surface normals' sizes).
 LightParams block_ground(const LightParams& ground, const EarthFrame& f);
 
+/// The frame whose block holds pixel (col, row) of the input grid, or null.
+const EarthFrame* frame_holding(const std::vector<EarthFrame>& frames, int col, int row);
+
 /// The surface normal of a pixel (col, row of the grid) with the ground pixel sizes at its
 /// block's centre (`f`, the frame of its block).
 void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,

@@ -224,10 +224,7 @@ namespace {
 
 /// A point's place in the real Earth's frames: the frame whose block holds its nearest pixel.
 const EarthFrame* frame_of_point(const SeriesSample& s, const GroundPoint& p) {
-    const int col = int(std::round(p.col)) + s.grid_x0, row = int(std::round(p.row)) + s.grid_y0;
-    for (const EarthFrame& f : s.frames)
-        if (f.block.contains({col, row, 1, 1})) return &f;
-    return nullptr;
+    return cpu::frame_holding(s.frames, int(std::round(p.col)) + s.grid_x0, int(std::round(p.row)) + s.grid_y0);
 }
 
 /// The sky's sums of the points, as cpu::SkySums adds them for the rasters (cpu/sky_sums.hpp):

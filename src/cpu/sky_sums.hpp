@@ -51,8 +51,6 @@ public:
     /// nullptr: the whole target) and returns its circumsolar table (per unit of lit
     /// max(0, cos theta); empty with the sun down), valid until the next call.
     const SkyTable* add(const SeriesSample& s, double altitude_deg, const PixelWindow* block = nullptr);
-    /// The nodes' heights: the target's lowest and highest valid heights, metres.
-    double lowest_m() const { return lowest_m_; }
     /// Completes diffuse_sum (which holds the circumsolar sums) and sets reflected_sum.
     void finish(SeriesResult& r) const;
 

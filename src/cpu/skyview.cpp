@@ -64,13 +64,6 @@ std::vector<double> along(const std::vector<double>& normals, const PixelWindow&
     return a;
 }
 
-/// The frame whose block holds a pixel of the input grid, or null.
-const EarthFrame* frame_holding(const std::vector<EarthFrame>& frames, int col, int row) {
-    for (const EarthFrame& f : frames)
-        if (f.block.contains({col, row, 1, 1})) return &f;
-    return nullptr;
-}
-
 /// Per point of `placed`, the unit normal of its nearest pixel (NaN unless Ok) and, per
 /// direction, its component along the direction (the frame's of the pixel's block).
 struct PointNormals {
@@ -85,7 +78,7 @@ PointNormals point_normals(const std::vector<float>& heights, int width, int hei
     for (std::size_t i = 0; i < n; ++i) {
         if (placed.status[i] != PointStatus::Ok) continue;
         const int col = int(std::round(placed.points[i].col)), row = int(std::round(placed.points[i].row));
-        const EarthFrame* f = frames.empty() ? nullptr : frame_holding(frames, col, row);
+        const EarthFrame* f = frames.empty() ? nullptr : cpu::frame_holding(frames, col, row);
         if (f) cpu::block_normal(heights, width, height, *f, r.ground, col, row, out.normals.data() + 3 * i);
         else flat.at(row, col, out.normals.data() + 3 * i);
         out.up[i] = out.normals[3 * i + 2];
@@ -119,7 +112,7 @@ SkyView sky_view_at_points(const std::vector<float>& heights, int width, int hei
         for (std::size_t i = 0; i < points.size(); ++i) {
             if (placed.status[i] != PointStatus::Ok) continue;
             const EarthFrame* f = frames.empty() ? nullptr
-                                                 : frame_holding(frames, int(std::round(placed.points[i].col)),
+                                                 : cpu::frame_holding(frames, int(std::round(placed.points[i].col)),
                                                                  int(std::round(placed.points[i].row)));
             const double a = (f ? f->light.azimuth_deg : psi) * kDeg;
             along[i] = normals.normals[3 * i] * std::sin(a) + normals.normals[3 * i + 1] * std::cos(a);

@@ -9,6 +9,7 @@
 
 #include "hillshadow/error.hpp"
 #include "hillshadow/time.hpp"
+#include "sun/measured_series.hpp"
 #include "sun/surface_normal.hpp"
 
 namespace hillshadow {
@@ -18,16 +19,28 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-std::string trim(const std::string& s) {
+}  // namespace
+
+namespace sun {
+
+std::string trim_field(const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r");
     if (b == std::string::npos) return "";
     const auto e = s.find_last_not_of(" \t\r");
     return s.substr(b, e - b + 1);
 }
 
-std::string iso(double t) { return format_iso(t, 0); }
+std::string series_time(double unix_seconds) { return format_iso(unix_seconds, 0); }
 
-}  // namespace
+std::size_t series_index(const std::vector<double>& times, double t, const std::string& name, const char* what) {
+    if (times.empty() || t < times.front() || t > times.back())
+        throw Error(name + ": no " + what + " at " + series_time(t) + " (the series covers " +
+                    (times.empty() ? std::string("nothing") : series_time(times.front()) + " .. " + series_time(times.back())) +
+                    ")");
+    return std::size_t(std::lower_bound(times.begin(), times.end(), t) - times.begin());
+}
+
+}  // namespace sun
 
 int day_of_year_utc(double unix_seconds) {
     const long days = long(std::floor(unix_seconds / 86400.0));
@@ -64,17 +77,12 @@ double esra_dni(double elevation_deg, int day_of_year, const EsraClearSky& model
 }
 
 double DniSeries::at(double t) const {
-    if (unix_seconds.empty() || t < unix_seconds.front() || t > unix_seconds.back())
-        throw Error(name + ": no DNI at " + iso(t) + " (the series covers " +
-                    (unix_seconds.empty() ? std::string("nothing")
-                                          : iso(unix_seconds.front()) + " .. " + iso(unix_seconds.back())) +
-                    ")");
-    const auto it = std::lower_bound(unix_seconds.begin(), unix_seconds.end(), t);
-    const std::size_t i = std::size_t(it - unix_seconds.begin());
+    const std::size_t i = sun::series_index(unix_seconds, t, name, "DNI");
     if (unix_seconds[i] == t) return dni[i];
     const double t0 = unix_seconds[i - 1], t1 = unix_seconds[i];
     if (t1 - t0 > max_gap_seconds)
-        throw Error(name + ": a gap in the DNI series from " + iso(t0) + " to " + iso(t1) + " around " + iso(t));
+        throw Error(name + ": a gap in the DNI series from " + sun::series_time(t0) + " to " + sun::series_time(t1) +
+                    " around " + sun::series_time(t));
     const double f = (t - t0) / (t1 - t0);
     return dni[i - 1] + f * (dni[i] - dni[i - 1]);
 }
@@ -86,13 +94,13 @@ DniSeries read_dni_csv(const std::string& path, const std::string& tz) {
     s.name = path;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
-        const std::string text = trim(line);
+        const std::string text = sun::trim_field(line);
         if (text.empty() || text[0] == '#') continue;
         const auto comma = text.find(',');
         const std::string where = path + ":" + std::to_string(number) + ": ";
         if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
             throw Error(where + "expected two fields, time,dni");
-        const std::string time = trim(text.substr(0, comma)), value = trim(text.substr(comma + 1));
+        const std::string time = sun::trim_field(text.substr(0, comma)), value = sun::trim_field(text.substr(comma + 1));
         if (s.unix_seconds.empty() && time == "time") continue;  // the header row
         double t = 0;
         try {

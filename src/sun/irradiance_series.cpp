@@ -9,22 +9,16 @@
 #include "hillshadow/diffuse.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/time.hpp"
+#include "sun/measured_series.hpp"
 
 namespace hillshadow {
 
 namespace {
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string> fields(const std::string& line) {
     std::vector<std::string> out;
     std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) out.push_back(trim(f));
+    for (std::string f; std::getline(ss, f, ',');) out.push_back(sun::trim_field(f));
     if (!line.empty() && line.back() == ',') out.push_back("");
     return out;
 }
@@ -64,24 +58,17 @@ double irradiance_value(const std::string& text, const char* name, const std::st
     return v;
 }
 
-std::string iso(double t) { return format_iso(t, 0); }
-
 double mix(double a, double b, double f) { return a + f * (b - a); }
 
 }  // namespace
 
 PartialIrradiance IrradianceSeries::at(double t) const {
-    if (unix_seconds.empty() || t < unix_seconds.front() || t > unix_seconds.back())
-        throw Error(name + ": no irradiance at " + iso(t) + " (the series covers " +
-                    (unix_seconds.empty() ? std::string("nothing")
-                                          : iso(unix_seconds.front()) + " .. " + iso(unix_seconds.back())) +
-                    ")");
-    const std::size_t i = std::size_t(std::lower_bound(unix_seconds.begin(), unix_seconds.end(), t) - unix_seconds.begin());
+    const std::size_t i = sun::series_index(unix_seconds, t, name, "irradiance");
     if (unix_seconds[i] == t) return rows[i];
     const double t0 = unix_seconds[i - 1], t1 = unix_seconds[i];
     if (t1 - t0 > max_gap_seconds)
-        throw Error(name + ": a gap in the irradiance series from " + iso(t0) + " (line " + std::to_string(lines[i - 1]) +
-                    ") to " + iso(t1) + " (line " + std::to_string(lines[i]) + ") around " + iso(t));
+        throw Error(name + ": a gap in the irradiance series from " + sun::series_time(t0) + " (line " + std::to_string(lines[i - 1]) +
+                    ") to " + sun::series_time(t1) + " (line " + std::to_string(lines[i]) + ") around " + sun::series_time(t));
     const double f = (t - t0) / (t1 - t0);
     PartialIrradiance p = rows[i];
     p.ghi = mix(rows[i - 1].ghi, rows[i].ghi, f);
@@ -99,7 +86,7 @@ IrradianceSeries read_irradiance_csv(const std::string& path, const std::string&
     bool header = false;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
-        const std::string text = trim(line);
+        const std::string text = sun::trim_field(line);
         if (text.empty() || text[0] == '#') continue;
         const std::string where = path + ":" + std::to_string(number) + ": ";
         const std::vector<std::string> f = fields(text);

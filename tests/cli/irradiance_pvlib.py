@@ -73,16 +73,21 @@ def centre(path):
     return float(r.stdout.split()[0])
 
 
-def write_series(path, stamp):
-    """The constant series over the day, every 30 minutes, its times written by stamp(t)."""
+def utc_stamp(t):
+    return t.strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def write_series(path, stamp=utc_stamp, periods=49, freq="30min", ghi=None):
+    """The constant series from the day's midnight UTC (a day every 30 minutes by default), its
+    times written by stamp(t); dni and dhi, and a ghi column when given."""
     with open(path, "w") as f:
-        f.write("time,dni,dhi\n")
-        for t in pd.date_range(DATE + " 00:00", periods=49, freq="30min", tz="UTC"):
-            f.write(f"{stamp(t)},{DNI},{DHI}\n")
+        f.write("time,dni,dhi\n" if ghi is None else "time,ghi,dni,dhi\n")
+        for t in pd.date_range(DATE + " 00:00", periods=periods, freq=freq, tz="UTC"):
+            f.write(f"{stamp(t)},{DNI},{DHI}\n" if ghi is None else f"{stamp(t)},{ghi},{DNI},{DHI}\n")
     return path
 
 
-utc_csv = write_series(os.path.join(out, "utc.csv"), lambda t: t.strftime("%Y-%m-%dT%H:%M:%SZ"))
+utc_csv = write_series(os.path.join(out, "utc.csv"))
 
 
 def series(dem, model, prefix, extra=(), csv=utc_csv):
@@ -240,22 +245,14 @@ r = run("series", dem, "--date", DATE, "--step", "1h", "--products", "reflected"
         os.path.join(out, "albedo_small"), check=False)
 if r.returncode != 2 or "10 x 10 pixels; the DEM's grid is 41 x 41" not in r.stderr:
     fail(f"an albedo raster of another size: exit {r.returncode}, {r.stderr.strip()!r}")
-three = os.path.join(out, "three.csv")
-with open(three, "w") as f:
-    f.write("time,ghi,dni,dhi\n")
-    for t in pd.date_range(DATE + " 00:00", periods=25, freq="1h", tz="UTC"):
-        f.write(f"{t.strftime('%Y-%m-%dT%H:%M:%SZ')},500,{DNI},{DHI}\n")
+three = write_series(os.path.join(out, "three.csv"), periods=25, freq="1h", ghi=500)
 r = run("series", dem, "--date", DATE, "--step", "1h", "--from", FROM, "--to", TO, "--flat-earth", "--products",
         "global", "--irradiance", three, "-o", os.path.join(out, "three"), check=False)
 if r.returncode != 0 or not re.search(r"three\.csv: \d+ rows break ghi = dni cos Z \+ dhi .*first line \d+", r.stderr):
     fail(f"an inconsistent third column: exit {r.returncode}, {r.stderr.strip()!r}")
 
 # 7. --date-range: each day's products and their totals (the sums of the days' sums).
-two_days = os.path.join(out, "two_days.csv")
-with open(two_days, "w") as f:
-    f.write("time,dni,dhi\n")
-    for t in pd.date_range(DATE + " 00:00", periods=97, freq="30min", tz="UTC"):
-        f.write(f"{t.strftime('%Y-%m-%dT%H:%M:%SZ')},{DNI},{DHI}\n")
+two_days = write_series(os.path.join(out, "two_days.csv"), periods=97)
 run("series", dem, "--date-range", "2026-06-21..2026-06-22", "--step", "10m", "--from", FROM, "--to", TO, "--flat-earth",
     "--products", "diffuse,reflected,global", "--irradiance", two_days, "-o", os.path.join(out, "range"), "-q")
 for p in ("diffuse", "reflected", "global"):

@@ -32,26 +32,16 @@ The differences that come from the models, largest first (figures: the June sols
  6. The same in both: the solar constant 1367 W/m2, ESRA's eccentricity correction (r.sun's
     history prints 1322.51 W/m2 for day 172), the Linke turbidity, Horn's slope and aspect.
 """
-import json
 import math
-import subprocess
 import sys
-from array import array
+
+from rsun_grid import Grid
 
 out, doy, linke = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
-info = json.loads(subprocess.run(["gdalinfo", "-json", out + "/dem.tif"], check=True,
-                                 capture_output=True, text=True).stdout)
-W, H = info["size"]
+grid = Grid(out)
+info, W, H, raster = grid.info, grid.W, grid.H, grid.raster
 nodata = info["bands"][0].get("noDataValue")
 lat = sum(p[1] for p in info["wgs84Extent"]["coordinates"][0][:4]) / 4
-
-
-def raster(name):
-    a = array("f")
-    with open("%s/%s.f32" % (out, name), "rb") as f:
-        a.frombytes(f.read())
-    assert len(a) == W * H, (name, len(a))
-    return a
 
 
 hb, hh, ho = raster("hs_beam"), raster("hs_sunhours"), raster("hs_open_beam")

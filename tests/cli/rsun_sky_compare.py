@@ -21,25 +21,15 @@ The differences that come from the models (r.sun 8.2's drad, Hofierka and Suri 2
  4. ESRA's DHI is the same formula in both (r.sun's drad); the day's sum differs through the
     sun's path (refraction, time steps: rsun_compare.py's terms 3 and 5).
 """
-import json
 import math
-import subprocess
 import sys
-from array import array
+
+from rsun_grid import Grid
 
 out = sys.argv[1]
-info = json.loads(subprocess.run(["gdalinfo", "-json", out + "/dem.tif"], check=True,
-                                 capture_output=True, text=True).stdout)
-W, H = info["size"]
+grid = Grid(out)
+W, H, raster = grid.W, grid.H, grid.raster
 failures = []
-
-
-def raster(name):
-    a = array("f")
-    with open("%s/%s.f32" % (out, name), "rb") as f:
-        a.frombytes(f.read())
-    assert len(a) == W * H, (name, len(a))
-    return a
 
 
 rs = {p: raster("rs_" + p) for p in ("diff", "refl", "glob", "beam", "beam_open", "slope")}
