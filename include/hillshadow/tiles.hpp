@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hillshadow/light.hpp"
@@ -84,7 +85,9 @@ void paste_grid(const std::vector<T>& part, const PixelWindow& window, std::vect
 
 /// A VRT's path and text, shared by its sources until they are parsed.
 struct VrtDocument {
-    std::string path, text;
+    std::string path;
+    std::string_view text;              ///< the file's bytes
+    std::shared_ptr<const void> bytes;  ///< what holds them (a read-only mapping of the file)
 };
 
 /// One raster of a mosaic: which band of which file, and where its pixels lie.

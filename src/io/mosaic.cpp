@@ -4,6 +4,7 @@
 #include <optional>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 
 #include "hillshadow/error.hpp"
@@ -166,13 +167,18 @@ void DemMosaic::add_vrt(const std::string& path, const std::string& band) {
     int vx = 0, vy = 0;
     place_on_lattice(*input_.georef.geotransform, vrt.geotransform, path, vx, vy);
     // The sources are parsed and checked when they are read: a continent-wide VRT costs a
-    // scan and the tiles that a target's reach meets.
-    sources_.reserve(sources_.size() + vrt.sources.size() + 1);
+    // scan and the tiles that a target's reach meets. A VRT alone takes the scan's vector as
+    // it is (it has room for the input): 20 000 sources moved would be 3 MB of fresh memory.
     for (MosaicSource& s : vrt.sources) {
         s.x0 += vx;
         s.y0 += vy;
-        sources_.push_back(std::move(s));
     }
+    if (sources_.empty()) {
+        sources_ = std::move(vrt.sources);
+        return;
+    }
+    sources_.reserve(sources_.size() + vrt.sources.size() + 1);
+    std::move(vrt.sources.begin(), vrt.sources.end(), std::back_inserter(sources_));
 }
 
 void DemMosaic::check_source(const Dem& header, const MosaicSource& s) const {

@@ -17,6 +17,11 @@
 #include <string_view>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "hillshadow/error.hpp"
 #include "io/geotiff_georef.hpp"
 
@@ -120,26 +125,40 @@ struct Span {
     std::size_t begin = 0, end = 0;
 };
 
-std::string file_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) fail(path, "cannot open the VRT");
-    std::string text(std::size_t(in.tellg()), '\0');
-    in.seekg(0);
-    in.read(text.data(), std::streamsize(text.size()));
-    if (!in) fail(path, "cannot read the VRT");
-    return text;
+/// The VRT's bytes, mapped read-only: a 20 000-tile VRT is 5 MB, and reading it into fresh
+/// memory cost a copy and a page fault per 4 KiB (5 ms of a 45 ms job, measured), where the
+/// mapping shares the page cache's pages. A VRT rewritten while a job runs may then end the
+/// job by a signal instead of a parse error; either way it fails and writes nothing.
+std::shared_ptr<VrtDocument> mapped_document(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail(path, "cannot open the VRT");
+    struct stat st {};
+    const bool sized = ::fstat(fd, &st) == 0;
+    const std::size_t size = sized ? std::size_t(st.st_size) : 0;
+    void* map = size ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0) : nullptr;
+    ::close(fd);
+    if (!sized || map == MAP_FAILED) fail(path, "cannot read the VRT");
+    auto doc = std::make_shared<VrtDocument>();
+    doc->path = path;
+    if (map) {
+        doc->bytes = std::shared_ptr<const void>(map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+        doc->text = std::string_view(static_cast<const char*>(map), size);
+    }
+    return doc;
 }
 
 /// The text with the spans (sorted, disjoint) cut out.
-std::string without(const std::string& text, const std::vector<Span>& spans) {
+std::string without(std::string_view text, const std::vector<Span>& spans) {
+    std::size_t cut = 0;
+    for (const Span& s : spans) cut += s.end - s.begin;
     std::string out;
-    out.reserve(text.size());
+    out.reserve(text.size() - cut);
     std::size_t from = 0;
     for (const Span& s : spans) {
-        out.append(text, from, s.begin - from);
+        out.append(text.substr(from, s.begin - from));
         from = s.end;
     }
-    out.append(text, from, std::string::npos);
+    out.append(text.substr(from));
     return out;
 }
 
@@ -182,7 +201,7 @@ std::optional<PixelWindow> usual_dst_rect(const char* p, const char* end) {
 
 /// A <DstRect .../> start tag's rectangle, text[tag.begin, tag.end) (from '<' to '>'): its
 /// attributes read in one pass, name="number" as gdalbuildvrt writes them.
-PixelWindow dst_rect(const std::string& text, Span tag, const std::string& path) {
+PixelWindow dst_rect(std::string_view text, Span tag, const std::string& path) {
     static constexpr std::array<std::string_view, 4> kNames = {"xOff", "yOff", "xSize", "ySize"};
     const char* p = text.data() + tag.begin + 8;  // past "<DstRect"
     const char* const end = text.data() + tag.end;
@@ -223,10 +242,13 @@ struct ScannedSource {
     PixelWindow dst;
 };
 
-/// Whether text at `at` is the tag `name` (followed by white space, '>' or '/').
-bool tag_at(const std::string& text, std::size_t at, std::string_view name) {
-    if (text.compare(at, name.size(), name) != 0) return false;
-    const char after = at + name.size() < text.size() ? text[at + name.size()] : '\0';
+/// Whether text at `at` is the tag `name` (followed by white space, '>' or '/'). The name's
+/// length is a constant, so that the comparison is a few loads, not a call.
+template <std::size_t N>
+bool tag_at(std::string_view text, std::size_t at, const char (&name)[N]) {
+    constexpr std::size_t n = N - 1;
+    if (text.size() - at < n || std::memcmp(text.data() + at, name, n) != 0) return false;
+    const char after = at + n < text.size() ? text[at + n] : '\0';
     return after == '>' || after == '/' || xml_space(after);
 }
 
@@ -234,8 +256,8 @@ bool tag_at(const std::string& text, std::size_t at, std::string_view name) {
 /// (gdalbuildvrt's tags in a source: SourceFilename, SourceBand, SourceProperties, SrcRect,
 /// DstRect, NODATA, ...), and by the whole name only where they could match.
 enum class Tag { Other, BandStart, BandEnd, SourceStart, SourceEnd, DstRect };
-Tag tag_kind(const std::string& text, std::size_t at) {
-    const char a = text[at + 1], b = at + 2 < text.size() ? text[at + 2] : '\0';
+Tag tag_kind(std::string_view text, std::size_t at) {
+    const char a = at + 1 < text.size() ? text[at + 1] : '\0', b = at + 2 < text.size() ? text[at + 2] : '\0';
     if (a == 'V') return tag_at(text, at, "<VRTRasterBand") ? Tag::BandStart : Tag::Other;
     if (a == '/' && b == 'V') return tag_at(text, at, "</VRTRasterBand") ? Tag::BandEnd : Tag::Other;
     if (a == 'S' && b == 'i') return tag_at(text, at, "<SimpleSource") ? Tag::SourceStart : Tag::Other;
@@ -246,25 +268,37 @@ Tag tag_kind(const std::string& text, std::size_t at) {
     return Tag::Other;
 }
 
+/// Where the tag starting at `at` ends: its '>' (attribute values hold no '<' or '>' as
+/// gdalbuildvrt writes them, and a '>' in one would make the element unreadable by tinyxml2).
+std::size_t tag_end(std::string_view text, std::size_t at, const std::string& path) {
+    const std::size_t gt = text.find('>', at);
+    if (gt == std::string_view::npos) fail(path, "VRT with an unterminated tag");
+    return gt;
+}
+
 /// The <SimpleSource>/<ComplexSource> elements of each <VRTRasterBand>, and their <DstRect>s,
-/// in one pass over the tags of the text (memchr from '<' to '<'): every source needs its
-/// placement before any is parsed, and a 20 000-tile VRT must cost little more than reading
-/// it. parse_vrt_source checks each rectangle against tinyxml2's reading of the element.
-std::vector<std::vector<ScannedSource>> scan_bands(const std::string& text, const std::string& path) {
+/// in one pass over the tags of the text, from '<' to '<' (well-formed XML has no other '<'
+/// outside comments, CDATA and processing instructions, which are refused): every source needs
+/// its placement before any is parsed, and a 20 000-tile VRT must cost little more than
+/// reading it. Only the tags that matter are read to their end. parse_vrt_source checks each
+/// rectangle against tinyxml2's reading of the element.
+std::vector<std::vector<ScannedSource>> scan_bands(std::string_view text, const std::string& path) {
     std::vector<std::vector<ScannedSource>> bands;
     bool in_band = false;
     std::optional<ScannedSource> open;
     bool have_dst = false;
     PixelWindow dst{};
-    for (std::size_t at = 0; at < text.size();) {
+    bool first_tag = true;
+    for (std::size_t at = 0; at < text.size(); ++at) {
         const void* lt = std::memchr(text.data() + at, '<', text.size() - at);
         if (!lt) break;
         at = std::size_t(static_cast<const char*>(lt) - text.data());
-        const void* close = std::memchr(text.data() + at, '>', text.size() - at);
-        if (!close) fail(path, "VRT with an unterminated tag");
-        const std::size_t gt = std::size_t(static_cast<const char*>(close) - text.data());
-        if (in_band && text[at + 1] == '!')
-            fail(path, "VRT with comments or CDATA in a band is not supported (gdalbuildvrt writes neither)");
+        const char next = at + 1 < text.size() ? text[at + 1] : '\0';
+        // A comment, CDATA or a DOCTYPE ('<!'), or a processing instruction ('<?') other than
+        // an XML declaration, could hold a '<' that the scan would take for a tag.
+        if (next == '!' || (next == '?' && !first_tag))
+            fail(path, "VRT with comments, CDATA or processing instructions is not supported (gdalbuildvrt writes none)");
+        first_tag = false;
         switch (tag_kind(text, at)) {
             case Tag::BandStart:
                 if (in_band) fail(path, "VRT band inside a band");
@@ -283,13 +317,13 @@ std::vector<std::vector<ScannedSource>> scan_bands(const std::string& text, cons
                 break;
             case Tag::DstRect:
                 if (!open) break;
-                dst = dst_rect(text, {at, gt}, path);
+                dst = dst_rect(text, {at, tag_end(text, at, path)}, path);
                 have_dst = true;
                 break;
             case Tag::SourceEnd:
                 if (!open) break;
                 if (!have_dst) fail(path, "VRT source without SrcRect/DstRect");
-                open->span.end = gt + 1;
+                open->span.end = tag_end(text, at, path) + 1;
                 open->dst = dst;
                 bands.back().push_back(*open);
                 open.reset();
@@ -297,7 +331,6 @@ std::vector<std::vector<ScannedSource>> scan_bands(const std::string& text, cons
             case Tag::Other:
                 break;
         }
-        at = gt + 1;
     }
     if (open || in_band) fail(path, "VRT without the closing tag of a band or source");
     return bands;
@@ -315,8 +348,8 @@ bool is_vrt(const std::string& path) {
 }
 
 VrtMosaic read_vrt(const std::string& path, const std::string& band) {
-    auto doc_text = std::make_shared<VrtDocument>(VrtDocument{path, file_text(path)});
-    const std::string& text = doc_text->text;
+    std::shared_ptr<VrtDocument> doc_text = mapped_document(path);
+    const std::string_view text = doc_text->text;
     const std::vector<std::vector<ScannedSource>> sources_of_band = scan_bands(text, path);
     std::vector<Span> every_source;
     for (const auto& band_sources : sources_of_band)
@@ -341,7 +374,7 @@ VrtMosaic read_vrt(const std::string& path, const std::string& band) {
     const std::size_t index = element_index(root, b);
     if (index >= sources_of_band.size()) fail(path, "VRT bands that the scan does not find (malformed XML?)");
     const std::shared_ptr<const VrtDocument> shared = std::move(doc_text);
-    m.sources.reserve(sources_of_band[index].size());
+    m.sources.reserve(sources_of_band[index].size() + 1);  // and the caller's own raster (DemMosaic's input)
     for (const ScannedSource& found : sources_of_band[index]) {
         MosaicSource& s = m.sources.emplace_back();
         s.file_window = found.dst;

@@ -24,8 +24,8 @@ struct VrtMosaic {
 
 /// Reads the VRT's header with tinyxml2 and finds its sources by a scan of the text: each
 /// <SimpleSource>/<ComplexSource> element (they do not nest) and the four attributes of its
-/// <DstRect>. A VRT with comments or CDATA, which gdalbuildvrt never writes and which a scan
-/// could misread, is refused.
+/// <DstRect>. A VRT with comments, CDATA or processing instructions (but an XML declaration),
+/// which gdalbuildvrt never writes and which a scan could misread, is refused.
 /// @param band  the band wanted ("" = the only one, else a 1-based number).
 /// @exception Error  unreadable or unsupported VRT (one line naming it).
 VrtMosaic read_vrt(const std::string& path, const std::string& band);

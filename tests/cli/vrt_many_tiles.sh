@@ -34,12 +34,16 @@ sed -E 's|<DstRect xOff="([0-9]+)" yOff="([0-9]+)" xSize="([0-9]+)" ySize="([0-9
   "$work/n3.vrt" >"$work/respelled.vrt"
 run respelled >/dev/null
 cmp -s <(dump n3) <(dump respelled) || { echo "FAIL: the respelled DstRects give another mask"; fail=1; }
+# A comment anywhere (in the band or in the header) could hide a '<' the scan would read.
 sed 's|<ComplexSource>|<!-- a tile --><ComplexSource>|' "$work/n3.vrt" >"$work/commented.vrt"
-if err=$("$hs" mask "$work/tile.tif" "$work/commented.tif" "${light[@]}" --context "$work/commented.vrt" 2>&1); then
-  echo "FAIL: a VRT with a comment in its band was accepted"; fail=1
-elif ! grep -q "commented.vrt: VRT with comments or CDATA in a band is not supported" <<<"$err"; then
-  echo "FAIL: unexpected error for the commented VRT: $err"; fail=1
-fi
+sed 's|<VRTRasterBand|<!-- <VRTRasterBand band="1"><ComplexSource> --><VRTRasterBand|' "$work/n3.vrt" >"$work/commented_header.vrt"
+for name in commented commented_header; do
+  if err=$("$hs" mask "$work/tile.tif" "$work/$name.tif" "${light[@]}" --context "$work/$name.vrt" 2>&1); then
+    echo "FAIL: $name.vrt, a VRT with a comment, was accepted"; fail=1
+  elif ! grep -q "$name.vrt: VRT with comments, CDATA or processing instructions is not supported" <<<"$err"; then
+    echo "FAIL: unexpected error for $name.vrt: $err"; fail=1
+  fi
+done
 ratio=$(python3 - "$hs" "$work" "${light[@]}" <<'PY'
 import subprocess, sys, time
 hs, work, light = sys.argv[1], sys.argv[2], sys.argv[3:]
