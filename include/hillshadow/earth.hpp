@@ -111,6 +111,12 @@ PixelWindow earth_frames_region(const std::vector<EarthFrame>& frames);
 void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask);
+/// The same, spending the heights (their values afterwards unspecified): where one frame's
+/// region is the whole grid (a DEM within one lattice block) they are lowered in place rather
+/// than into a copy (on 2048² a fresh 16 MB and 6 ms saved).
+void earth_shadow_mask(std::vector<float>&& heights, int width, int height, int grid_x0, int grid_y0,
+                       const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
+                       std::vector<std::uint8_t>& mask);
 
 /// earth_shadow_mask for many instants on one grid (a day series): keeps each block's lowered
 /// heights and its ShadowEngine (canonical copy, SMap buffers) while the block's frame keeps

@@ -23,7 +23,7 @@ int run_mask(const ShadingCommandOptions& o, double above_ground) {
     options.progress = progress.callback();
     options.above_ground = above_ground;
     if (const std::optional<EarthSun> sun = earth_sun(in.target.mosaic.input(), in.sun, o.sun, o.input, o.light)) {
-        std::vector<std::uint8_t> mask = std::move(earth_cast_shadows(o, in, *sun, options, 0).mask);
+        std::vector<std::uint8_t> mask = std::move(earth_cast_shadows(o, in, *sun, options, 0, Heights::Spent).mask);
         progress.finish();
         const OutputRaster raster =
             OutputRaster::byte_band(in.target.window.width, in.target.window.height, std::move(mask), kMaskNodata);

@@ -97,7 +97,7 @@ SunRequest sun_request(const SunOptions& sun) {
 }
 
 EarthShadows earth_cast_shadows(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
-                                const ShadowOptions& options, int margin) {
+                                const ShadowOptions& options, int margin, Heights heights) {
     const EarthModel model = earth_model(o.sun);
     const double max_distance = o.tiles.max_distance.value_or(0.0);
     const Georef georef = in.target.mosaic.input().georef;
@@ -112,8 +112,11 @@ EarthShadows earth_cast_shadows(const ShadingCommandOptions& o, ShadingInput& in
         o.sun.verbose);
     r.frames = frames_for(highest_valid(r.grid.grid.heights));
     if (o.sun.verbose) report_frames(r.frames);
-    const ContextGrid& g = r.grid;
-    earth_shadow_mask(g.grid.heights, g.grid.width, g.grid.height, g.x0, g.y0, g.target, r.frames, options, r.mask);
+    ContextGrid& g = r.grid;
+    if (heights == Heights::Spent)
+        earth_shadow_mask(std::move(g.grid.heights), g.grid.width, g.grid.height, g.x0, g.y0, g.target, r.frames, options, r.mask);
+    else
+        earth_shadow_mask(g.grid.heights, g.grid.width, g.grid.height, g.x0, g.y0, g.target, r.frames, options, r.mask);
     return r;
 }
 

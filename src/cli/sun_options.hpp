@@ -65,7 +65,9 @@ std::optional<EarthSun> earth_clock_sun(const Dem& dem, const SunOptions& sun, c
                                         const LightOptions& light);
 
 /// The cast shadows of a shading command's target on the real Earth: the grid read around it
-/// (its frames' regions, `margin` pixels more around the target) and the target's mask.
+/// (its frames' regions, `margin` pixels more around the target) and the target's mask. With
+/// Heights::Spent the grid's heights are left lowered (a mask needs nothing else of them).
+enum class Heights { Kept, Spent };
 struct EarthShadows {
     ContextGrid grid;
     std::vector<std::uint8_t> mask;
@@ -74,7 +76,7 @@ struct EarthShadows {
 struct ShadingCommandOptions;
 struct ShadingInput;
 EarthShadows earth_cast_shadows(const ShadingCommandOptions& o, ShadingInput& in, const EarthSun& sun,
-                                const ShadowOptions& options, int margin);
+                                const ShadowOptions& options, int margin, Heights heights = Heights::Kept);
 
 /// -v: the frames' count and the sun's range over them, on stderr.
 void report_frames(const std::vector<EarthFrame>& frames);

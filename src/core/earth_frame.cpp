@@ -31,20 +31,36 @@ int frame_block_pixels(double pixel_m) {
     return int(std::clamp(std::exp2(exponent), 64.0, 65536.0));
 }
 
-std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
-                                  std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop) {
-    std::vector<float> out(region.pixel_count());
+namespace {
+
+/// The rows of `region` of the width-wide grid `from`, lowered into `to` (region-wide rows;
+/// `to` may be `from` itself when the region is the whole grid).
+void lower_rows(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
+                std::int64_t anchor_row, const DropForm& drop, float* to_region) {
 #pragma omp parallel for schedule(static) if (region.height > 64)
     for (int r = 0; r < region.height; ++r) {
         const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
-        const float* from = h.data() + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
-        float* to = out.data() + std::size_t(r) * std::size_t(region.width);
+        const float* from = from_grid + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
+        float* to = to_region + std::size_t(r) * std::size_t(region.width);
         for (int c = 0; c < region.width; ++c) {
             const double dc = double(std::int64_t(region.x0 + c) - anchor_col);
             to[c] = float(double(from[c]) - drop.at(dc, dr));
         }
     }
+}
+
+}  // namespace
+
+std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
+                                  std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop) {
+    std::vector<float> out(region.pixel_count());
+    lower_rows(h.data(), width, region, anchor_col, anchor_row, drop, out.data());
     return out;
+}
+
+void lower_in_place(std::vector<float>& h, int width, int height, std::int64_t anchor_col, std::int64_t anchor_row,
+                    const DropForm& drop) {
+    lower_rows(h.data(), width, {0, 0, width, height}, anchor_col, anchor_row, drop, h.data());
 }
 
 double curved_reach_m(double rise, double slope, double lambda, double lambda_max, double rho) {

@@ -55,6 +55,9 @@ inline PixelStep light_step(const CanonicalLight& l) {
 /// them (a tile, its mosaic). NaN (nodata) stays NaN. OpenMP's default team.
 std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
                                   std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop);
+/// lowered_region of the whole width x height grid, written over h itself.
+void lower_in_place(std::vector<float>& h, int width, int height, std::int64_t anchor_col, std::int64_t anchor_row,
+                    const DropForm& drop);
 
 /// The ground distance beyond which no terrain can shadow a point of a frame block over a
 /// curved Earth: terrain at distance D from the anchor is lowered by at least lambda D^2, a

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "core/earth_frame.hpp"
 #include "cpu/cpu_backend.hpp"
@@ -180,6 +181,24 @@ void earth_shadow_mask(const std::vector<float>& heights, int width, int height,
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask) {
     EarthShadowEngine(heights, width, height, grid_x0, grid_y0, options).compute(frames, target, mask);
+}
+
+void earth_shadow_mask(std::vector<float>&& heights, int width, int height, int grid_x0, int grid_y0,
+                       const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
+                       std::vector<std::uint8_t>& mask) {
+    const PixelWindow grid{0, 0, width, height};
+    const bool one_frame_over_all =
+        frames.size() == 1 && heights.size() == grid.pixel_count() && moved(frames[0].block, -grid_x0, -grid_y0) == target &&
+        window_intersection(window_union(moved(frames[0].region, -grid_x0, -grid_y0), target), grid) == grid;
+    if (!one_frame_over_all) return earth_shadow_mask(std::as_const(heights), width, height, grid_x0, grid_y0, target,
+                                                      frames, options, mask);
+    // What EarthShadowEngine::prepare and frame_into do for this frame, on the heights
+    // themselves: the region is the grid, so its lowered copy would be all of them.
+    const EarthFrame& f = frames[0];
+    core::lower_in_place(heights, width, height, std::int64_t(f.anchor_col) - grid_x0, std::int64_t(f.anchor_row) - grid_y0,
+                         drop_of(f));
+    ShadowEngine(heights, width, height, options).compute(f.canonical, target, mask);
+    shade_below_horizon(f, f.block, mask);
 }
 
 /// A block's points and their engine over its lowered region, kept while the block's anchor

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "exactness.hpp"
 #include "hillshadow/earth.hpp"
@@ -77,6 +78,33 @@ TEST(EarthFrames, EveryBackendGivesTheSameCurvedMask) {
                 EXPECT_EQ(count_mismatches(smap, mask_of(dem, all, sun, b), dem.width), 0u)
                     << "azimuth " << az << ", altitude " << alt << ", backend " << int(b);
         }
+}
+
+TEST(EarthFrames, SpendingTheHeightsGivesTheSameMask) {
+    // One frame over the whole grid (lowered in place) and several frames (the copy kept).
+    const Dem big = utm_dem(1200, 1100);
+    const EarthLattice lattice = earth_lattice(big.georef);
+    const auto block_start = [&](std::int64_t first) { return int(((-first) % lattice.block + lattice.block) % lattice.block); };
+    const PixelWindow in_one_block{block_start(lattice.col0), block_start(lattice.row0), 200, 150};
+    for (const PixelWindow& window : {in_one_block, PixelWindow{0, 0, 700, 560}}) {
+        Dem dem = big;
+        dem.width = window.width;
+        dem.height = window.height;
+        dem.heights = crop_grid(big.heights, big.width, window);
+        dem.georef = georef_of_window(big.georef, window);
+        const int w = dem.width, h = dem.height;
+        const PixelWindow all{0, 0, dem.width, dem.height};
+        for (const EarthSun& sun : {fixed_sun(100, 3, dem), fixed_sun(300, 20, dem)}) {
+            const std::vector<EarthFrame> frames = earth_frames(dem.georef, all, sun, {}, {}, 100, 2000);
+            if (w == 200) EXPECT_EQ(frames.size(), 1u);  // the in-place path is the one tried
+            ShadowOptions o;
+            std::vector<std::uint8_t> kept, spent;
+            earth_shadow_mask(dem.heights, dem.width, dem.height, 0, 0, all, frames, o, kept);
+            std::vector<float> heights = dem.heights;
+            earth_shadow_mask(std::move(heights), dem.width, dem.height, 0, 0, all, frames, o, spent);
+            EXPECT_EQ(count_mismatches(kept, spent, dem.width), 0u) << w << " x " << h << ", azimuth " << sun.true_azimuth_deg;
+        }
+    }
 }
 
 TEST(EarthFrames, ATileEqualsItsMosaicBitForBit) {
