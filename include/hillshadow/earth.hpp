@@ -132,6 +132,9 @@ public:
     EarthShadowEngine& operator=(const EarthShadowEngine&) = delete;
 
     void compute(const std::vector<EarthFrame>& frames, const PixelWindow& target, std::vector<std::uint8_t>& mask);
+    /// false: each block's lowered heights and engine are freed once its part of the mask is
+    /// written (a single mask: the peak memory is then that of the frames in flight).
+    void keep_blocks(bool keep);
 
 private:
     struct Cached;  // a block's lowered region and engine (src/cpu/earth_mask.cpp)

@@ -7,6 +7,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -63,6 +64,7 @@ struct EarthShadowEngine::State {
     int width, height, grid_x0, grid_y0;
     ShadowOptions options;
     std::map<std::pair<int, int>, Cached> blocks;  ///< by the block's origin (input grid)
+    bool keep_blocks = true;
 };
 
 
@@ -75,6 +77,8 @@ EarthShadowEngine::EarthShadowEngine(const std::vector<float>& heights, int widt
 }
 
 EarthShadowEngine::~EarthShadowEngine() = default;
+
+void EarthShadowEngine::keep_blocks(bool keep) { state_->keep_blocks = keep; }
 
 /// The block's lowered region and engine for this frame: the cached ones when the frame has
 /// the same anchor and region (a day's samples away from sunrise), else new ones.
@@ -135,6 +139,7 @@ void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const Pix
         Cached& c = cached(f, o);
         c.engine->set_progress(o.progress);
         frame_into(c, f, target, part, mask);
+        if (!st.keep_blocks) c = Cached{};
         done += f.block.pixel_count();
     }
     if (st.options.progress) st.options.progress(1.0);
@@ -149,6 +154,15 @@ void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frame
     State& st = *state_;
     std::vector<Cached*> slots;
     for (const EarthFrame& f : frames) slots.push_back(&st.blocks[{f.block.x0, f.block.y0}]);  // inserted here, once
+    // The largest frames first: the lattice cuts a DEM into blocks of very different sizes (a
+    // 1-degree tile at 1": one 2048² block, a 65-pixel sliver), and taken in grid order the two
+    // largest could fall to one thread while the other sat idle (measured: 0.35 s against 0.26 s
+    // for the flat model). Largest first, each thread's share is within one small frame of even.
+    std::vector<std::size_t> order(frames.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return frames[a].block.pixel_count() > frames[b].block.pixel_count();
+    });
     ShadowOptions one = st.options;
     one.threads = 1;
     one.progress = nullptr;
@@ -158,11 +172,13 @@ void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frame
     {
         std::vector<std::uint8_t> part;
 #pragma omp for schedule(dynamic, 1)
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(frames.size()); ++k) {
+        for (std::ptrdiff_t n = 0; n < std::ptrdiff_t(frames.size()); ++n) {
+            const std::size_t k = order[std::size_t(n)];
             try {
-                Cached& c = prepare(*slots[std::size_t(k)], frames[std::size_t(k)], one);
+                Cached& c = prepare(*slots[k], frames[k], one);
                 c.engine->set_progress(nullptr);
-                frame_into(c, frames[std::size_t(k)], target, part, mask);
+                frame_into(c, frames[k], target, part, mask);
+                if (!st.keep_blocks) c = Cached{};
             } catch (...) {
 #pragma omp critical(earth_frames_failure)
                 if (!failure) failure = std::current_exception();
@@ -180,7 +196,9 @@ void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frame
 void earth_shadow_mask(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask) {
-    EarthShadowEngine(heights, width, height, grid_x0, grid_y0, options).compute(frames, target, mask);
+    EarthShadowEngine engine(heights, width, height, grid_x0, grid_y0, options);
+    engine.keep_blocks(false);
+    engine.compute(frames, target, mask);
 }
 
 void earth_shadow_mask(std::vector<float>&& heights, int width, int height, int grid_x0, int grid_y0,
