@@ -247,6 +247,17 @@ std::vector<LightParams> lights_above_horizon(const std::vector<DayPlan>& days) 
 /// The grid's pixels in the input grid.
 PixelWindow grid_window(const ContextGrid& g) { return {g.x0, g.y0, g.grid.width, g.grid.height}; }
 
+/// The memory check of a real-Earth run, once its frames are known: the grid (as every read
+/// checks it) and the lowered heights its blocks hold besides (EarthDays::set_frames), 4 bytes
+/// a pixel: what they surely hold, so that the check never refuses a run that fits (--dry-run
+/// gives the most they may hold, kEarthBlockBytesPerPixel, for a scheduler's limit; a 3601²
+/// tile with its 3x3 context held 187 Mpx in 1.9 GB all told, where 14 bytes would be 2.6).
+void check_earth_memory(const std::string& path, const ContextGrid& grid, double bytes_per_pixel, std::size_t held) {
+    const double needed = double(grid.grid.heights.size()) * bytes_per_pixel + double(held) * 4.0;
+    io::check_bytes_for(path + " (the window read, with its context, and the real Earth's blocks)", needed,
+                        io::kSplitWithSrcwin);
+}
+
 std::vector<CivilDate> dates_of(const SeriesOptions& o) {
     if (!o.date_range.empty()) return parse_date_range(o.date_range);
     const auto d = parse_date(o.date);
@@ -392,7 +403,10 @@ int run_series_command(const SeriesOptions& o) {
         [&](double low, double highest) {
             return sky_reach(earth ? earth->region(days, low, highest) : reach_window(target.window, lit, o.tiles, low, highest));
         },
-        o.tiles, beam ? 1 : 0, o.sun.verbose);
+        o.tiles, beam ? 1 : 0, o.sun.verbose, [&](const PixelWindow& read, double low, double highest) {
+            std::vector<DayPlan> planned = days;  // a dry run's frames, from the terrain bound
+            return earth ? double(earth->set_frames(planned, read, low, highest)) * kEarthBlockBytesPerPixel : 0.0;
+        });
     // The sky view counts a step per direction in the progress, before the samples.
     SeriesProgress progress(o.engine.quiet, total + (sky ? o.sky.directions : 0));
     int done = 0;
@@ -403,32 +417,11 @@ int run_series_command(const SeriesOptions& o) {
         done = o.sky.directions;
     }
     if (earth) {
-        const double highest = highest_valid(grid.grid.heights);
-        // Each block's region over the run, and the largest of a single sample.
-        std::map<std::pair<int, int>, std::pair<PixelWindow, std::size_t>> reach;
-        for (DayPlan& d : days)
-            for (SeriesSample& s : d.samples) {
-                s.frames = earth->frames_at(s.unix_seconds, lowest, highest);
-                s.grid_x0 = grid.x0;
-                s.grid_y0 = grid.y0;
-                for (const EarthFrame& f : s.frames) {
-                    auto& [r, largest] = reach[{f.block.x0, f.block.y0}];
-                    r = window_union(r, f.region);
-                    largest = std::max(largest, window_intersection(f.region, grid_window(grid)).pixel_count());
-                }
-            }
-        // One region per block for the whole run where it costs little more than a sample's
-        // (it holds every sample's reach, so no answer changes): the block's lowered heights
-        // and engine then serve every sample whose frame keeps its anchor (EarthShadowEngine).
-        // Where the sun's path makes the union much larger (small blocks, long reaches), each
-        // sample keeps its own region: an SMap over the union would cost more than the copies.
-        for (DayPlan& d : days)
-            for (SeriesSample& s : d.samples)
-                for (EarthFrame& f : s.frames) {
-                    const auto& [r, largest] = reach[{f.block.x0, f.block.y0}];
-                    if (double(window_intersection(r, grid_window(grid)).pixel_count()) <= 1.25 * double(largest))
-                        f.region = r;
-                }
+        const std::size_t held = earth->set_frames(days, grid_window(grid), lowest, highest_valid(grid.grid.heights));
+        check_earth_memory(o.input.path, grid, target.mosaic.peak_bytes_per_pixel(), held);
+        if (o.sun.verbose)
+            std::fprintf(stderr, "hillshadow: real Earth: the blocks hold %.2f Mpx of lowered regions besides the grid\n",
+                         double(held) / 1e6);
     }
     BeamTotals totals;
     // All or nothing: every product of every day is renamed into place together, at the end.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <regex>
 
 #include "hillshadow/earth.hpp"
@@ -284,6 +285,38 @@ PixelWindow EarthDays::region(const std::vector<DayPlan>& days, double lowest, d
         for (const SeriesSample& s : d.samples)
             w = window_union(w, earth_frames_region(frames_at(s.unix_seconds, lowest, highest)));
     return w;
+}
+
+std::size_t EarthDays::set_frames(std::vector<DayPlan>& days, const PixelWindow& grid, double lowest,
+                                  double highest) const {
+    struct Reach {
+        PixelWindow all;
+        std::size_t largest = 0;
+    };
+    std::map<std::pair<int, int>, Reach> reach;  // by the block's origin
+    for (DayPlan& d : days)
+        for (SeriesSample& s : d.samples) {
+            s.frames = frames_at(s.unix_seconds, lowest, highest);
+            s.grid_x0 = grid.x0;
+            s.grid_y0 = grid.y0;
+            for (const EarthFrame& f : s.frames) {
+                Reach& r = reach[{f.block.x0, f.block.y0}];
+                r.all = window_union(r.all, f.region);
+                r.largest = std::max(r.largest, window_intersection(f.region, grid).pixel_count());
+            }
+        }
+    // Where the sun's path makes the union much larger (small blocks, long reaches), each
+    // sample keeps its own region: an SMap over the union would cost more than the copies.
+    const auto shared = [&](const Reach& r) {
+        return double(window_intersection(r.all, grid).pixel_count()) <= 1.25 * double(r.largest);
+    };
+    for (DayPlan& d : days)
+        for (SeriesSample& s : d.samples)
+            for (EarthFrame& f : s.frames)
+                if (const Reach& r = reach[{f.block.x0, f.block.y0}]; shared(r)) f.region = r.all;
+    std::size_t held = 0;
+    for (const auto& [block, r] : reach) held += shared(r) ? window_intersection(r.all, grid).pixel_count() : r.largest;
+    return held;
 }
 
 std::optional<EarthDays> earth_days(const Dem& input, const PixelWindow& target, const SunOptions& sun,

@@ -97,7 +97,21 @@ struct EarthDays {
     std::vector<EarthFrame> frames_at(double unix_seconds, double lowest, double highest) const;
     /// What every sample's frames can reach.
     PixelWindow region(const std::vector<DayPlan>& days, double lowest, double highest) const;
+    /// Sets every sample's frames (grid origin grid.x0, grid.y0: input grid) and gives each
+    /// frame the region its block keeps over the run: the union of the block's regions where
+    /// that costs little more than its largest single one (every sample's answer is the same
+    /// on a larger region, and the block's lowered heights and engine then serve the whole run),
+    /// else the frame's own. Returns the pixels of the regions the blocks hold at once: what
+    /// EarthShadowEngine keeps (kEarthBlockBytesPerPixel each) on top of the grid.
+    std::size_t set_frames(std::vector<DayPlan>& days, const PixelWindow& grid, double lowest, double highest) const;
 };
+
+/// What a real-Earth series holds per pixel of a block's region besides the grid: its lowered
+/// heights (4), the canonical copy of an octant that transposes or flips (4), the SMap's buffers
+/// and the beam's frame tables. Peak RSS over the --flat-earth run's, a day at 30-minute steps,
+/// per pixel held: 10.7 (sun hours, 3601² at 1", 40 Mpx held by 9 blocks), 11.3 (1201² at 3"),
+/// 13.8 (sun hours and beam, 2048² UTM, one block): 14, the largest.
+inline constexpr double kEarthBlockBytesPerPixel = 14.0;
 /// The real Earth of a day run over `target` of `input`, or nullopt where the model is flat
 /// (earth_clock_sun).
 std::optional<EarthDays> earth_days(const Dem& input, const PixelWindow& target, const SunOptions& sun,

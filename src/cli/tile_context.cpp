@@ -114,9 +114,14 @@ std::string json_window(const PixelWindow& w) {
 }
 
 /// --dry-run's report: the most this job reads (the window of the terrain bound, before the
-/// heights read refine it) and the memory its own check would ask for, then the end.
-[[noreturn]] void finish_dry_run(const Target& t, const PixelWindow& read) {
-    const double bytes = double(read.pixel_count()) * t.mosaic.peak_bytes_per_pixel();
+/// heights read refine it) and the memory it needs at most (its own check's, the program
+/// itself and what it holds besides the grid), then the end.
+/// The program and its libraries (PROJ, OpenMP, libtiff): 27 MiB resident at `info` on a small
+/// DEM, measured; a job's own memory check leaves it out, a scheduler's limit does not.
+constexpr double kProgramBytes = 32.0 * 1024 * 1024;
+
+[[noreturn]] void finish_dry_run(const Target& t, const PixelWindow& read, double besides = 0) {
+    const double bytes = kProgramBytes + double(read.pixel_count()) * t.mosaic.peak_bytes_per_pixel() + besides;
     std::printf("{\"target\": %s, \"read\": %s, \"read_mpx\": %.3f, \"rasters_read\": %zu, \"rasters\": %zu, "
                 "\"peak_memory_bytes\": %.0f, \"peak_memory_mib\": %.1f}\n",
                 json_window(t.window).c_str(), json_window(read).c_str(), double(read.pixel_count()) / 1e6,
@@ -135,10 +140,12 @@ ContextGrid context_grid(Target& t, const std::vector<LightParams>& lights, cons
         margin, verbose);
 }
 
-ContextGrid context_grid(Target& t, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose) {
+ContextGrid context_grid(Target& t, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose,
+                         const HeldBesides& besides) {
     const PixelWindow extent = t.mosaic.extent();
     const bool whole_input = t.window == PixelWindow{0, 0, t.mosaic.input().width, t.mosaic.input().height};
-    if (tiles.dry_run && tiles.context.empty() && whole_input) finish_dry_run(t, t.window);
+    if (tiles.dry_run && tiles.context.empty() && whole_input)  // the input is the grid, its heights read
+        finish_dry_run(t, t.window, besides ? besides(t.window, lowest_valid(t.dem.heights), highest_valid(t.dem.heights)) : 0.0);
     if (tiles.context.empty() && whole_input) {
         // Nothing around the input: the input is the grid.
         ContextGrid g{std::move(t.dem), {0, 0, t.window.width, t.window.height}};
@@ -153,7 +160,7 @@ ContextGrid context_grid(Target& t, const ReachWindow& reach, const TileOptions&
     double bound = t.mosaic.earth_bound_applies() ? earth_bound : t.mosaic.highest_height();
     PixelWindow read = window_intersection(window_union(reach(lowest, bound),
                                                         window_grown(t.window, margin)), extent);
-    if (tiles.dry_run) finish_dry_run(t, read);
+    if (tiles.dry_run) finish_dry_run(t, read, besides ? besides(read, lowest, bound) : 0.0);
     Dem region = t.mosaic.read(read);
     double highest = highest_valid(region.heights);
     if (highest > bound) {

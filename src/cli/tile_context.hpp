@@ -67,8 +67,13 @@ PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParam
 /// target.dem (target.dem.heights is then empty). -v reports the windows.
 ContextGrid context_grid(Target& target, const std::vector<LightParams>& lights, const TileOptions& tiles, int margin,
                          bool verbose);
+/// What a run holds besides the grid, in bytes, for a grid read at `read` (input grid) and
+/// terrain between lowest and highest: --dry-run adds it to its estimate (the real Earth's
+/// blocks over a series).
+using HeldBesides = std::function<double(const PixelWindow& read, double lowest, double highest)>;
 /// The same for any reach (the real Earth's frames).
-ContextGrid context_grid(Target& target, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose);
+ContextGrid context_grid(Target& target, const ReachWindow& reach, const TileOptions& tiles, int margin, bool verbose,
+                         const HeldBesides& besides = {});
 
 /// The lowest and highest valid (non-NaN) heights; +inf / -inf when there is none.
 double lowest_valid(const std::vector<float>& h);

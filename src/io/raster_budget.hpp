@@ -117,6 +117,15 @@ inline constexpr const char* kSplitIntoTiles =
 /// @exception Error  the estimated peak of a run on width x height pixels, bytes_per_pixel
 ///                   each, exceeds the memory available (nothing is checked when that is
 ///                   unknown); the message ends with `advice`.
+/// @exception Error  `needed` bytes exceed the memory available (nothing is checked when that
+///                   is unknown); the message names `what` and ends with `advice`.
+inline void check_bytes_for(const std::string& what, double needed, const char* advice) {
+    const double available = available_memory_bytes();
+    if (available > 0 && needed > available)
+        throw Error(what + ": needs about " + gigabytes(needed) + " of memory; only " + gigabytes(available) +
+                    " is available: " + advice);
+}
+
 inline void check_memory_for(const std::string& path, double width, double height, const char* advice,
                              double bytes_per_pixel = kPeakBytesPerPixel) {
     const double needed = width * height * bytes_per_pixel;

@@ -73,6 +73,10 @@ add_test(NAME cli.scale_matching_units COMMAND ${EXPECT} --status 0 --no-stderr 
 add_test(NAME cli.scale_matching_units_metres COMMAND ${EXPECT} --status 0 --no-stderr -- ${HS} relief ${FIX}/utm.tif ${OUT}/scale_matching_units_metres.tif -az 315 -alt 30 -s 1)
 set_tests_properties(cli.scale_matching_units cli.scale_matching_units_metres PROPERTIES FIXTURES_REQUIRED cli_fixtures)
 hillshadow_cli_test(force_pixel_size 0 "" mask ${SAMPLE} ${OUT}/forced.tif ${LIGHT} --pixel-size 90 --force-pixel-size -q)
+# --dry-run's memory estimate bounds the real peak (a multi-block DEM on the real Earth).
+add_test(NAME cli.dry_run_memory COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/dry_run_memory.sh ${HS} ${OUT}
+         ${HILLSHADOW_SHARED_DEM_DIR}/srtm3_N44E005_ventoux_voids.tif)
+set_tests_properties(cli.dry_run_memory PROPERTIES SKIP_RETURN_CODE 77)
 
 # One meaning per spelling: -az is gdaldem's grid azimuth, --azimuth a true azimuth; no --az, --alt.
 add_test(NAME cli.azimuth_spellings COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/azimuth_spellings.sh ${HS} ${SAMPLE} ${OUT})

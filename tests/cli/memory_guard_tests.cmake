@@ -18,8 +18,10 @@ set_tests_properties(cli.memory_guard_refuses PROPERTIES ENVIRONMENT HILLSHADOW_
 set_tests_properties(cli.memory_guard_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=200)
 set_tests_properties(cli.memory_guard_refuses cli.memory_guard_allows PROPERTIES FIXTURES_REQUIRED memory_dem TIMEOUT 10)
 # A series holds its products as well: with beam, 76 bytes per pixel by the estimate (72 measured),
-# so 200 MB, which a mask of the same DEM gets through with, is refused before any work; 330 MB
-# (more than the 297 MB measured) is enough. Three hourly samples keep the allowed run short.
+# so 200 MB, which a mask of the same DEM gets through with, is refused before any work. On the
+# real Earth (this DEM is located) its lattice block's lowered heights add 4 more once the frames
+# are known: 336 MB checked, 309 MB measured (325 MB over a whole day at 30-minute steps), so
+# 400 MB is enough. Three hourly samples keep the allowed run short.
 add_test(NAME cli.memory_guard_series_refuses COMMAND ${EXPECT} --status 1 --one-line --absent ${OUT}/memory_series_beam.tif
          --stderr "memory_fbm2048.tif \\(the window read, with its context\\): 2048 x 2048 pixels need about 3[0-9][0-9] MB of memory; only 200 MB"
          -- ${HS} series ${MEMORY_DEM} --date 2026-06-21 --from 11:00 --to 13:00 --step 1h --products sunhours,beam
@@ -28,7 +30,7 @@ add_test(NAME cli.memory_guard_series_allows COMMAND ${EXPECT} --status 0 --exis
          -- ${HS} series ${MEMORY_DEM} --date 2026-06-21 --from 11:00 --to 13:00 --step 1h --products sunhours,beam -q
             -o ${OUT}/memory_series_ok)
 set_tests_properties(cli.memory_guard_series_refuses PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=200)
-set_tests_properties(cli.memory_guard_series_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=330)
+set_tests_properties(cli.memory_guard_series_allows PROPERTIES ENVIRONMENT HILLSHADOW_MEMORY_MB=400)
 set_tests_properties(cli.memory_guard_series_refuses cli.memory_guard_series_allows PROPERTIES
                      FIXTURES_REQUIRED memory_dem TIMEOUT 30)
 
