@@ -8,9 +8,11 @@
 #   # when the array is done (or chain it: sbatch --dependency=afterok:<array job id> ...):
 #   gdalbuildvrt out/sunhours.vrt out/*_sunhours.tif
 #
-# The defaults below fit a small node: 1 core and 2 GB hold a day's sun hours of a 3601^2 1"
-# tile with its 3x3 context (1.2 GB measured; 0.5 GB with --max-distance 30000, which a
-# continent-wide mosaic needs: see the README's "A continent on paper"). Override them on the
+# The defaults below fit a small node for tiles of a mosaic with --max-distance 30000 (which a
+# continent-wide mosaic needs: see the README's "A continent on paper"): 1 core and 2 GB hold a
+# day's sun hours of a 3601^2 1" tile with its 3x3 context on the real Earth (1.3 GB measured;
+# the job's own memory check asks 1.8 GB). The full reach needs --mem=3G (1.9 GB measured, 2.5 GB
+# checked; under --flat-earth 1.2 GB). Override them on the
 # command line, which wins over the #SBATCH lines, e.g.
 # `sbatch --cpus-per-task=4 --mem=8G --array=... scripts/slurm-tiles.sh ...`. To size a task,
 # ask one tile's job with --dry-run (no computation): it prints the window the job reads and
