@@ -268,8 +268,9 @@ Tag tag_kind(std::string_view text, std::size_t at) {
     return Tag::Other;
 }
 
-/// Where the tag starting at `at` ends: its '>' (attribute values hold no '<' or '>' as
-/// gdalbuildvrt writes them, and a '>' in one would make the element unreadable by tinyxml2).
+/// Where the tag starting at `at` ends: its first '>' (the tags read to their end, a DstRect
+/// and a source's end tag, hold numbers or nothing; a stray '>' in a DstRect would fail the
+/// check of its rectangle against tinyxml2's reading).
 std::size_t tag_end(std::string_view text, std::size_t at, const std::string& path) {
     const std::size_t gt = text.find('>', at);
     if (gt == std::string_view::npos) fail(path, "VRT with an unterminated tag");
