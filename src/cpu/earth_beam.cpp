@@ -124,7 +124,7 @@ void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask
                 for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
                     const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
                     if (mask[i] != kMaskLit || !(cos_theta > 0)) continue;
-                    const std::size_t j = c.size() == 1 ? 0 : std::size_t(node_[i]);
+                    const std::size_t j = std::size_t(node_[i]);
                     const double k = c.size() == 1 ? c[0] : c[j] + weight_[i] * (c[j + 1] - c[j]);
                     circ[i] += k * cos_theta;
                 }

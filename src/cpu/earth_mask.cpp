@@ -26,6 +26,14 @@ PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y
 
 core::DropForm drop_of(const EarthFrame& f) { return {f.drop_cc, f.drop_cr, f.drop_rr}; }
 
+/// The part of a width x height grid (whose pixel (0, 0) is (grid_x0, grid_y0) of the input
+/// grid) that a frame's block is computed on: its region and the block itself, grown by
+/// margin pixels, clipped.
+PixelWindow frame_region(const EarthFrame& f, int grid_x0, int grid_y0, int width, int height, int margin = 0) {
+    const PixelWindow both = window_union(moved(f.region, -grid_x0, -grid_y0), moved(f.block, -grid_x0, -grid_y0));
+    return window_intersection(window_grown(both, margin), PixelWindow{0, 0, width, height});
+}
+
 /// Shadow wherever the sun is below the pixel's own horizon (core::sun_above_horizon): near
 /// sunrise a frame's anchor may see the sun while pixels of its block do not.
 void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input, std::vector<std::uint8_t>& part) {
@@ -89,8 +97,7 @@ EarthShadowEngine::Cached& EarthShadowEngine::cached(const EarthFrame& f, const 
 EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFrame& f, const ShadowOptions& options) {
     const State& st = *state_;
     const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
-    const PixelWindow region = window_intersection(window_union(moved(f.region, -st.grid_x0, -st.grid_y0), block),
-                                                   PixelWindow{0, 0, st.width, st.height});
+    const PixelWindow region = frame_region(f, st.grid_x0, st.grid_y0, st.width, st.height);
     if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
     if (c.engine && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
     c.engine.reset();
@@ -205,9 +212,9 @@ void earth_shadow_mask(std::vector<float>&& heights, int width, int height, int 
                        const PixelWindow& target, const std::vector<EarthFrame>& frames, const ShadowOptions& options,
                        std::vector<std::uint8_t>& mask) {
     const PixelWindow grid{0, 0, width, height};
-    const bool one_frame_over_all =
-        frames.size() == 1 && heights.size() == grid.pixel_count() && moved(frames[0].block, -grid_x0, -grid_y0) == target &&
-        window_intersection(window_union(moved(frames[0].region, -grid_x0, -grid_y0), target), grid) == grid;
+    const bool one_frame_over_all = frames.size() == 1 && heights.size() == grid.pixel_count() &&
+                                    moved(frames[0].block, -grid_x0, -grid_y0) == target &&
+                                    frame_region(frames[0], grid_x0, grid_y0, width, height) == grid;
     if (!one_frame_over_all) return earth_shadow_mask(std::as_const(heights), width, height, grid_x0, grid_y0, target,
                                                       frames, options, mask);
     // What EarthShadowEngine::prepare and frame_into do for this frame, on the heights
@@ -244,8 +251,7 @@ EarthPointEngine::Block& EarthPointEngine::block_for(const EarthFrame& f) {
     const PixelWindow block = moved(f.block, -grid_x0_, -grid_y0_);
     // A pixel more on every side: a point up to half a pixel beyond the block's centres
     // interpolates its ground from the cells there, as in the whole grid.
-    const PixelWindow need = window_intersection(window_grown(window_union(moved(f.region, -grid_x0_, -grid_y0_), block), 1),
-                                                 PixelWindow{0, 0, width_, height_});
+    const PixelWindow need = frame_region(f, grid_x0_, grid_y0_, width_, height_, 1);
     if (b.engine && b.anchor_col == f.anchor_col && b.anchor_row == f.anchor_row && b.region.contains(need)) return b;
     const bool same_anchor = b.engine && b.anchor_col == f.anchor_col && b.anchor_row == f.anchor_row;
     b.region = same_anchor ? window_union(b.region, need) : need;  // a day's regions: their union

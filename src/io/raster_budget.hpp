@@ -114,25 +114,29 @@ inline constexpr const char* kSplitWithSrcwin =
 inline constexpr const char* kSplitIntoTiles =
     "cut it into GeoTIFF tiles (gdal_translate -srcwin) and compute each with --context (see TILES in hillshadow(1))";
 
+namespace budget_detail {
+/// The refusal of both checks below: "HEAD about N of memory; only M is available: ADVICE".
+inline void refuse_beyond_available(const std::string& head, double needed, const char* advice) {
+    const double available = available_memory_bytes();
+    if (available > 0 && needed > available)
+        throw Error(head + " about " + gigabytes(needed) + " of memory; only " + gigabytes(available) +
+                    " is available: " + advice);
+}
+}  // namespace budget_detail
+
 /// @exception Error  the estimated peak of a run on width x height pixels, bytes_per_pixel
 ///                   each, exceeds the memory available (nothing is checked when that is
 ///                   unknown); the message ends with `advice`.
+inline void check_memory_for(const std::string& path, double width, double height, const char* advice,
+                             double bytes_per_pixel = kPeakBytesPerPixel) {
+    budget_detail::refuse_beyond_available(path + ": " + size_text(width, height) + " pixels need",
+                                           width * height * bytes_per_pixel, advice);
+}
+
 /// @exception Error  `needed` bytes exceed the memory available (nothing is checked when that
 ///                   is unknown); the message names `what` and ends with `advice`.
 inline void check_bytes_for(const std::string& what, double needed, const char* advice) {
-    const double available = available_memory_bytes();
-    if (available > 0 && needed > available)
-        throw Error(what + ": needs about " + gigabytes(needed) + " of memory; only " + gigabytes(available) +
-                    " is available: " + advice);
-}
-
-inline void check_memory_for(const std::string& path, double width, double height, const char* advice,
-                             double bytes_per_pixel = kPeakBytesPerPixel) {
-    const double needed = width * height * bytes_per_pixel;
-    const double available = available_memory_bytes();
-    if (available > 0 && needed > available)
-        throw Error(path + ": " + size_text(width, height) + " pixels need about " + gigabytes(needed) +
-                    " of memory; only " + gigabytes(available) + " is available: " + advice);
+    budget_detail::refuse_beyond_available(what + ": needs", needed, advice);
 }
 
 /// @exception Error  `decoded` bytes of samples cannot come out of `stored` bytes of data
