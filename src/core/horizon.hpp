@@ -90,10 +90,16 @@ LineSteps line_steps(double Lu, int lines);
 /// ray is the largest of five values, tight to the ray's own cells (the square blocks of
 /// MaxPyramid are 2^j cells wide where the ray is two).
 struct ShearedPyramid {
-    int F = 0, columns = 0;
+    static constexpr int kPad = 2;  ///< -inf columns on either side: a ray's five need no clipping
+    int F = 0, columns = 0, stride = 0;
     int first_level = 2;
-    std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) x columns
+    std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) rows of stride
     std::vector<float> up_to;                ///< as MaxPyramid::up_to
+    /// Level j's row r from column 0 (columns -kPad .. columns - 1 + kPad readable).
+    const float* row(int j, int r) const {
+        return levels[std::size_t(j - first_level)].data() + std::size_t(r) * std::size_t(stride) + kPad;
+    }
+    int top_level() const { return first_level + int(levels.size()) - 1; }
 };
 ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps);
 

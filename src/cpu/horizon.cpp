@@ -133,7 +133,7 @@ void block_horizons(const std::vector<float>& heights, int width, int height, co
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
     {
         std::vector<core::HorizonRay> rays(std::size_t(rect.W));
-#pragma omp for schedule(dynamic, 2)
+#pragma omp for schedule(dynamic, 16)
         for (int r = 0; r < rect.N; ++r) {
             const int v = rect.v0 + r;
             if (options.engine == HorizonEngine::Sweep) {

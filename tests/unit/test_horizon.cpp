@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/smap.hpp"
 #include "exactness.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/geodesy.hpp"
@@ -85,6 +86,19 @@ TEST(Horizon, TheSweepEqualsTheBruteForceBitForBit) {
                           0u)
                     << t.name << " azimuth " << az << " above " << above;
             }
+}
+
+TEST(Horizon, ThePortableSweepEqualsTheBruteForceBitForBit) {
+    // The near lines run as AVX2 where the CPU has it (as the SMap's pass 0): the portable
+    // machine code must give the same bits.
+    core::set_pass0_kernel(core::Pass0Kernel::Portable);
+    for (const Terrain& t : terrains())
+        for (double az : directions()) {
+            const LightParams d = direction(az, 30.0, 20.0);
+            EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep), horizons(t, d, HorizonEngine::Brute)), 0u)
+                << t.name << " azimuth " << az;
+        }
+    core::set_pass0_kernel(core::Pass0Kernel::Best);
 }
 
 TEST(Horizon, AboveTheAltitudeExactlyWhereTheMaskSaysShadow) {
