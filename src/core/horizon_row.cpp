@@ -68,7 +68,16 @@ void grid_point_horizon(const CanonicalGrid& g, const ShearedPyramid& pyramid, c
     }
 }
 
-constexpr int kNearLines = 16;  // the lines every point of a row samples together first
+constexpr int kNearLines = 16;  // the lines every point of a row samples together first, at least
+constexpr int kNearAlign = 8;
+
+/// Row v's near lines: kNearLines and the few after them that bring the far walk's first line
+/// to a multiple of kNearAlign lines from the light's edge, where runs of the pyramid start
+/// (lines one by one for all points cost less than a run's test for each).
+int near_line_count(int v) {
+    if (v <= kNearLines) return v;
+    return kNearLines + (v - kNearLines) % kNearAlign;
+}
 
 /// What a row's points find on their near lines, all points at once.
 struct NearLines {
@@ -147,7 +156,7 @@ using Lanes = double __attribute__((vector_size(32)));
 /// the only candidate they leave (add_sample keeps exactly the samples at or above the floor).
 [[gnu::always_inline]] inline void near_lines_body(const CanonicalGrid& g, const LineSteps& steps, int v, int u0,
                                                    int u1, NearLines& n) {
-    const int lines = std::min(kNearLines, v);
+    const int lines = near_line_count(v);
     const std::size_t count = std::size_t(u1 - u0);
     n.h.resize(count);
     for (int d = 1; d <= lines; ++d) {
@@ -342,7 +351,7 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
     near.second.assign(n, -INFINITY);
     for (int u = u0; u < u1; ++u) near.w[std::size_t(u - u0)] = double(cells[u]) + above_ground;
     near_lines(g, steps, v, u0, u1, near);
-    const int lines = std::min(kNearLines, v);
+    const int lines = near_line_count(v);
     thread_local RowMemo memo;
     const bool memo_usable = memo.follows(g, v, u0, u1);
     thread_local std::vector<int> walkers;

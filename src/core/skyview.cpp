@@ -23,13 +23,30 @@ double g(double Z, double along, double up) {
     return up * s * s + along * (Z - s * c);
 }
 
+/// sky_hidden of a horizon given by its zenith angle Z and the sine and cosine of its elevation
+/// (sin Z = cos H, cos Z = sin H), with one arctangent where the terrain hides anything and
+/// none where it does not. The surface's own horizon is at Z_own = 90 deg + atan2(along, up),
+/// and for up > 0 (every terrain normal) Z < Z_own exactly when the horizon's direction
+/// (cos H, sin H) in the plane of (along, up) lies above the surface: along cos H + up sin H
+/// > 0. At Z_own, sin = up / r and cos = -along / r (r^2 = along^2 + up^2), so g(Z_own) needs
+/// no sine or cosine either.
+double hidden(double Z, double sin_h, double cos_h, double along, double up) {
+    if (!(up > 0)) {  // not a terrain normal: the definition as it reads (NaN gives 0)
+        const double own = 0.5 * std::numbers::pi + std::atan2(along, up);
+        return Z < own ? std::max(0.0, g(own, along, up) - g(Z, along, up)) : 0.0;
+    }
+    if (!(along * cos_h + up * sin_h > 0)) return 0.0;
+    const double own = 0.5 * std::numbers::pi + std::atan2(along, up), r2 = along * along + up * up;
+    const double g_own = up * (up * up / r2) + along * (own + along * up / r2);
+    const double g_z = up * cos_h * cos_h + along * (Z - cos_h * sin_h);
+    return std::max(0.0, g_own - g_z);
+}
+
 }  // namespace
 
 double sky_hidden(double horizon_deg, double along, double up) {
-    // The surface's own horizon: where the cosine of incidence falls to 0 in this direction.
-    const double own = 0.5 * std::numbers::pi + std::atan2(along, up);
-    const double terrain = (90.0 - horizon_deg) * kDeg;
-    return terrain < own ? std::max(0.0, g(own, along, up) - g(terrain, along, up)) : 0.0;
+    const double H = horizon_deg * kDeg;
+    return hidden((90.0 - horizon_deg) * kDeg, std::sin(H), std::cos(H), along, up);
 }
 
 SkyView::SkyView(std::size_t pixels, int directions)
@@ -44,12 +61,13 @@ void SkyView::add(const std::vector<float>& horizon, const std::vector<double>& 
         throw Error("sky view: a direction's rasters do not match the pixels");
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
-        const double H = horizon[std::size_t(i)];
-        sin_sum_[std::size_t(i)] += std::sin(std::max(H, 0.0) * kDeg);  // NaN stays NaN: nodata
+        const double H = horizon[std::size_t(i)], a = along[std::size_t(i)], u = up[std::size_t(i)];
+        const double sin_h = std::sin(H * kDeg), cos_h = std::cos(H * kDeg);
+        sin_sum_[std::size_t(i)] += H > 0 || std::isnan(H) ? sin_h : 0.0;  // sin of H clamped at 0; NaN: nodata
         zenith_sum_[std::size_t(i)] += 90.0 - H;
-        up_[std::size_t(i)] = up[std::size_t(i)];
-        hidden_sum_[std::size_t(i)] += std::isnan(H) ? kNaN : sky_hidden(H, along[std::size_t(i)], up[std::size_t(i)]);
-        const double w = std::max(0.0, along[std::size_t(i)]);  // NaN: no normal, then 0
+        up_[std::size_t(i)] = u;
+        hidden_sum_[std::size_t(i)] += std::isnan(H) ? kNaN : hidden((90.0 - H) * kDeg, sin_h, cos_h, a, u);
+        const double w = std::max(0.0, a);  // NaN: no normal, then 0
         band_weight_[std::size_t(i)] += w;
         band_open_[std::size_t(i)] += w * std::clamp(1.0 - H / kHorizonBandDeg, 0.0, 1.0);  // NaN H: NaN
     }

@@ -52,15 +52,20 @@ std::vector<double> target_normals(const std::vector<float>& heights, int width,
 std::vector<double> along(const std::vector<double>& normals, const PixelWindow& target,
                           const std::vector<EarthFrame>& frames, double flat_psi_deg, int grid_x0, int grid_y0) {
     std::vector<double> a(target.pixel_count());
-    const auto component = [&](std::size_t i, double psi) {
-        return normals[3 * i] * std::sin(psi * kDeg) + normals[3 * i + 1] * std::cos(psi * kDeg);
+    struct Direction {
+        double east, north;  // the direction's horizontal unit vector
+        explicit Direction(double psi_deg) : east(std::sin(psi_deg * kDeg)), north(std::cos(psi_deg * kDeg)) {}
     };
+    const auto component = [&](std::size_t i, const Direction& d) { return normals[3 * i] * d.east + normals[3 * i + 1] * d.north; };
     if (frames.empty()) {
-        for (std::size_t i = 0; i < a.size(); ++i) a[i] = component(i, flat_psi_deg);
+        const Direction d(flat_psi_deg);
+        for (std::size_t i = 0; i < a.size(); ++i) a[i] = component(i, d);
         return a;
     }
-    for (const EarthFrame& f : frames)
-        for_block_pixels(f, target, grid_x0, grid_y0, [&](std::size_t i, int, int) { a[i] = component(i, f.light.azimuth_deg); });
+    for (const EarthFrame& f : frames) {
+        const Direction d(f.light.azimuth_deg);
+        for_block_pixels(f, target, grid_x0, grid_y0, [&](std::size_t i, int, int) { a[i] = component(i, d); });
+    }
     return a;
 }
 
