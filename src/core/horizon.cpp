@@ -150,6 +150,12 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
             float* out = first.data() + std::size_t(b) * C + std::size_t(ShearedPyramid::kPad + p.F - steps.shift[std::size_t(l)]);
             for (int u = 0; u < g.W; ++u) out[u] = higher(out[u], row[u]);
         }
+    p.beyond = first;
+    for (int b = 1; b < rows0; ++b) {
+        const float* before = p.beyond.data() + std::size_t(b - 1) * C;
+        float* row = p.beyond.data() + std::size_t(b) * C;
+        for (std::size_t c = 0; c < C; ++c) row[c] = higher(row[c], before[c]);
+    }
     p.levels.push_back(std::move(first));
     for (int rows = rows0; rows > 1;) {
         const std::vector<float>& below = p.levels.back();

@@ -95,11 +95,15 @@ struct ShearedPyramid {
     int first_level = 2;
     std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) rows of stride
     std::vector<float> up_to;                ///< as MaxPyramid::up_to
+    /// Per column, the highest cell of the first level's rows 0 .. r, row r (stride as levels):
+    /// what a ray still crosses from line 4 r + 3 to the light, in its own five columns.
+    std::vector<float> beyond;
     /// Level j's row r from column 0 (columns -kPad .. columns - 1 + kPad readable).
     const float* row(int j, int r) const {
         return levels[std::size_t(j - first_level)].data() + std::size_t(r) * std::size_t(stride) + kPad;
     }
     int top_level() const { return first_level + int(levels.size()) - 1; }
+    const float* beyond_row(int r) const { return beyond.data() + std::size_t(r) * std::size_t(stride) + kPad; }
 };
 ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps);
 

@@ -221,6 +221,28 @@ int horizon_line(const HorizonRay& r, double w) {
     return int(k);
 }
 
+/// The sheared columns that row v's rays read on lines 0 .. last, relative to each ray's centre
+/// column (core/horizon.hpp): the ray's cell on line l is in column centre - delta(l), delta(l)
+/// = shift[v - l] + shift[l] - shift[v], and its right-hand neighbour is read where the weight
+/// frac[v - l] is not 0. delta is 0 or 1 but where rounding puts a sum next to an integer,
+/// so most rows read 3 columns, not the 5 of the general bound: a tighter bound, exactly.
+struct RayColumns {
+    int first = -2, count = 5;
+};
+RayColumns ray_columns(const LineSteps& steps, int v, int last) {
+    std::int64_t lo = 2, hi = -1;
+    bool neighbour = false;
+    const std::int64_t own = steps.shift[std::size_t(v)];
+    for (int l = 0; l <= last; ++l) {
+        const std::int64_t delta = steps.shift[std::size_t(v - l)] + steps.shift[std::size_t(l)] - own;
+        lo = std::min(lo, delta);
+        hi = std::max(hi, delta);
+        neighbour = neighbour || steps.frac[std::size_t(v - l)] != 0.0;
+    }
+    if (lo > hi) return {};
+    return {int(-hi), int(hi - lo) + 1 + int(neighbour)};
+}
+
 /// A row's walk beyond the near lines, all its points at once: what each step reads. A point's
 /// floor is kDone once its walk has ended (every run is below it).
 constexpr double kDone = INFINITY;
@@ -229,11 +251,20 @@ struct RowWalk {
     const ShearedPyramid& pyramid;
     const LineSteps& steps;
     int v = 0, u0 = 0;
-    int centre0 = 0;  ///< point i's rays stay in sheared columns centre0 + i - 2 .. + 2
+    int centre0 = 0;  ///< point i's rays stay in sheared columns centre0 + i + first .. + first + count - 1
+    RayColumns columns;
     const double* w = nullptr;
     double* floor = nullptr;
     HorizonRay* rays = nullptr;
 };
+
+/// The highest of a ray's columns of the sheared pyramid (count from 1 to 5, 3 mostly).
+inline float highest_of(const float* c, int count) {
+    if (count == 3) return higher(higher(c[0], c[1]), c[2]);
+    float m = c[0];
+    for (int k = 1; k < count; ++k) m = higher(m, c[k]);
+    return m;
+}
 
 /// Lines top .. bottom (absolute, toward the light) sampled for the listed points: the steps of
 /// grid_point_horizon on lines it does not skip.
@@ -265,15 +296,16 @@ void sample_lines(const RowWalk& r, int top, int bottom, const int* list, std::s
 /// (the others skip the run): skippable_run's test, without branches (below_band's shortcut
 /// only spares a division, the division itself decides).
 std::size_t may_reach_run(const RowWalk& r, int j, int b, const int* list, std::size_t count, int* out) {
-    const float* cols = r.pyramid.row(j, b) + r.centre0 - 2;
+    const float* cols = r.pyramid.row(j, b) + r.centre0 + r.columns.first;
     const double d_near = double(r.v - (((b + 1) << j) - 1)), d_far = double(r.v - (b << j));
     std::size_t kept = 0;
     for (std::size_t n = 0; n < count; ++n) {
         const int i = list[n];
-        const float* c = cols + i;
-        const float M = higher(higher(higher(c[0], c[1]), higher(c[2], c[3])), c[4]);
+        const float M = highest_of(cols + i, r.columns.count);
         const double rise = double(M) - r.w[i], floor_of_band = r.floor[i];
-        const double t = rise / (rise >= 0 ? d_near : d_far);
+        // rise / d_near where rise >= 0, rise / d_far where below: the larger of the two
+        // (d_near < d_far), without the branch a select becomes here.
+        const double t = std::max(rise / d_near, rise / d_far);
         out[kept] = i;
         kept += !(floor_of_band > -INFINITY && t < floor_of_band);
     }
@@ -317,11 +349,16 @@ void walk_far_lines(const RowWalk& r, int nearest, std::size_t count, std::vecto
         const int d = r.v - top;
         const std::int64_t shift = r.steps.shift[std::size_t(d)];
         const double frac = r.steps.frac[std::size_t(d)];
+        // What the lines left can hold: the highest cell in the ray's own five columns where
+        // the lines left are whole rows of the first level, else the highest of whole lines.
+        const bool by_columns = ((top + 1) & ((1 << r.pyramid.first_level) - 1)) == 0;
+        const float* left = by_columns ? r.pyramid.beyond_row(((top + 1) >> r.pyramid.first_level) - 1) + r.centre0 + r.columns.first
+                                       : nullptr;
         std::erase_if(active, [&](int i) {
             double& floor_of_band = r.floor[i];
+            const float M = left ? highest_of(left + i, r.columns.count) : r.pyramid.up_to[std::size_t(top)];
             if (floor_of_band == kDone || !inside_row(SamplePos{std::int64_t(r.u0 + i) - shift, frac}, r.g.W) ||
-                (floor_of_band > -INFINITY &&
-                 below_band(r.pyramid.up_to[std::size_t(top)], r.w[i], double(d), double(r.v), floor_of_band)))
+                (floor_of_band > -INFINITY && below_band(M, r.w[i], double(d), double(r.v), floor_of_band)))
                 floor_of_band = kDone;
             return floor_of_band == kDone;
         });
@@ -383,8 +420,8 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
         walkers.push_back(int(i));
     }
     if (const int nearest = v - lines - 1; nearest >= 0 && !walkers.empty()) {
-        const RowWalk walk{g, pyramid, steps, v, u0, u0 + pyramid.F - int(steps.shift[std::size_t(v)]), near.w.data(), floor,
-                           rays.data()};
+        const RowWalk walk{g,     pyramid, steps, v, u0, u0 + pyramid.F - int(steps.shift[std::size_t(v)]),
+                           ray_columns(steps, v, nearest), near.w.data(), floor, rays.data()};
         walk_far_lines(walk, nearest, walkers.size(), walkers);
     }
     std::vector<int> lines_here(n, -1);
