@@ -20,8 +20,22 @@
 // candidate and no new maximum, so the result is bit for bit the brute force's. Points take
 // their bounds from square blocks (MaxPyramid); the grid's rows from a pyramid sheared along
 // the light (ShearedPyramid), where a ray's cells stay in five columns, and each point of a
-// row first takes the best of its near lines with its neighbours (vector loops) and one
-// sample where its neighbour's horizon lies: floors that skip most runs from the start.
+// row first takes the best of its near lines with its neighbours (vector loops) and a
+// sample where the last row's horizon lies along its ray: floors that skip most runs from
+// the start.
+//
+// Why any order of skipping gives the same bits. A run is skipped only when its bound is
+// below the band's floor at that moment; the floor only rises (t - band(t) grows with t), so
+// a skipped sample is below the final floor too: it is neither the maximum nor a candidate.
+// Every sample at or above the final floor is therefore visited, in the same order (toward the
+// light), by any walk that skips only such runs. So the row walk (core/horizon_row.cpp) is
+// free to test runs in the order that suits all of a row's points at once: the row's points
+// share the lines and the alignment of the pyramid's runs (both depend on v alone), so they
+// walk the aligned runs that tile the lines beyond their near lines together, near to far,
+// each run tested for all of them in one branch-free loop and split into its halves (near
+// first) for those that may reach it, down to 4 lines that are sampled. A floor may start
+// from any sample of the ray (seeds: where the last row's point one line back along the ray
+// found its horizon), and a point may stop once nothing left toward the light can reach it.
 #pragma once
 
 #include <cstdint>
@@ -88,7 +102,9 @@ LineSteps line_steps(double Lu, int lines);
 /// so it lies in [shift[v] - 1, shift[v] + 2). Level j (from 2) holds per column the highest
 /// cell of each aligned run of 2^j lines (NaN ignored, -inf for none): a run's bound for a
 /// ray is the largest of five values, tight to the ray's own cells (the square blocks of
-/// MaxPyramid are 2^j cells wide where the ray is two).
+/// MaxPyramid are 2^j cells wide where the ray is two). The five are an upper bound for every
+/// row; the row walk reads the ones its row's rays actually reach, 3 mostly (horizon_row.cpp,
+/// ray_columns).
 struct ShearedPyramid {
     static constexpr int kPad = 2;  ///< -inf columns on either side: a ray's five need no clipping
     int F = 0, columns = 0, stride = 0;
@@ -96,7 +112,7 @@ struct ShearedPyramid {
     std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) rows of stride
     std::vector<float> up_to;                ///< as MaxPyramid::up_to
     /// Per column, the highest cell of the first level's rows 0 .. r, row r (stride as levels):
-    /// what a ray still crosses from line 4 r + 3 to the light, in its own five columns.
+    /// what a ray still crosses from line 4 r + 3 to the light, in its own columns.
     std::vector<float> beyond;
     /// Level j's row r from column 0 (columns -kPad .. columns - 1 + kPad readable).
     const float* row(int j, int r) const {
@@ -110,7 +126,9 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
 /// The horizons of the grid points u in [u0, u1) of canonical row v at their heights plus
 /// above_ground (nodata points: slope NaN): horizon_slope's result bit for bit, each line's
 /// position read from the table, runs of lines skipped by the sheared pyramid's bounds (the
-/// same test), the exit tightened to the highest cell of the lines left.
+/// same test, all the row's points at once), the exit tightened to the highest cell of the
+/// lines left in each ray's columns. A thread that calls it for rows v - 1 and v in turn (same
+/// grid and span) seeds row v from row v - 1's horizons: faster, the same bits.
 void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const LineSteps& steps, int v, int u0, int u1,
                  double above_ground, std::vector<HorizonRay>& rays);
 

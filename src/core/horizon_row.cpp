@@ -189,9 +189,9 @@ void near_lines(const CanonicalGrid& g, const LineSteps& steps, int v, int u0, i
     (pass0_uses_avx2() ? near_lines_avx2 : near_lines_portable)(g, steps, v, u0, u1, n);
 }
 
-/// A higher floor from one sample of the ray: the line where the neighbouring point found its
-/// horizon (the two rays run a cell apart, over the same terrain), when it is beyond the near
-/// lines. The floor stays below the final one (it is a sample's own), and that sample's run
+/// A higher floor from one sample of the ray: a line where a neighbouring point found its
+/// horizon (the last row's point one line back along the ray crosses nearly the same terrain),
+/// when it is beyond the near lines. The floor stays below the final one (it is a sample's own), and that sample's run
 /// is never skipped (its bound is at least its slope), so the walk still finds it.
 double seeded_floor(const CanonicalGrid& g, const LineSteps& steps, int u, int v, double w, int d, double floor_of_band) {
     if (d <= kNearLines || d > v) return floor_of_band;
@@ -204,7 +204,9 @@ double seeded_floor(const CanonicalGrid& g, const LineSteps& steps, int u, int v
 }
 
 /// The lines (absolute, -1 for none) where the last row's points found their horizons: the
-/// point one line back along a ray crosses nearly the same terrain beyond its near lines.
+/// point one line back along a ray crosses nearly the same terrain beyond its near lines. A
+/// stale memo (another grid at the same address) only seeds worse, never differently: a seed
+/// is a sample of the point's own ray.
 struct RowMemo {
     const CanonicalGrid* grid = nullptr;
     int v = -1, u0 = 0, u1 = 0;

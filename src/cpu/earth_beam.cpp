@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hillshadow/irradiance.hpp"
+#include "core/smap.hpp"
 #include "cpu/sky_sums.hpp"
 #include "sun/surface_normal.hpp"
 
@@ -59,6 +60,7 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
     : grid_x0_(grid_x0), grid_y0_(grid_y0), target_(target), products_(products) {
     const std::size_t n = target.pixel_count();
     east_.resize(n), north_.resize(n), up_.resize(n), weight_.assign(n, 0.0), node_.assign(n, 0);
+    for (const EarthFrame& f : frames) blocks_.push_back(f.block);
     lowest_m_ = std::numeric_limits<double>::infinity();
     highest_m_ = -lowest_m_;
     for (const EarthFrame& f : frames) {
@@ -91,49 +93,104 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
     }
 }
 
-void EarthBeam::add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r, SkySums* sky) const {
+void EarthBeam::queue(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SkySums* sky) {
     if (!(lowest_m_ <= highest_m_)) return;  // no valid pixel
-    const bool incidence = !r.normal_sum.empty();
-    for (const EarthFrame& f : s.frames) {
+    Queued q{mask.data(), std::vector<FrameTerms>(s.frames.size())};
+    for (std::size_t fi = 0; fi < s.frames.size(); ++fi) {
+        const EarthFrame& f = s.frames[fi];
         const BeamEnergy energy(s, f, products_, lowest_m_, highest_m_);
         const bool sun_up = !f.canonical.below_horizon && f.light.altitude_deg > 0;
         const SkyTable* circumsolar = sky && sun_up ? sky->add(s, f.light.altitude_deg, &f.block) : nullptr;
+        FrameTerms& t = q.frames[fi];
         if (!energy.any() && !circumsolar) continue;
-        double sun[3];
-        sun_vector(f.light.azimuth_deg, f.light.altitude_deg, sun);
-        const double* t = energy.nodes();
-        const PixelWindow block{f.block.x0 - grid_x0_, f.block.y0 - grid_y0_, f.block.width, f.block.height};
+        t.energy.assign(energy.nodes(), energy.nodes() + energy.size());
+        if (circumsolar) t.circumsolar = circumsolar->circumsolar;
+        sun_vector(f.light.azimuth_deg, f.light.altitude_deg, t.sun);
+    }
+    batch_.push_back(std::move(q));
+}
+
+namespace {
+
+/// A row's beam: e at the pixel's height (BeamEnergy::at) times max(0, cos theta) where lit.
+/// Without a branch (the loop runs on vectors, AVX2 gathering the table's nodes where the CPU
+/// has it): a pixel not lit adds e * 0 = +0, which leaves its sum as it is (sums start at +0;
+/// e is finite at every node). No FMA (-ffp-contract=off): both builds give the same bits.
+struct BeamRow {
+    const double *east, *north, *up, *weight;
+    const std::int32_t* node;
+    const std::uint8_t* mask;
+    double* beam;
+};
+[[gnu::always_inline]] inline void add_beam_body(const BeamRow& row, std::size_t count, const double* __restrict t,
+                                                 const double sun[3]) {
+    const double *__restrict east = row.east, *__restrict north = row.north, *__restrict up = row.up;
+    const double* __restrict weight = row.weight;
+    const std::int32_t* __restrict node = row.node;
+    const std::uint8_t* __restrict mask = row.mask;
+    double* __restrict beam = row.beam;
+    const double sx = sun[0], sy = sun[1], sz = sun[2];
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::int32_t j = node[i];
+        const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
+        const double e = (t[j] + weight[i] * (t[j + 1] - t[j])) * lit;
+        const double cos_theta = east[i] * sx + north[i] * sy + up[i] * sz;
+        beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
+    }
+}
+void add_beam_portable(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
+    add_beam_body(row, count, t, sun);
+}
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("avx2")]] void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
+    add_beam_body(row, count, t, sun);
+}
+#else
+void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
+    add_beam_body(row, count, t, sun);
+}
+#endif
+
+}  // namespace
+
+void EarthBeam::add_row(const FrameTerms& terms, const std::uint8_t* mask, std::size_t first, std::size_t count,
+                        SeriesResult& r) const {
+    const double* t = terms.energy.data();
+    const double* sun = terms.sun;
+    const BeamRow row{east_.data() + first, north_.data() + first, up_.data() + first, weight_.data() + first,
+                      node_.data() + first, mask + first,      r.beam_sum.data() + first};
+    (core::pass0_uses_avx2() ? add_beam_avx2 : add_beam_portable)(row, count, t, sun);
+    if (!terms.circumsolar.empty()) {
+        // The circumsolar table at the pixel's height: the beam's nodes and weights (the
+        // sky's nodes start at the same floor of the lowest height), or its one value.
+        const std::vector<double>& c = terms.circumsolar;
+        double* circ = r.diffuse_sum.data();
+        for (std::size_t i = first; i < first + count; ++i) {
+            const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
+            if (mask[i] != kMaskLit || !(cos_theta > 0)) continue;
+            const std::size_t j = std::size_t(node_[i]);
+            const double k = c.size() == 1 ? c[0] : c[j] + weight_[i] * (c[j + 1] - c[j]);
+            circ[i] += k * cos_theta;
+        }
+    }
+    if (!r.normal_sum.empty())
+        for (std::size_t i = first; i < first + count; ++i)
+            if (mask[i] == kMaskLit) r.normal_sum[i] += t[node_[i]] + weight_[i] * (t[node_[i] + 1] - t[node_[i]]);
+}
+
+void EarthBeam::flush(SeriesResult& r) {
+    for (std::size_t fi = 0; fi < blocks_.size(); ++fi) {
+        const PixelWindow block{blocks_[fi].x0 - grid_x0_, blocks_[fi].y0 - grid_y0_, blocks_[fi].width,
+                                blocks_[fi].height};
 #pragma omp parallel for schedule(static)
         for (int row = 0; row < block.height; ++row) {
             const std::size_t first = std::size_t(block.y0 + row - target_.y0) * target_.width + (block.x0 - target_.x0);
-            // Without a branch (the loop runs on vectors): a pixel not lit adds e * 0 = +0, which
-            // leaves its sums as they are (they start at +0; e is finite at every node).
-            double* beam = r.beam_sum.data();
-            for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
-                const std::int32_t j = node_[i];
-                const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
-                const double e = (t[j] + weight_[i] * (t[j + 1] - t[j])) * lit;  // BeamEnergy::at
-                const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
-                beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
-            }
-            if (circumsolar) {
-                // The circumsolar table at the pixel's height: the beam's nodes and weights (the
-                // sky's nodes start at the same floor of the lowest height), or its one value.
-                const std::vector<double>& c = circumsolar->circumsolar;
-                double* circ = r.diffuse_sum.data();
-                for (std::size_t i = first; i < first + std::size_t(block.width); ++i) {
-                    const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
-                    if (mask[i] != kMaskLit || !(cos_theta > 0)) continue;
-                    const std::size_t j = std::size_t(node_[i]);
-                    const double k = c.size() == 1 ? c[0] : c[j] + weight_[i] * (c[j + 1] - c[j]);
-                    circ[i] += k * cos_theta;
-                }
-            }
-            if (incidence)
-                for (std::size_t i = first; i < first + std::size_t(block.width); ++i)
-                    if (mask[i] == kMaskLit) r.normal_sum[i] += t[node_[i]] + weight_[i] * (t[node_[i] + 1] - t[node_[i]]);
+            for (const Queued& q : batch_)  // time order, as the samples came
+                if (fi < q.frames.size() && !q.frames[fi].energy.empty())
+                    add_row(q.frames[fi], q.mask, first, std::size_t(block.width), r);
         }
     }
+    batch_.clear();
 }
 
 }  // namespace hillshadow::cpu

@@ -24,6 +24,7 @@ public:
     bool any() const { return any_; }
     /// The energy at node first + j (whole metres, first = floor(lowest_m)).
     const double* nodes() const { return table_.data(); }
+    std::size_t size() const { return table_.size(); }
     double at(double height_m) const {
         const double node = std::floor(height_m);
         const std::size_t j = std::size_t(node - first_);
@@ -51,26 +52,47 @@ const EarthFrame* frame_holding(const std::vector<EarthFrame>& frames, int col, 
 void block_normal(const std::vector<float>& heights, int width, int height, const EarthFrame& f,
                   const LightParams& ground, int col, int row, double out[3]);
 
-/// Adds one sample's lit pixels of `target` (a window of the grid whose pixel (0, 0) is
-/// (grid_x0, grid_y0) of the input grid) to beam_sum and normal_sum.
+/// Adds samples' lit pixels of `target` (a window of the grid whose pixel (0, 0) is
+/// (grid_x0, grid_y0) of the input grid) to beam_sum and normal_sum, in batches: queue() takes
+/// a sample and its mask (which must stay as it is until the next flush), flush() adds what is
+/// queued. A batch reads each pixel's normal, node and weight once instead of once per sample
+/// (on 2048^2 they are 36 bytes a pixel against the mask's 1, and the loop is bound by memory);
+/// each pixel still gets its additions sample by sample in time order, the same bits.
 class EarthBeam {
 public:
     /// frames: any sample's (the blocks are the same for every sample).
     EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
               const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products);
-    /// sky (may be null): the sky's sums, whose circumsolar part goes to r.diffuse_sum here.
-    void add(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SeriesResult& r, SkySums* sky = nullptr) const;
+    /// sky (may be null): the sky's sums, whose circumsolar part goes to r.diffuse_sum at the
+    /// flush (the sky's own sums are added here, sample by sample).
+    void queue(const SeriesSample& s, const std::vector<std::uint8_t>& mask, SkySums* sky = nullptr);
+    std::size_t queued() const { return batch_.size(); }
+    void flush(SeriesResult& r);
 
 private:
+    /// A queued sample on one frame's block: its energies, sun and circumsolar table.
+    struct FrameTerms {
+        std::vector<double> energy;       ///< BeamEnergy's nodes; empty: no beam there
+        std::vector<double> circumsolar;  ///< the sky's table; empty: none
+        double sun[3] = {0, 0, 0};
+    };
+    struct Queued {
+        const std::uint8_t* mask;
+        std::vector<FrameTerms> frames;  ///< by the frame's index
+    };
+    void add_row(const FrameTerms& t, const std::uint8_t* mask, std::size_t first, std::size_t count,
+                 SeriesResult& r) const;
     int grid_x0_, grid_y0_;
     PixelWindow target_;
     const SeriesProducts& products_;
+    std::vector<PixelWindow> blocks_;  ///< each frame's block, in the input grid
     /// Per target pixel, fixed over the samples: the normal's components (east, north, up), and
     /// where its height falls in every sample's table of energies, BeamEnergy::at's node
     /// (from floor(lowest_m)) and weight, so that a sample's loop reads them as they are.
     std::vector<double> east_, north_, up_, weight_;
     std::vector<std::int32_t> node_;
     double lowest_m_ = 0, highest_m_ = 0;
+    std::vector<Queued> batch_;
 };
 
 }  // namespace hillshadow::cpu

@@ -268,7 +268,7 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
     std::vector<std::vector<std::uint8_t>> masks(beam ? kBeamBatch : 1);
     std::vector<BatchedSample> batch;
     for (int k = 0; k < total; ++k) {
-        std::vector<std::uint8_t>& mask = masks[batch.size()];
+        std::vector<std::uint8_t>& mask = masks[earth_beam ? earth_sums->queued() : batch.size()];
         const SeriesSample& s = samples[k];
         if (!s.frames.empty()) {
             if (!earth) earth = std::make_unique<EarthShadowEngine>(heights, width, height, s.grid_x0, s.grid_y0, quiet);
@@ -280,7 +280,8 @@ SeriesResult run_series(const std::vector<float>& heights, int width, int height
         if (on_mask) on_mask(k, mask);
         accumulate_hours(mask, samples[k], r);
         cpu::SkySums* const sky_of_sample = sky_sums ? &*sky_sums : nullptr;
-        if (earth_beam) earth_sums->add(s, mask, r, sky_of_sample);
+        if (earth_beam) earth_sums->queue(s, mask, sky_of_sample);
+        if (earth_beam && (earth_sums->queued() == masks.size() || k + 1 == total)) earth_sums->flush(r);
         if (beam && !earth_beam) batch.push_back(batched(mask, samples[k], sky_of_sample));
         if (beam && !earth_beam && (batch.size() == masks.size() || k + 1 == total)) {
             accumulate_beam(batch, *normals, r);
