@@ -150,12 +150,6 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
             float* out = first.data() + std::size_t(b) * C + std::size_t(ShearedPyramid::kPad + p.F - steps.shift[std::size_t(l)]);
             for (int u = 0; u < g.W; ++u) out[u] = higher(out[u], row[u]);
         }
-    p.beyond = first;
-    for (int b = 1; b < rows0; ++b) {
-        const float* before = p.beyond.data() + std::size_t(b - 1) * C;
-        float* row = p.beyond.data() + std::size_t(b) * C;
-        for (std::size_t c = 0; c < C; ++c) row[c] = higher(row[c], before[c]);
-    }
     p.levels.push_back(std::move(first));
     for (int rows = rows0; rows > 1;) {
         const std::vector<float>& below = p.levels.back();
@@ -168,6 +162,15 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
         }
         p.levels.push_back(std::move(up));
         rows = next;
+    }
+    if (p.beyond_level <= p.top_level()) {
+        p.beyond = p.levels[std::size_t(p.beyond_level - p.first_level)];
+        const std::size_t rows = p.beyond.size() / C;
+        for (std::size_t b = 1; b < rows; ++b) {
+            const float* before = p.beyond.data() + (b - 1) * C;
+            float* row = p.beyond.data() + b * C;
+            for (std::size_t c = 0; c < C; ++c) row[c] = higher(row[c], before[c]);
+        }
     }
     return p;
 }

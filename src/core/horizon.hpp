@@ -111,8 +111,10 @@ struct ShearedPyramid {
     int first_level = 2;
     std::vector<std::vector<float>> levels;  ///< levels[j - first_level]: ceil(N / 2^j) rows of stride
     std::vector<float> up_to;                ///< as MaxPyramid::up_to
-    /// Per column, the highest cell of the first level's rows 0 .. r, row r (stride as levels):
-    /// what a ray still crosses from line 4 r + 3 to the light, in its own columns.
+    /// Per column, the highest cell of level beyond_level's rows 0 .. r, row r (stride as
+    /// levels; empty when there is no such level): what a ray still crosses from line
+    /// 2^beyond_level (r + 1) - 1 to the light, in its own columns.
+    int beyond_level = 3;
     std::vector<float> beyond;
     /// Level j's row r from column 0 (columns -kPad .. columns - 1 + kPad readable).
     const float* row(int j, int r) const {

@@ -353,8 +353,9 @@ void walk_far_lines(const RowWalk& r, int nearest, std::size_t count, std::vecto
         const double frac = r.steps.frac[std::size_t(d)];
         // What the lines left can hold: the highest cell in the ray's own five columns where
         // the lines left are whole rows of the first level, else the highest of whole lines.
-        const bool by_columns = ((top + 1) & ((1 << r.pyramid.first_level) - 1)) == 0;
-        const float* left = by_columns ? r.pyramid.beyond_row(((top + 1) >> r.pyramid.first_level) - 1) + r.centre0 + r.columns.first
+        const int whole = r.pyramid.beyond_level;
+        const bool by_columns = !r.pyramid.beyond.empty() && ((top + 1) & ((1 << whole) - 1)) == 0;
+        const float* left = by_columns ? r.pyramid.beyond_row(((top + 1) >> whole) - 1) + r.centre0 + r.columns.first
                                        : nullptr;
         std::erase_if(active, [&](int i) {
             double& floor_of_band = r.floor[i];
