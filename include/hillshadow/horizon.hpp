@@ -56,6 +56,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "hillshadow/earth.hpp"
@@ -74,11 +75,20 @@ inline constexpr double kHorizonBandDeg = 6.5;
 
 enum class HorizonEngine { Sweep, Brute };
 
+/// Memory that a run of horizon calls over one height grid may share (sky_view's directions
+/// do): a frame's lowered terrain, kept while the next frame lowers the same region from the
+/// same anchor, and the buffers of the canonical copy and the pyramid, whose pages a new
+/// direction then reuses instead of touching fresh ones. Results never depend on it. One call
+/// at a time; the grid must stay as it is while the workspace is in use.
+struct HorizonWorkspace;
+std::shared_ptr<HorizonWorkspace> make_horizon_workspace();
+
 struct HorizonOptions {
     HorizonEngine engine = HorizonEngine::Sweep;
     int threads = 0;            ///< as ShadowOptions
     double above_ground = 0.0;  ///< as ShadowOptions (grid queries)
     std::function<void(double)> progress;  ///< optional, a fraction in [0, 1], calling thread
+    std::shared_ptr<HorizonWorkspace> workspace;  ///< optional: buffers shared between calls
 };
 
 /// The horizon (degrees, row-major target.width * target.height, into out) of the pixels of

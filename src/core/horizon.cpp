@@ -133,7 +133,25 @@ LineSteps line_steps(double Lu, int lines) {
     return t;
 }
 
-ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps) {
+namespace {
+
+/// A buffer of n values v, from the spare buffers' next one where there is one (its memory).
+std::vector<float> filled(std::vector<std::vector<float>>& spare, std::size_t& next, std::size_t n, float v) {
+    std::vector<float> b = next < spare.size() ? std::move(spare[next]) : std::vector<float>();
+    ++next;
+    b.assign(n, v);
+    return b;
+}
+
+}  // namespace
+
+ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps, ShearedPyramid* reuse) {
+    std::vector<std::vector<float>> spare;
+    if (reuse) {
+        spare = std::move(reuse->levels);
+        spare.push_back(std::move(reuse->beyond));
+    }
+    std::size_t next_buffer = 0;
     ShearedPyramid p;
     p.F = int(steps.shift[std::size_t(std::max(g.N - 1, 0))]);
     p.columns = g.W + p.F;
@@ -142,7 +160,7 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
     const std::size_t C = std::size_t(p.stride);
     // The first level straight from the lines, each shifted by its own offset.
     const int j0 = p.first_level, rows0 = (g.N + (1 << j0) - 1) >> j0;
-    std::vector<float> first(std::size_t(rows0) * C, -INFINITY);
+    std::vector<float> first = filled(spare, next_buffer, std::size_t(rows0) * C, -INFINITY);
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < rows0; ++b)
         for (int l = b << j0; l < std::min(g.N, (b + 1) << j0); ++l) {
@@ -154,7 +172,7 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
     for (int rows = rows0; rows > 1;) {
         const std::vector<float>& below = p.levels.back();
         const int next = (rows + 1) / 2;
-        std::vector<float> up(std::size_t(next) * C, -INFINITY);
+        std::vector<float> up = filled(spare, next_buffer, std::size_t(next) * C, -INFINITY);
         for (int b = 0; b < rows; ++b) {
             const float* from = below.data() + std::size_t(b) * C;
             float* to = up.data() + std::size_t(b / 2) * C;
@@ -164,7 +182,9 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
         rows = next;
     }
     if (p.beyond_level <= p.top_level()) {
-        p.beyond = p.levels[std::size_t(p.beyond_level - p.first_level)];
+        const std::vector<float>& whole = p.levels[std::size_t(p.beyond_level - p.first_level)];
+        p.beyond = spare.empty() ? std::vector<float>() : std::move(spare.back());
+        p.beyond.assign(whole.begin(), whole.end());
         const std::size_t rows = p.beyond.size() / C;
         for (std::size_t b = 1; b < rows; ++b) {
             const float* before = p.beyond.data() + (b - 1) * C;

@@ -123,7 +123,8 @@ struct ShearedPyramid {
     int top_level() const { return first_level + int(levels.size()) - 1; }
     const float* beyond_row(int r) const { return beyond.data() + std::size_t(r) * std::size_t(stride) + kPad; }
 };
-ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps);
+/// reuse (may be null): a pyramid whose buffers the new one takes over (their pages reused).
+ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps, ShearedPyramid* reuse = nullptr);
 
 /// The horizons of the grid points u in [u0, u1) of canonical row v at their heights plus
 /// above_ground (nodata points: slope NaN): horizon_slope's result bit for bit, each line's

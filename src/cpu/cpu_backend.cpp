@@ -143,7 +143,7 @@ CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height
 }
 
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
-                                        const Octant& octant) {
+                                        const Octant& octant, core::Buffer<float>* storage) {
     core::CanonicalGrid g;
     const core::CanonicalSize size = core::canonical_size(width, height, octant);
     g.W = size.W;
@@ -159,6 +159,7 @@ core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int w
         g.view_step = octant.flip_v ? -std::ptrdiff_t(width) : std::ptrdiff_t(width);
         range = core::cell_range(heights.data(), heights.size());
     } else {
+        if (storage) g.h = std::move(*storage);
         g.h.resize(heights.size());  // uninitialised: the copy writes every cell, on every thread
         range = octant.transpose ? core::to_canonical_transposed(heights.data(), width, height, octant, g.h.data())
                                  : core::to_canonical_rows_reversed(heights.data(), width, height, octant, g.h.data());

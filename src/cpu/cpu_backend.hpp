@@ -29,9 +29,11 @@ inline CanonicalRect whole(const core::CanonicalGrid& g) { return {0, 0, g.W, g.
 CanonicalRect canonical_rect(int x0, int y0, int w, int h, int width, int height, const Octant& octant);
 
 /// The canonical grid of an original-layout grid for an octant: a copy, or (octants that
-/// neither transpose nor flip u) a view of heights, which must then outlive it.
+/// neither transpose nor flip u) a view of heights, which must then outlive it. storage (may
+/// be null): a buffer whose memory a copy takes over (it is left empty then), so that a new
+/// octant's copy reuses the pages of the last one instead of touching fresh ones.
 core::CanonicalGrid make_canonical_grid(const std::vector<float>& heights, int width, int height,
-                                        const Octant& octant);
+                                        const Octant& octant, core::Buffer<float>* storage = nullptr);
 
 /// The canonical copy of one grid for the octant of the last light, made again only when the
 /// octant changes (many lights over one DEM: a series, multidirectional relief, points).
@@ -39,7 +41,8 @@ class CanonicalCache {
 public:
     const core::CanonicalGrid& for_octant(const std::vector<float>& heights, int width, int height, const Octant& o) {
         if (!have_ || o != octant_) {
-            grid_ = make_canonical_grid(heights, width, height, o);
+            if (!grid_.h.empty()) spare_ = std::move(grid_.h);
+            grid_ = make_canonical_grid(heights, width, height, o, &spare_);
             octant_ = o;
             have_ = true;
         }
@@ -50,6 +53,7 @@ private:
     bool have_ = false;
     Octant octant_;
     core::CanonicalGrid grid_;
+    core::Buffer<float> spare_;  ///< the last copy's memory while a view (or nothing) is in use
 };
 
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,

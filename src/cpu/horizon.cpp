@@ -87,24 +87,54 @@ float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& ru
     return float(std::atan((ray.slope + tilt) / rule.rise_per_tan) / kDeg);
 }
 
+}  // namespace
+
+/// The buffers a workspace keeps: the last lowered region (with what it was lowered from) and
+/// the memory of the last canonical copy and sheared pyramid.
+struct HorizonWorkspace {
+    struct Lowered {
+        const float* grid = nullptr;
+        int width = 0, height = 0, anchor_col = 0, anchor_row = 0;
+        double drop[3] = {0, 0, 0};
+        PixelWindow region;
+        std::vector<float> heights;
+    } lowered;
+    core::Buffer<float> canonical;
+    core::ShearedPyramid sheared;
+};
+
+std::shared_ptr<HorizonWorkspace> make_horizon_workspace() { return std::make_shared<HorizonWorkspace>(); }
+
+namespace {
+
 /// One frame's grid: the canonical copy of a grid for a direction, and for the sweep the
-/// pyramid of its kind of queries (grid rows: the sheared one; points: square blocks).
+/// pyramid of its kind of queries (grid rows: the sheared one; points: square blocks). With a
+/// workspace, its buffers come from there and go back when it is done.
 struct FrameGrid {
+    HorizonWorkspace* workspace;
     core::CanonicalGrid canonical;
     core::LineSteps steps;
     core::ShearedPyramid sheared;
     core::MaxPyramid pyramid;
     FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e,
-              bool grid_rows)
-        : canonical(cpu::make_canonical_grid(heights, width, height, light.octant)) {
+              bool grid_rows, HorizonWorkspace* ws = nullptr)
+        : workspace(ws),
+          canonical(cpu::make_canonical_grid(heights, width, height, light.octant, ws ? &ws->canonical : nullptr)) {
         if (e != HorizonEngine::Sweep) return;
         if (grid_rows) {
             steps = core::line_steps(light.Lu, canonical.N);
-            sheared = core::build_sheared_pyramid(canonical, steps);
+            sheared = core::build_sheared_pyramid(canonical, steps, ws ? &ws->sheared : nullptr);
         } else {
             pyramid = core::build_max_pyramid(canonical);
         }
     }
+    ~FrameGrid() {
+        if (!workspace) return;
+        if (!canonical.h.empty()) workspace->canonical = std::move(canonical.h);
+        if (!sheared.levels.empty()) workspace->sheared = std::move(sheared);
+    }
+    FrameGrid(const FrameGrid&) = delete;
+    FrameGrid& operator=(const FrameGrid&) = delete;
     const core::MaxPyramid* sweep(HorizonEngine e) const { return e == HorizonEngine::Sweep ? &pyramid : nullptr; }
 };
 
@@ -126,7 +156,7 @@ struct Tilt {
 void block_horizons(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
                     const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
                     float* out, std::size_t stride, const std::function<void(double)>& progress) {
-    const FrameGrid fg(heights, width, height, light, options.engine, true);
+    const FrameGrid fg(heights, width, height, light, options.engine, true, options.workspace.get());
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(block.x0, block.y0, block.width, block.height, width, height, light.octant);
     std::atomic<int> done{0};
@@ -189,6 +219,38 @@ LoweredRegion lowered(const std::vector<float>& heights, int width, int height, 
     return l;
 }
 
+/// lowered(), its heights taken from the workspace where the last frame lowered the same
+/// region of the same grid from the same anchor (the lowering depends on nothing else: on a
+/// DEM of one block, every direction's), and left there for the next.
+LoweredRegion lowered_shared(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
+                             const EarthFrame& f, int margin, HorizonWorkspace* ws) {
+    if (!ws) return lowered(heights, width, height, grid_x0, grid_y0, f, margin);
+    HorizonWorkspace::Lowered& c = ws->lowered;
+    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+    const PixelWindow region = window_intersection(
+        window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), margin), PixelWindow{0, 0, width, height});
+    const int anchor_col = f.anchor_col - grid_x0, anchor_row = f.anchor_row - grid_y0;
+    const bool same = c.grid == heights.data() && c.width == width && c.height == height && c.anchor_col == anchor_col &&
+                      c.anchor_row == anchor_row && c.drop[0] == f.drop_cc && c.drop[1] == f.drop_cr &&
+                      c.drop[2] == f.drop_rr && c.region == region && c.heights.size() == region.pixel_count();
+    LoweredRegion l;
+    if (same) {
+        l.region = region;
+        l.heights = std::move(c.heights);
+        l.tilt = {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
+                  double(anchor_col - region.x0), double(anchor_row - region.y0)};
+    } else {
+        l = lowered(heights, width, height, grid_x0, grid_y0, f, margin);
+    }
+    c = {heights.data(), width, height, anchor_col, anchor_row, {f.drop_cc, f.drop_cr, f.drop_rr}, l.region, {}};
+    return l;
+}
+
+/// Gives a frame's lowered heights back to the workspace (after lowered_shared).
+void keep_lowered(LoweredRegion& l, HorizonWorkspace* ws) {
+    if (ws) ws->lowered.heights = std::move(l.heights);
+}
+
 }  // namespace
 
 void horizon_angles(const std::vector<float>& heights, int width, int height, const LightParams& direction,
@@ -228,7 +290,7 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
     for (const EarthFrame& f : frames) {
         const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
         if (!target.contains(block)) throw Error("horizon: a frame's block is not inside the target");
-        const LoweredRegion l = lowered(heights, width, height, grid_x0, grid_y0, f, 0);
+        LoweredRegion l = lowered_shared(heights, width, height, grid_x0, grid_y0, f, 0, options.workspace.get());
         const std::size_t n = f.block.pixel_count();
         std::function<void(double)> progress;
         if (options.progress)
@@ -238,6 +300,7 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
         block_horizons(l.heights, l.region.width, l.region.height, f.canonical, angle_rule(f.light, f.canonical),
                        l.tilt, moved(block, -l.region.x0, -l.region.y0), options, first, std::size_t(target.width),
                        progress);
+        keep_lowered(l, options.workspace.get());
         done += n;
     }
     if (options.progress) options.progress(1.0);
@@ -269,7 +332,7 @@ namespace {
 void point_horizons(const std::vector<float>& heights, int width, int height, const PlacedPoints& placed,
                     const std::vector<std::size_t>& which, const CanonicalLight& light, const AngleRule& rule,
                     const Tilt& tilt, const HorizonOptions& options, std::vector<float>& out) {
-    const FrameGrid fg(heights, width, height, light, options.engine, false);
+    const FrameGrid fg(heights, width, height, light, options.engine, false, options.workspace.get());
     const core::CanonicalSize size = core::canonical_size(width, height, light.octant);
     const Octant& o = light.octant;
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
@@ -323,7 +386,7 @@ std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, in
         if (mine.empty()) continue;  // no block's terrain is lowered for nothing
         // A pixel more on every side: a point up to half a pixel beyond the block's centres
         // interpolates its ground from the cells there, as in the whole grid.
-        const LoweredRegion l = lowered(heights, width, height, grid_x0, grid_y0, f, 1);
+        LoweredRegion l = lowered_shared(heights, width, height, grid_x0, grid_y0, f, 1, options.workspace.get());
         std::vector<GroundPoint> local;
         for (std::size_t i : mine) {
             const GroundPoint& p = everywhere.points[i];
@@ -337,6 +400,7 @@ std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, in
         point_horizons(l.heights, l.region.width, l.region.height, placed, all, f.canonical,
                        angle_rule(f.light, f.canonical), l.tilt, options, part);
         for (std::size_t k = 0; k < mine.size(); ++k) out[mine[k]] = part[k];
+        keep_lowered(l, options.workspace.get());
     }
     return out;
 }

@@ -48,10 +48,11 @@ std::vector<double> target_normals(const std::vector<float>& heights, int width,
 }
 
 /// Per pixel, the normal's component along the direction of grid azimuth psi (the frame's of
-/// the pixel's block on the real Earth).
-std::vector<double> along(const std::vector<double>& normals, const PixelWindow& target,
-                          const std::vector<EarthFrame>& frames, double flat_psi_deg, int grid_x0, int grid_y0) {
-    std::vector<double> a(target.pixel_count());
+/// the pixel's block on the real Earth), into a (its memory reused from one direction to the
+/// next).
+void along(const std::vector<double>& normals, const PixelWindow& target, const std::vector<EarthFrame>& frames,
+           double flat_psi_deg, int grid_x0, int grid_y0, std::vector<double>& a) {
+    a.resize(target.pixel_count());
     struct Direction {
         double east, north;  // the direction's horizontal unit vector
         explicit Direction(double psi_deg) : east(std::sin(psi_deg * kDeg)), north(std::cos(psi_deg * kDeg)) {}
@@ -60,13 +61,12 @@ std::vector<double> along(const std::vector<double>& normals, const PixelWindow&
     if (frames.empty()) {
         const Direction d(flat_psi_deg);
         for (std::size_t i = 0; i < a.size(); ++i) a[i] = component(i, d);
-        return a;
+        return;
     }
     for (const EarthFrame& f : frames) {
         const Direction d(f.light.azimuth_deg);
         for_block_pixels(f, target, grid_x0, grid_y0, [&](std::size_t i, int, int) { a[i] = component(i, d); });
     }
-    return a;
 }
 
 /// Per point of `placed`, the unit normal of its nearest pixel (NaN unless Ok) and, per
@@ -100,17 +100,19 @@ SkyView sky_view_at_points(const std::vector<float>& heights, int width, int hei
     const PlacedPoints placed = place_points(heights, width, height, points);
     SkyView view(points.size(), r.directions);
     PointNormals normals;
+    HorizonOptions shared = options;  // one workspace for every direction: their buffers' memory
+    if (!shared.workspace) shared.workspace = make_horizon_workspace();
     for (int d = 0; d < r.directions; ++d) {
         const double phi = 360.0 * d / r.directions, psi = phi - r.convergence_deg;
         std::vector<EarthFrame> frames;
         std::vector<float> horizon;
         if (r.georef) {
             frames = earth_horizon_frames(*r.georef, {0, 0, width, height}, phi, r.model, r.ground, r.max_distance_m);
-            horizon = earth_horizon_at_points(heights, width, height, 0, 0, points, frames, options);
+            horizon = earth_horizon_at_points(heights, width, height, 0, 0, points, frames, shared);
         } else {
             LightParams l = r.ground;
             l.azimuth_deg = psi;
-            horizon = horizon_at_points(heights, width, height, points, l, options);
+            horizon = horizon_at_points(heights, width, height, points, l, shared);
         }
         if (d == 0) normals = point_normals(heights, width, height, placed, r, frames);
         std::vector<double> along(points.size(), std::nan(""));
@@ -131,11 +133,13 @@ SkyView sky_view(const std::vector<float>& heights, int width, int height, int g
                  const PixelWindow& target, const SkyViewRequest& r, const HorizonOptions& options) {
     if (r.directions < 1) throw UsageError("the sky view needs at least one direction");
     SkyView view(target.pixel_count(), r.directions);
-    std::vector<double> normals, up(target.pixel_count());
+    std::vector<double> normals, up(target.pixel_count()), components;
     std::vector<float> horizon;
+    HorizonOptions shared = options;  // one workspace for every direction: their buffers' memory
+    if (!shared.workspace) shared.workspace = make_horizon_workspace();
     for (int i = 0; i < r.directions; ++i) {
         const double phi = 360.0 * i / r.directions;
-        HorizonOptions o = options;
+        HorizonOptions o = shared;
         if (options.progress) o.progress = [&](double x) { options.progress((i + x) / r.directions); };
         std::vector<EarthFrame> frames;
         double psi = phi - r.convergence_deg;
@@ -152,7 +156,8 @@ SkyView sky_view(const std::vector<float>& heights, int width, int height, int g
             normals = target_normals(heights, width, height, target, r, frames, grid_x0, grid_y0);
             for (std::size_t k = 0; k < up.size(); ++k) up[k] = normals[3 * k + 2];
         }
-        view.add(horizon, along(normals, target, frames, psi, grid_x0, grid_y0), up);
+        along(normals, target, frames, psi, grid_x0, grid_y0, components);
+        view.add(horizon, components, up);
     }
     if (options.progress) options.progress(1.0);
     return view;

@@ -248,6 +248,22 @@ TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
         for (double alt : {1.5, 4.0, 12.0}) expect_earth_consistency(dem, az, alt, "fbm");
 }
 
+TEST(EarthHorizon, AWorkspaceSharedByDirectionsChangesNoBit) {
+    // sky_view's directions share one workspace (the lowered terrain, the canonical copy's and
+    // the pyramid's memory): every direction's horizons are those of a call on its own.
+    const Dem dem = utm_dem(300, 260);
+    const PixelWindow all{0, 0, dem.width, dem.height};
+    HorizonOptions shared;
+    shared.workspace = make_horizon_workspace();
+    for (double az : {10.0, 100.0, 190.0, 280.0, 20.0}) {
+        const std::vector<EarthFrame> frames = earth_horizon_frames(dem.georef, all, az, {}, {});
+        std::vector<float> alone, with;
+        earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, {}, alone);
+        earth_horizon_angles(dem.heights, dem.width, dem.height, 0, 0, all, frames, shared, with);
+        EXPECT_EQ(bitwise_differences(alone, with), 0u) << "azimuth " << az;
+    }
+}
+
 TEST(EarthHorizon, TheSharedDemsAgreeWithTheirMasks) {
     if (shared_dems().empty()) GTEST_SKIP() << "shared DEM folder absent: " << shared_dem_dir();
     for (const char* name : {"ventoux_srtm3_utm31n_90m.tif", "srtm3_N42E001_pyrenees_voids.tif"}) {
