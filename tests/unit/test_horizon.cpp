@@ -251,7 +251,10 @@ TEST(EarthHorizon, AboveEachPixelsLocalAltitudeExactlyWhereTheMaskSaysShadow) {
 TEST(EarthHorizon, AWorkspaceSharedByDirectionsChangesNoBit) {
     // sky_view's directions share one workspace (the lowered terrain, the canonical copy's and
     // the pyramid's memory): every direction's horizons are those of a call on its own.
-    const Dem dem = utm_dem(300, 260);
+    // Inside one block of the lattice: its lowered terrain is every direction's.
+    Dem dem = dem_around(epsg_projected_keys(32631), 675000.0, 4875000.0, 90.0, 90.0, 160, 150);
+    const Terrain t = fbm(160, 150, 5, 800.0);
+    for (std::size_t i = 0; i < t.h.size(); ++i) dem.heights[i] = 1200.0f + t.h[i];
     const PixelWindow all{0, 0, dem.width, dem.height};
     HorizonOptions shared;
     shared.workspace = make_horizon_workspace();
