@@ -59,7 +59,7 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
                      const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products)
     : grid_x0_(grid_x0), grid_y0_(grid_y0), target_(target), products_(products) {
     const std::size_t n = target.pixel_count();
-    east_.resize(n), north_.resize(n), up_.resize(n), weight_.assign(n, 0.0), node_.assign(n, 0);
+    east_.resize(n), north_.resize(n), up_.resize(n), weight_.resize(n), node_.resize(n);
     for (const EarthFrame& f : frames) blocks_.push_back(f.block);
     lowest_m_ = std::numeric_limits<double>::infinity();
     highest_m_ = -lowest_m_;
@@ -83,13 +83,16 @@ EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, i
         const double z = metres(i);
         if (z == z) lowest_m_ = std::min(lowest_m_, z), highest_m_ = std::max(highest_m_, z);
     }
-    // BeamEnergy::at(z): node floor(z), weight z - node, its table from floor(lowest_m).
-    for (std::size_t i = 0; i < n; ++i) {
+    // BeamEnergy::at(z): node floor(z), weight z - node, its table from floor(lowest_m); a
+    // nodata pixel gets node 0 and weight 0 (its mask is never lit).
+    const double first_node = std::floor(lowest_m_);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
+        const std::size_t i = std::size_t(k);
         const double z = metres(i);
-        if (!(z == z)) continue;
         const double node = std::floor(z);
-        node_[i] = std::int32_t(node - std::floor(lowest_m_));
-        weight_[i] = z - node;
+        node_[i] = z == z ? std::int32_t(node - first_node) : 0;
+        weight_[i] = z == z ? z - node : 0.0;
     }
 }
 

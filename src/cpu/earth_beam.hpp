@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/buffer.hpp"
 #include "hillshadow/earth.hpp"
 #include "hillshadow/series.hpp"
 
@@ -89,8 +90,10 @@ private:
     /// Per target pixel, fixed over the samples: the normal's components (east, north, up), and
     /// where its height falls in every sample's table of energies, BeamEnergy::at's node
     /// (from floor(lowest_m)) and weight, so that a sample's loop reads them as they are.
-    std::vector<double> east_, north_, up_, weight_;
-    std::vector<std::int32_t> node_;
+    /// Left uninitialised until the constructor's parallel loops write every element (a
+    /// value-initialised 2048^2 set of them is 150 MB of zeros written on one core first).
+    core::Buffer<double> east_, north_, up_, weight_;
+    core::Buffer<std::int32_t> node_;
     double lowest_m_ = 0, highest_m_ = 0;
     std::vector<Queued> batch_;
 };
