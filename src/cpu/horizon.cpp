@@ -205,30 +205,39 @@ struct LoweredRegion {
     std::vector<float> heights;
     Tilt tilt;
 };
+/// A frame's region in the grid: its region and block, grown by margin, clipped.
+PixelWindow frame_window(const EarthFrame& f, int width, int height, int grid_x0, int grid_y0, int margin) {
+    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
+    const PixelWindow region = window_intersection(
+        window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), margin), PixelWindow{0, 0, width, height});
+    if (!region.contains(block)) throw Error("horizon: a frame's block is not inside the height grid");
+    return region;
+}
+
+/// A frame's tilt over its region (the anchor in the region's coordinates).
+Tilt frame_tilt(const EarthFrame& f, int grid_x0, int grid_y0, const PixelWindow& region) {
+    return {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
+            double(f.anchor_col - grid_x0 - region.x0), double(f.anchor_row - grid_y0 - region.y0)};
+}
+
 LoweredRegion lowered(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                       const EarthFrame& f, int margin) {
-    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
     LoweredRegion l;
-    l.region = window_intersection(window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), margin),
-                                   PixelWindow{0, 0, width, height});
-    if (!l.region.contains(block)) throw Error("horizon: a frame's block is not inside the height grid");
+    l.region = frame_window(f, width, height, grid_x0, grid_y0, margin);
     l.heights = core::lowered_region(heights, width, l.region, std::int64_t(f.anchor_col) - grid_x0,
                                      std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
-    l.tilt = {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
-              double(f.anchor_col - grid_x0 - l.region.x0), double(f.anchor_row - grid_y0 - l.region.y0)};
+    l.tilt = frame_tilt(f, grid_x0, grid_y0, l.region);
     return l;
 }
 
 /// lowered(), its heights taken from the workspace where the last frame lowered the same
 /// region of the same grid from the same anchor (the lowering depends on nothing else: on a
-/// DEM of one block, every direction's), and left there for the next.
+/// DEM of one block, every direction's), and left there for the next (keep_lowered).
 LoweredRegion lowered_shared(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                              const EarthFrame& f, int margin, HorizonWorkspace* ws) {
     if (!ws) return lowered(heights, width, height, grid_x0, grid_y0, f, margin);
     HorizonWorkspace::Lowered& c = ws->lowered;
-    const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
-    const PixelWindow region = window_intersection(
-        window_grown(window_union(moved(f.region, -grid_x0, -grid_y0), block), margin), PixelWindow{0, 0, width, height});
+    const PixelWindow region = frame_window(f, width, height, grid_x0, grid_y0, margin);
     const int anchor_col = f.anchor_col - grid_x0, anchor_row = f.anchor_row - grid_y0;
     const bool same = c.grid == heights.data() && c.width == width && c.height == height && c.anchor_col == anchor_col &&
                       c.anchor_row == anchor_row && c.drop[0] == f.drop_cc && c.drop[1] == f.drop_cr &&
@@ -237,8 +246,7 @@ LoweredRegion lowered_shared(const std::vector<float>& heights, int width, int h
     if (same) {
         l.region = region;
         l.heights = std::move(c.heights);
-        l.tilt = {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
-                  double(anchor_col - region.x0), double(anchor_row - region.y0)};
+        l.tilt = frame_tilt(f, grid_x0, grid_y0, region);
     } else {
         l = lowered(heights, width, height, grid_x0, grid_y0, f, margin);
     }
