@@ -1,6 +1,7 @@
 // The real Earth's frames (include/hillshadow/earth.hpp): every backend gives the same mask on
 // the curved definition; a tile equals its mosaic's pixels bit for bit (the lattice is anchored
-// to the CRS); a flat plateau at sunrise is lit exactly where each pixel's own sun is up.
+// to the CRS); a flat plateau at sunrise is lit exactly where each pixel's own sun is up; the
+// beam of a real-Earth series is the same on both builds of its loop and in batches.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +10,9 @@
 
 #include "exactness.hpp"
 #include "hillshadow/earth.hpp"
+#include "core/smap.hpp"
 #include "hillshadow/geodesy.hpp"
+#include "hillshadow/series.hpp"
 #include "hillshadow/tiles.hpp"
 #include "hillshadow/vulkan.hpp"
 #include "terrains.hpp"
@@ -96,7 +99,9 @@ TEST(EarthFrames, SpendingTheHeightsGivesTheSameMask) {
         const PixelWindow all{0, 0, dem.width, dem.height};
         for (const EarthSun& sun : {fixed_sun(100, 3, dem), fixed_sun(300, 20, dem)}) {
             const std::vector<EarthFrame> frames = earth_frames(dem.georef, all, sun, {}, {}, 100, 2000);
-            if (w == 200) EXPECT_EQ(frames.size(), 1u);  // the in-place path is the one tried
+            if (w == 200) {
+                EXPECT_EQ(frames.size(), 1u);  // the in-place path is the one tried
+            }
             ShadowOptions o;
             std::vector<std::uint8_t> kept, spent;
             earth_shadow_mask(dem.heights, dem.width, dem.height, 0, 0, all, frames, o, kept);
@@ -155,6 +160,43 @@ TEST(EarthFrames, APlateauAtSunriseIsLitWhereEachPixelsOwnSunIsUp) {
     EXPECT_EQ(wrong, 0);
     EXPECT_GT(lit, 100);
     EXPECT_LT(lit, dem.width - 100);
+}
+
+TEST(EarthSeries, TheBeamIsTheSameOnEveryBuildAndInBatches) {
+    // Several lattice blocks (their own suns), a void, the DNI varying with height; 11 samples
+    // make a batch of 8 and one of 3. Each pixel's sums must be the running sums of the samples
+    // one by one, in time order, and the AVX2 and portable beam loops must give the same bits.
+    const Dem dem = utm_dem(700, 260);
+    const PixelWindow all{0, 0, dem.width, dem.height};
+    std::vector<SeriesSample> samples;
+    for (int k = 0; k < 11; ++k) {
+        SeriesSample s{1e9 + 1800.0 * k, 0.5, 8.0 + 0.5 * k, {}};
+        s.frames = earth_frames(dem.georef, all, fixed_sun(80.0 + 18.0 * k, 4.0 + 3.5 * k, dem), {}, {}, 100, 2000);
+        samples.push_back(s);
+    }
+    SeriesProducts p;
+    p.beam = p.incidence = true;
+    p.dni_at = [](const SeriesSample& s, double alt, double h) { return alt > 0 ? 650.0 + 0.03 * h + s.local_clock_hours : 0.0; };
+    const auto run = [&](const std::vector<SeriesSample>& which) {
+        return run_series(dem.heights, dem.width, dem.height, all, which, p, {}, {}, {});
+    };
+    const SeriesResult whole = run(samples);
+    std::vector<double> beam(all.pixel_count(), 0.0), normal(all.pixel_count(), 0.0);
+    for (const SeriesSample& s : samples) {
+        const SeriesResult one = run({s});
+        for (std::size_t i = 0; i < beam.size(); ++i) beam[i] += one.beam_sum[i], normal[i] += one.normal_sum[i];
+    }
+    core::set_pass0_kernel(core::Pass0Kernel::Portable);
+    const SeriesResult portable = run(samples);
+    core::set_pass0_kernel(core::Pass0Kernel::Best);
+    std::size_t differ = 0, lit = 0;
+    for (std::size_t i = 0; i < beam.size(); ++i) {
+        differ += whole.beam_sum[i] != beam[i] || whole.normal_sum[i] != normal[i];
+        differ += portable.beam_sum[i] != whole.beam_sum[i] || portable.normal_sum[i] != whole.normal_sum[i];
+        lit += beam[i] > 0;
+    }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_GT(lit, beam.size() / 2);
 }
 
 }  // namespace
