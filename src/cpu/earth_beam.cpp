@@ -141,18 +141,56 @@ struct BeamRow {
         beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
     }
 }
+/// A row's circumsolar sums (into row.beam, here the sky's sum): the table's value at the
+/// pixel's height (its one value when single) times cos theta where lit and cos theta > 0.
+/// Without a branch as the beam: elsewhere it adds k * 0, a zero, to a sum >= +0 (k >= 0).
+template <bool kSingle>
+[[gnu::always_inline]] inline void add_circumsolar_body(const BeamRow& row, std::size_t count,
+                                                        const double* __restrict c, const double sun[3]) {
+    const double *__restrict east = row.east, *__restrict north = row.north, *__restrict up = row.up;
+    const double* __restrict weight = row.weight;
+    const std::int32_t* __restrict node = row.node;
+    const std::uint8_t* __restrict mask = row.mask;
+    double* __restrict circ = row.beam;
+    const double sx = sun[0], sy = sun[1], sz = sun[2];
+    for (std::size_t i = 0; i < count; ++i) {
+        const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
+        const double cos_theta = east[i] * sx + north[i] * sy + up[i] * sz;
+        const std::int32_t j = kSingle ? 0 : node[i];
+        const double k = kSingle ? c[0] : c[j] + weight[i] * (c[j + 1] - c[j]);
+        circ[i] += k * ((cos_theta > 0 ? cos_theta : 0.0) * lit);
+    }
+}
 void add_beam_portable(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
     add_beam_body(row, count, t, sun);
+}
+template <bool kSingle>
+void add_circumsolar_portable(const BeamRow& row, std::size_t count, const double* c, const double sun[3]) {
+    add_circumsolar_body<kSingle>(row, count, c, sun);
 }
 #if defined(__x86_64__) || defined(__i386__)
 [[gnu::target("avx2")]] void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
     add_beam_body(row, count, t, sun);
 }
+template <bool kSingle>
+[[gnu::target("avx2")]] void add_circumsolar_avx2(const BeamRow& row, std::size_t count, const double* c,
+                                                  const double sun[3]) {
+    add_circumsolar_body<kSingle>(row, count, c, sun);
+}
 #else
 void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
     add_beam_body(row, count, t, sun);
 }
+template <bool kSingle>
+void add_circumsolar_avx2(const BeamRow& row, std::size_t count, const double* c, const double sun[3]) {
+    add_circumsolar_body<kSingle>(row, count, c, sun);
+}
 #endif
+using AddRow = void (*)(const BeamRow&, std::size_t, const double*, const double*);
+AddRow circumsolar_kernel(bool single) {
+    if (core::pass0_uses_avx2()) return single ? add_circumsolar_avx2<true> : add_circumsolar_avx2<false>;
+    return single ? add_circumsolar_portable<true> : add_circumsolar_portable<false>;
+}
 
 }  // namespace
 
@@ -166,15 +204,9 @@ void EarthBeam::add_row(const FrameTerms& terms, const std::uint8_t* mask, std::
     if (!terms.circumsolar.empty()) {
         // The circumsolar table at the pixel's height: the beam's nodes and weights (the
         // sky's nodes start at the same floor of the lowest height), or its one value.
-        const std::vector<double>& c = terms.circumsolar;
-        double* circ = r.diffuse_sum.data();
-        for (std::size_t i = first; i < first + count; ++i) {
-            const double cos_theta = east_[i] * sun[0] + north_[i] * sun[1] + up_[i] * sun[2];
-            if (mask[i] != kMaskLit || !(cos_theta > 0)) continue;
-            const std::size_t j = std::size_t(node_[i]);
-            const double k = c.size() == 1 ? c[0] : c[j] + weight_[i] * (c[j + 1] - c[j]);
-            circ[i] += k * cos_theta;
-        }
+        BeamRow sky = row;
+        sky.beam = r.diffuse_sum.data() + first;
+        circumsolar_kernel(terms.circumsolar.size() == 1)(sky, count, terms.circumsolar.data(), sun);
     }
     if (!r.normal_sum.empty())
         for (std::size_t i = first; i < first + count; ++i)
