@@ -115,81 +115,56 @@ void EarthBeam::queue(const SeriesSample& s, const std::vector<std::uint8_t>& ma
 
 namespace {
 
-/// A row's beam: e at the pixel's height (BeamEnergy::at) times max(0, cos theta) where lit.
-/// Without a branch (the loop runs on vectors, AVX2 gathering the table's nodes where the CPU
-/// has it): a pixel not lit adds e * 0 = +0, which leaves its sum as it is (sums start at +0;
-/// e is finite at every node). No FMA (-ffp-contract=off): both builds give the same bits.
+/// What a row's loop reads per pixel: its normal, node and weight, its mask, and the sum it
+/// adds to.
 struct BeamRow {
     const double *east, *north, *up, *weight;
     const std::int32_t* node;
     const std::uint8_t* mask;
-    double* beam;
+    double* sum;
 };
-[[gnu::always_inline]] inline void add_beam_body(const BeamRow& row, std::size_t count, const double* __restrict t,
-                                                 const double sun[3]) {
-    const double *__restrict east = row.east, *__restrict north = row.north, *__restrict up = row.up;
-    const double* __restrict weight = row.weight;
-    const std::int32_t* __restrict node = row.node;
-    const std::uint8_t* __restrict mask = row.mask;
-    double* __restrict beam = row.beam;
-    const double sx = sun[0], sy = sun[1], sz = sun[2];
-    for (std::size_t i = 0; i < count; ++i) {
-        const std::int32_t j = node[i];
-        const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
-        const double e = (t[j] + weight[i] * (t[j + 1] - t[j])) * lit;
-        const double cos_theta = east[i] * sx + north[i] * sy + up[i] * sz;
-        beam[i] += e * (cos_theta > 0 ? cos_theta : 0.0);
-    }
-}
-/// A row's circumsolar sums (into row.beam, here the sky's sum): the table's value at the
-/// pixel's height (its one value when single) times cos theta where lit and cos theta > 0.
-/// Without a branch as the beam: elsewhere it adds k * 0, a zero, to a sum >= +0 (k >= 0).
+
+/// A row's sums of a table's value at the pixel's height (BeamEnergy::at's interpolation, or
+/// the table's one value when kSingle) times max(0, cos theta) where lit: the beam with the
+/// DNI energies, the sky's circumsolar part with its table. Without a branch (the loop runs
+/// on vectors, AVX2 gathering the nodes where the CPU has it): elsewhere it adds the table's
+/// value times 0, a zero, which leaves a sum as it is (sums start at +0 and only grow; the
+/// tables are finite). No FMA (-ffp-contract=off): both builds give the same bits.
 template <bool kSingle>
-[[gnu::always_inline]] inline void add_circumsolar_body(const BeamRow& row, std::size_t count,
-                                                        const double* __restrict c, const double sun[3]) {
+[[gnu::always_inline]] inline void add_row_body(const BeamRow& row, std::size_t count, const double* __restrict t,
+                                                const double sun[3]) {
     const double *__restrict east = row.east, *__restrict north = row.north, *__restrict up = row.up;
     const double* __restrict weight = row.weight;
     const std::int32_t* __restrict node = row.node;
     const std::uint8_t* __restrict mask = row.mask;
-    double* __restrict circ = row.beam;
+    double* __restrict sum = row.sum;
     const double sx = sun[0], sy = sun[1], sz = sun[2];
     for (std::size_t i = 0; i < count; ++i) {
         const double lit = mask[i] == kMaskLit ? 1.0 : 0.0;
         const double cos_theta = east[i] * sx + north[i] * sy + up[i] * sz;
         const std::int32_t j = kSingle ? 0 : node[i];
-        const double k = kSingle ? c[0] : c[j] + weight[i] * (c[j + 1] - c[j]);
-        circ[i] += k * ((cos_theta > 0 ? cos_theta : 0.0) * lit);
+        const double value = kSingle ? t[0] : t[j] + weight[i] * (t[j + 1] - t[j]);
+        sum[i] += value * ((cos_theta > 0 ? cos_theta : 0.0) * lit);
     }
 }
-void add_beam_portable(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
-    add_beam_body(row, count, t, sun);
+template <bool kSingle>
+void add_row_portable(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
+    add_row_body<kSingle>(row, count, t, sun);
 }
 template <bool kSingle>
-void add_circumsolar_portable(const BeamRow& row, std::size_t count, const double* c, const double sun[3]) {
-    add_circumsolar_body<kSingle>(row, count, c, sun);
-}
 #if defined(__x86_64__) || defined(__i386__)
-[[gnu::target("avx2")]] void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
-    add_beam_body(row, count, t, sun);
-}
-template <bool kSingle>
-[[gnu::target("avx2")]] void add_circumsolar_avx2(const BeamRow& row, std::size_t count, const double* c,
-                                                  const double sun[3]) {
-    add_circumsolar_body<kSingle>(row, count, c, sun);
-}
-#else
-void add_beam_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
-    add_beam_body(row, count, t, sun);
-}
-template <bool kSingle>
-void add_circumsolar_avx2(const BeamRow& row, std::size_t count, const double* c, const double sun[3]) {
-    add_circumsolar_body<kSingle>(row, count, c, sun);
-}
+[[gnu::target("avx2")]]
 #endif
+void add_row_avx2(const BeamRow& row, std::size_t count, const double* t, const double sun[3]) {
+    add_row_body<kSingle>(row, count, t, sun);
+}
+
+/// add_row_body's machine code as the SMap's pass 0 chooses it, for a table of nodes or of one
+/// value.
 using AddRow = void (*)(const BeamRow&, std::size_t, const double*, const double*);
-AddRow circumsolar_kernel(bool single) {
-    if (core::pass0_uses_avx2()) return single ? add_circumsolar_avx2<true> : add_circumsolar_avx2<false>;
-    return single ? add_circumsolar_portable<true> : add_circumsolar_portable<false>;
+AddRow row_kernel(bool single) {
+    if (core::pass0_uses_avx2()) return single ? add_row_avx2<true> : add_row_avx2<false>;
+    return single ? add_row_portable<true> : add_row_portable<false>;
 }
 
 }  // namespace
@@ -198,15 +173,14 @@ void EarthBeam::add_row(const FrameTerms& terms, const std::uint8_t* mask, std::
                         SeriesResult& r) const {
     const double* t = terms.energy.data();
     const double* sun = terms.sun;
-    const BeamRow row{east_.data() + first, north_.data() + first, up_.data() + first, weight_.data() + first,
-                      node_.data() + first, mask + first,      r.beam_sum.data() + first};
-    (core::pass0_uses_avx2() ? add_beam_avx2 : add_beam_portable)(row, count, t, sun);
+    BeamRow row{east_.data() + first, north_.data() + first, up_.data() + first, weight_.data() + first,
+                node_.data() + first, mask + first,      r.beam_sum.data() + first};
+    row_kernel(false)(row, count, t, sun);
     if (!terms.circumsolar.empty()) {
         // The circumsolar table at the pixel's height: the beam's nodes and weights (the
         // sky's nodes start at the same floor of the lowest height), or its one value.
-        BeamRow sky = row;
-        sky.beam = r.diffuse_sum.data() + first;
-        circumsolar_kernel(terms.circumsolar.size() == 1)(sky, count, terms.circumsolar.data(), sun);
+        row.sum = r.diffuse_sum.data() + first;
+        row_kernel(terms.circumsolar.size() == 1)(row, count, terms.circumsolar.data(), sun);
     }
     if (!r.normal_sum.empty())
         for (std::size_t i = first; i < first + count; ++i)
