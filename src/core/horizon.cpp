@@ -146,11 +146,9 @@ std::vector<float> filled(std::vector<std::vector<float>>& spare, std::size_t& n
 }  // namespace
 
 ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps, ShearedPyramid* reuse) {
-    std::vector<std::vector<float>> spare;
-    if (reuse) {
-        spare = std::move(reuse->levels);
-        spare.push_back(std::move(reuse->beyond));
-    }
+    std::vector<std::vector<float>> spare;  // the reused pyramid's levels, in order
+    std::vector<float> beyond;
+    if (reuse) spare = std::move(reuse->levels), beyond = std::move(reuse->beyond);
     std::size_t next_buffer = 0;
     ShearedPyramid p;
     p.F = int(steps.shift[std::size_t(std::max(g.N - 1, 0))]);
@@ -183,7 +181,7 @@ ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& st
     }
     if (p.beyond_level <= p.top_level()) {
         const std::vector<float>& whole = p.levels[std::size_t(p.beyond_level - p.first_level)];
-        p.beyond = spare.empty() ? std::vector<float>() : std::move(spare.back());
+        p.beyond = std::move(beyond);
         p.beyond.assign(whole.begin(), whole.end());
         const std::size_t rows = p.beyond.size() / C;
         for (std::size_t b = 1; b < rows; ++b) {

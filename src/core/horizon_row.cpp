@@ -190,17 +190,17 @@ void near_lines(const CanonicalGrid& g, const LineSteps& steps, int v, int u0, i
 }
 
 /// A higher floor from one sample of the ray: a line where a neighbouring point found its
-/// horizon (the last row's point one line back along the ray crosses nearly the same terrain),
-/// when it is beyond the near lines. The floor stays below the final one (it is a sample's own), and that sample's run
-/// is never skipped (its bound is at least its slope), so the walk still finds it.
+/// horizon (the last row's point one line back along the ray crosses nearly the same
+/// terrain), when it is beyond the near lines. The floor stays below the final one (it is a
+/// sample's own), and that sample's run is never skipped (its bound is at least its slope), so
+/// the walk still finds it.
 double seeded_floor(const CanonicalGrid& g, const LineSteps& steps, int u, int v, double w, int d, double floor_of_band) {
     if (d <= kNearLines || d > v) return floor_of_band;
     const SamplePos pos{std::int64_t(u) - steps.shift[std::size_t(d)], steps.frac[std::size_t(d)]};
     if (!inside_row(pos, g.W)) return floor_of_band;
-    const double h = sample_height(g.row(v - d), pos);
-    const double slope = (h - w) / double(d);
-    if (!(slope - horizon_band(slope, w, g.max_height) > floor_of_band)) return floor_of_band;
-    return slope - horizon_band(slope, w, g.max_height);
+    const double slope = (sample_height(g.row(v - d), pos) - w) / double(d);
+    const double seeded = slope - horizon_band(slope, w, g.max_height);
+    return seeded > floor_of_band ? seeded : floor_of_band;  // NaN (nodata) seeds nothing
 }
 
 /// The lines (absolute, -1 for none) where the last row's points found their horizons: the
@@ -351,8 +351,9 @@ void walk_far_lines(const RowWalk& r, int nearest, std::size_t count, std::vecto
         const int d = r.v - top;
         const std::int64_t shift = r.steps.shift[std::size_t(d)];
         const double frac = r.steps.frac[std::size_t(d)];
-        // What the lines left can hold: the highest cell in the ray's own five columns where
-        // the lines left are whole rows of the first level, else the highest of whole lines.
+        // What the lines left can hold: the highest cell in the ray's own columns where the
+        // lines left are whole rows of the pyramid's beyond level, else the highest of whole
+        // lines.
         const int whole = r.pyramid.beyond_level;
         const bool by_columns = !r.pyramid.beyond.empty() && ((top + 1) & ((1 << whole) - 1)) == 0;
         const float* left = by_columns ? r.pyramid.beyond_row(((top + 1) >> whole) - 1) + r.centre0 + r.columns.first
@@ -427,14 +428,14 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
                            ray_columns(steps, v, nearest), near.w.data(), floor, rays.data()};
         walk_far_lines(walk, nearest, walkers.size(), walkers);
     }
-    std::vector<int> lines_here(n, -1);
+    // The seeds are taken: this row's lines replace the last row's in place.
+    memo.line.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
-        if (const int k = horizon_line(rays[i], near.w[i]); k > 0) lines_here[i] = v - k;
+        if (const int k = horizon_line(rays[i], near.w[i]); k > 0) memo.line[i] = v - k;
     memo.grid = &g;
     memo.v = v;
     memo.u0 = u0;
     memo.u1 = u1;
-    memo.line = std::move(lines_here);
 }
 
 }  // namespace hillshadow::core

@@ -91,6 +91,13 @@ PointNormals point_normals(const std::vector<float>& heights, int width, int hei
     return out;
 }
 
+/// options with a workspace that every direction of a sky view shares (their buffers' memory).
+HorizonOptions with_workspace(const HorizonOptions& options) {
+    HorizonOptions o = options;
+    if (!o.workspace) o.workspace = make_horizon_workspace();
+    return o;
+}
+
 }  // namespace
 
 SkyView sky_view_at_points(const std::vector<float>& heights, int width, int height,
@@ -100,8 +107,7 @@ SkyView sky_view_at_points(const std::vector<float>& heights, int width, int hei
     const PlacedPoints placed = place_points(heights, width, height, points);
     SkyView view(points.size(), r.directions);
     PointNormals normals;
-    HorizonOptions shared = options;  // one workspace for every direction: their buffers' memory
-    if (!shared.workspace) shared.workspace = make_horizon_workspace();
+    const HorizonOptions shared = with_workspace(options);
     for (int d = 0; d < r.directions; ++d) {
         const double phi = 360.0 * d / r.directions, psi = phi - r.convergence_deg;
         std::vector<EarthFrame> frames;
@@ -135,8 +141,7 @@ SkyView sky_view(const std::vector<float>& heights, int width, int height, int g
     SkyView view(target.pixel_count(), r.directions);
     std::vector<double> normals, up(target.pixel_count()), components;
     std::vector<float> horizon;
-    HorizonOptions shared = options;  // one workspace for every direction: their buffers' memory
-    if (!shared.workspace) shared.workspace = make_horizon_workspace();
+    const HorizonOptions shared = with_workspace(options);
     for (int i = 0; i < r.directions; ++i) {
         const double phi = 360.0 * i / r.directions;
         HorizonOptions o = shared;
