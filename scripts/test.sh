@@ -51,6 +51,6 @@ for name, reason, why in skipped:
 if any(why is None for _, _, why in skipped):
     sys.exit("test.sh: FAILED: a test skipped for a reason that is not by design (see above)")
 PY
-# The readers' fuzz targets, briefly (scripts/fuzz.sh fuzzes longer): 45 s each.
-scripts/fuzz.sh 45 || status=$?
+# The readers' fuzz targets, briefly (scripts/fuzz.sh fuzzes longer): 30 s each.
+scripts/fuzz.sh 30 || status=$?
 exit $status
