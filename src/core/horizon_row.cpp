@@ -295,8 +295,20 @@ void sample_lines(const RowWalk& r, int top, int bottom, const int* list, std::s
 }
 
 /// The listed points whose rays may reach their band on the lines of level j's run b, into out
-/// (the others skip the run): skippable_run's test, without branches (below_band's shortcut
-/// only spares a division, the division itself decides).
+/// (the others skip the run): skippable_run's test without a division where a product is
+/// certain, and without branches but for floors within 1e-200 of 0.
+///
+/// The run's largest slope is t = rise / d_near where rise >= 0 and rise / d_far where below
+/// (d_near < d_far), and it is skipped when fl(t) < floor. For floor f > 0 the run is skipped
+/// when rise < fl(fl(f d_near) (1 - 2^-50)): the two roundings move the product by less than
+/// 2^-52 of it, so then rise / d_near < f (1 - 2^-51) in real numbers and its rounding stays
+/// below f (a negative rise is below that product anyway, and gives a negative t). For f < 0 a
+/// run is skipped when rise < fl(fl(f d_far) (1 + 2^-50)) (only a negative rise, and then t =
+/// rise / d_far < f (1 + 2^-51), which rounds below f). A skip this test makes, the division
+/// makes too; the few it leaves to the walk (a rise within 2^-50 of the line) are sampled
+/// below their floor and change nothing (core/horizon.hpp: any walk that skips only runs below
+/// the floor gives the same bits). |f| <= 1e-200, where a product may be subnormal and lose
+/// its relative precision, takes the division.
 std::size_t may_reach_run(const RowWalk& r, int j, int b, const int* list, std::size_t count, int* out) {
     const float* cols = r.pyramid.row(j, b) + r.centre0 + r.columns.first;
     const double d_near = double(r.v - (((b + 1) << j) - 1)), d_far = double(r.v - (b << j));
@@ -304,12 +316,14 @@ std::size_t may_reach_run(const RowWalk& r, int j, int b, const int* list, std::
     for (std::size_t n = 0; n < count; ++n) {
         const int i = list[n];
         const float M = highest_of(cols + i, r.columns.count);
-        const double rise = double(M) - r.w[i], floor_of_band = r.floor[i];
-        // rise / d_near where rise >= 0, rise / d_far where below: the larger of the two
-        // (d_near < d_far), without the branch a select becomes here.
-        const double t = std::max(rise / d_near, rise / d_far);
+        const double rise = double(M) - r.w[i], f = r.floor[i];
+        const bool above = f > 1e-200, below = f < -1e-200 && f > -INFINITY;  // -inf: no sample yet
+        const double line = above ? (f * d_near) * (1 - 0x1p-50) : (f * d_far) * (1 + 0x1p-50);
+        bool skip = (above || below) && rise < line;
+        if (!above && !below && f > -INFINITY) [[unlikely]]
+            skip = std::max(rise / d_near, rise / d_far) < f;
         out[kept] = i;
-        kept += !(floor_of_band > -INFINITY && t < floor_of_band);
+        kept += !skip;
     }
     return kept;
 }
