@@ -124,15 +124,23 @@ std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, in
                                            int grid_y0, const std::vector<GroundPoint>& points,
                                            const std::vector<EarthFrame>& frames, const HorizonOptions& options);
 
+/// Which of SkyView's products a sky view accumulates (each costs two doubles of memory per
+/// pixel and a pass over them per direction; the horizon band two sums).
+struct SkySums {
+    bool svf = true, openness = true, skyfactor = true, band = true;
+};
+
 /// The sky view of n equally spaced directions, accumulated one direction at a time.
 class SkyView {
 public:
-    /// pixels: how many; directions: n (>= 1).
-    SkyView(std::size_t pixels, int directions);
+    /// pixels: how many; directions: n (>= 1); sums: the products it will be asked for.
+    SkyView(std::size_t pixels, int directions, SkySums sums = {});
     /// Adds one direction: the pixels' horizons (NaN: nodata) and, per pixel, the unit surface
     /// normal's component along the direction's horizontal unit vector and its up component
-    /// (NaN: no normal, skyfactor nodata there).
+    /// (NaN: no normal, skyfactor nodata there; the same in every direction: the first
+    /// direction's is kept).
     void add(const std::vector<float>& horizon, const std::vector<double>& along, const std::vector<double>& up);
+    /// The products; @exception Error  for one that its SkySums left out.
     std::vector<float> svf() const;
     std::vector<float> openness() const;  ///< degrees
     std::vector<float> skyfactor() const;
@@ -140,6 +148,8 @@ public:
 
 private:
     int n_;
+    int added_ = 0;
+    SkySums sums_;
     std::vector<double> sin_sum_, zenith_sum_, hidden_sum_, up_, band_weight_, band_open_;
 };
 
@@ -155,6 +165,7 @@ struct SkyViewRequest {
     EarthModel model;
     double max_distance_m = 0;
     double convergence_deg = 0;
+    SkySums sums;  ///< the products the caller will read
 };
 
 /// The sky view of the pixels of `target` (grid coordinates; the grid's pixel (0, 0) is the

@@ -155,9 +155,10 @@ std::vector<float> HorizonRun::point_horizons(const Direction& d, const std::vec
     return earth_horizon_at_points(dem.heights, dem.width, dem.height, 0, 0, points, frames, options);
 }
 
-SkyView HorizonRun::sky_view(int directions, const HorizonOptions& options) const {
+SkyView HorizonRun::sky_view(int directions, SkySums sums, const HorizonOptions& options) const {
     SkyViewRequest r;
     r.directions = directions;
+    r.sums = sums;
     r.ground = ground_;
     const Georef georef = target_.mosaic.input().georef;
     if (earth_) r.georef = &georef;

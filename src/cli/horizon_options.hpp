@@ -69,7 +69,7 @@ public:
     std::vector<float> point_horizons(const Direction& d, const std::vector<GroundPoint>& points,
                                       const HorizonOptions& options) const;
     /// The target's sky view (read_for's directions must be these, from true north).
-    SkyView sky_view(int directions, const HorizonOptions& options) const;
+    SkyView sky_view(int directions, SkySums sums, const HorizonOptions& options) const;
     HorizonOptions options() const;
     const Georef& target_georef() const { return target_.dem.georef; }
     const PixelWindow& window() const { return grid_.target; }

@@ -219,6 +219,7 @@ SkySurface point_sky_surface(const PointsOptions& o, const Dem& dem, const std::
     r.georef = earth ? &dem.georef : nullptr;
     r.model = earth_model(o.sun);
     r.convergence_deg = sun.convergence_deg;
+    r.sums = {false, false, true, true};  // what SkySurface holds
     HorizonOptions h;
     h.threads = o.engine.threads;
     const SkyView view = sky_view_at_points(dem.heights, dem.width, dem.height, points, r, h);

@@ -351,6 +351,7 @@ SkySurface sky_surface(const Target& target, const ContextGrid& grid, const Seri
     r.model = earth_model(o.sun);
     r.max_distance_m = o.tiles.max_distance.value_or(0.0);
     r.convergence_deg = sun.convergence_deg;
+    r.sums = {false, false, true, true};  // what SkySurface holds
     HorizonOptions h;
     h.threads = o.engine.threads;
     h.above_ground = o.above_ground;

@@ -1,6 +1,7 @@
 // `hillshadow skyview INPUT OUTPUT [--products svf,openness,skyfactor] [--directions N]`: the
 // sky-view factor, positive openness and the tilted surface's sky view factor from the exact
 // horizons of N directions, one Float32 band per product.
+#include <algorithm>
 #include <memory>
 #include <sstream>
 
@@ -45,15 +46,19 @@ int run_skyview(const SkyviewOptions& o) {
     const TerrainCommandOptions& t = o.terrain;
     const std::vector<std::string> products = product_list(o.products);
     check_output(t.output);
+    const auto wanted = [&](const char* p) { return std::find(products.begin(), products.end(), p) != products.end(); };
+    const SkySums sums{wanted("svf"), wanted("openness"), wanted("skyfactor"), false};
     // A pixel of neighbours around the target: the surface normals. Per pixel: the heights,
-    // their canonical copy and pyramid, a direction's horizons, the sums, normals and
-    // components of SkyView (doubles), and the output's bands.
-    HorizonRun run(t, 1, 100.0 + 4.0 * double(products.size()));
+    // their canonical copy and pyramid, a direction's horizons, the normals and components
+    // (doubles), about 58 bytes (measured on 2048^2 with --products svf: 70 bytes in all);
+    // a double per sum of SkyView (skyfactor's two); and the output's bands.
+    const double sum_arrays = double(products.size()) + (sums.skyfactor ? 1.0 : 0.0);
+    HorizonRun run(t, 1, 64.0 + 8.0 * sum_arrays + 4.0 * double(products.size()));
     run.read_for(resolve_directions(run.dem(), t, {}, {}, o.directions));
     Progress progress(t.engine.quiet);
     HorizonOptions options = run.options();
     options.progress = progress.callback();
-    const SkyView view = run.sky_view(o.directions, options);
+    const SkyView view = run.sky_view(o.directions, sums, options);
     progress.finish();
     OutputRaster raster = OutputRaster::float_bands(run.window().width, run.window().height);
     for (const std::string& p : products) {

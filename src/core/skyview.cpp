@@ -49,54 +49,89 @@ double sky_hidden(double horizon_deg, double along, double up) {
     return hidden((90.0 - horizon_deg) * kDeg, std::sin(H), std::cos(H), along, up);
 }
 
-SkyView::SkyView(std::size_t pixels, int directions)
-    : n_(directions), sin_sum_(pixels, 0.0), zenith_sum_(pixels, 0.0), hidden_sum_(pixels, 0.0), up_(pixels, kNaN),
-      band_weight_(pixels, 0.0), band_open_(pixels, 0.0) {
+SkyView::SkyView(std::size_t pixels, int directions, SkySums sums) : n_(directions), sums_(sums) {
     if (directions < 1) throw UsageError("the sky view needs at least one direction");
+    if (sums.svf) sin_sum_.assign(pixels, 0.0);
+    if (sums.openness) zenith_sum_.assign(pixels, 0.0);
+    if (sums.skyfactor) hidden_sum_.assign(pixels, 0.0);
+    if (sums.skyfactor || sums.band) up_.assign(pixels, kNaN);
+    if (sums.band) {
+        band_weight_.assign(pixels, 0.0);
+        band_open_.assign(pixels, 0.0);
+    }
 }
 
+namespace {
+
+/// One direction's horizon H (degrees, NaN: nodata) into a pixel's sums, the ones that exist
+/// (null otherwise): each product's term as the header states it.
+struct PixelSums {
+    double *sin_sum, *zenith_sum, *hidden_sum, *band_weight, *band_open;
+};
+[[gnu::always_inline]] inline void add_direction(double H, double a, double u, const PixelSums& p) {
+    if (p.sin_sum || p.hidden_sum) {
+        const double sin_h = std::sin(H * kDeg), cos_h = std::cos(H * kDeg);
+        if (p.sin_sum) *p.sin_sum += H > 0 || std::isnan(H) ? sin_h : 0.0;  // sin of H clamped at 0; NaN: nodata
+        if (p.hidden_sum) *p.hidden_sum += std::isnan(H) ? kNaN : hidden((90.0 - H) * kDeg, sin_h, cos_h, a, u);
+    }
+    if (p.zenith_sum) *p.zenith_sum += 90.0 - H;
+    if (p.band_weight) {
+        const double w = std::max(0.0, a);  // NaN: no normal, then 0
+        *p.band_weight += w;
+        *p.band_open += w * std::clamp(1.0 - H / kHorizonBandDeg, 0.0, 1.0);  // NaN H: NaN
+    }
+}
+
+double* element(std::vector<double>& v, std::ptrdiff_t i) { return v.empty() ? nullptr : v.data() + i; }
+
+std::vector<float> product(const std::vector<double>& sums, const char* name) {
+    if (sums.empty()) throw Error(std::string("sky view: ") + name + " was not accumulated (SkySums)");
+    return std::vector<float>(sums.size());
+}
+
+}  // namespace
+
 void SkyView::add(const std::vector<float>& horizon, const std::vector<double>& along, const std::vector<double>& up) {
-    const std::size_t n = sin_sum_.size();
-    if (horizon.size() != n || along.size() != n || up.size() != n)
+    const std::size_t n = horizon.size();
+    const std::size_t expected =
+        std::max({sin_sum_.size(), zenith_sum_.size(), hidden_sum_.size(), band_weight_.size()});
+    if (n != expected || along.size() != n || up.size() != n)
         throw Error("sky view: a direction's rasters do not match the pixels");
+    if (added_++ == 0 && !up_.empty()) std::copy(up.begin(), up.end(), up_.begin());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
-        const double H = horizon[std::size_t(i)], a = along[std::size_t(i)], u = up[std::size_t(i)];
-        const double sin_h = std::sin(H * kDeg), cos_h = std::cos(H * kDeg);
-        sin_sum_[std::size_t(i)] += H > 0 || std::isnan(H) ? sin_h : 0.0;  // sin of H clamped at 0; NaN: nodata
-        zenith_sum_[std::size_t(i)] += 90.0 - H;
-        up_[std::size_t(i)] = u;
-        hidden_sum_[std::size_t(i)] += std::isnan(H) ? kNaN : hidden((90.0 - H) * kDeg, sin_h, cos_h, a, u);
-        const double w = std::max(0.0, a);  // NaN: no normal, then 0
-        band_weight_[std::size_t(i)] += w;
-        band_open_[std::size_t(i)] += w * std::clamp(1.0 - H / kHorizonBandDeg, 0.0, 1.0);  // NaN H: NaN
+        const PixelSums p{element(sin_sum_, i), element(zenith_sum_, i), element(hidden_sum_, i),
+                          element(band_weight_, i), element(band_open_, i)};
+        add_direction(horizon[std::size_t(i)], along[std::size_t(i)], up[std::size_t(i)], p);
     }
 }
 
 std::vector<float> SkyView::svf() const {
-    std::vector<float> out(sin_sum_.size());
+    std::vector<float> out = product(sin_sum_, "svf");
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(1.0 - sin_sum_[i] / n_);
     return out;
 }
 
 std::vector<float> SkyView::openness() const {
-    std::vector<float> out(zenith_sum_.size());
+    std::vector<float> out = product(zenith_sum_, "openness");
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(zenith_sum_[i] / n_);
     return out;
 }
 
 std::vector<float> SkyView::skyfactor() const {
-    std::vector<float> out(hidden_sum_.size());
+    std::vector<float> out = product(hidden_sum_, "skyfactor");
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(0.5 * (1.0 + up_[i]) - hidden_sum_[i] / n_);
     return out;
 }
 
+/// Nodata where a direction's horizon is NaN: band_open_ is then NaN (its weight is finite,
+/// 0 without a normal), as the skyfactor's sum is.
 std::vector<float> SkyView::horizon_band() const {
-    std::vector<float> out(band_weight_.size());
+    std::vector<float> out = product(band_open_, "the horizon band");
     for (std::size_t i = 0; i < out.size(); ++i) {
         const double sin_slope = std::sqrt(std::max(0.0, 1.0 - up_[i] * up_[i]));  // NaN up: NaN
         const double open = band_weight_[i] > 0 ? band_open_[i] / band_weight_[i] : 1.0;
-        out[i] = float(std::isnan(hidden_sum_[i]) ? kNaN : sin_slope * open);
+        out[i] = float(std::isnan(band_open_[i]) ? kNaN : sin_slope * open);
     }
     return out;
 }

@@ -105,7 +105,7 @@ SkyView sky_view_at_points(const std::vector<float>& heights, int width, int hei
                            const HorizonOptions& options) {
     if (r.directions < 1) throw UsageError("the sky view needs at least one direction");
     const PlacedPoints placed = place_points(heights, width, height, points);
-    SkyView view(points.size(), r.directions);
+    SkyView view(points.size(), r.directions, r.sums);
     PointNormals normals;
     const HorizonOptions shared = with_workspace(options);
     for (int d = 0; d < r.directions; ++d) {
@@ -138,7 +138,7 @@ SkyView sky_view_at_points(const std::vector<float>& heights, int width, int hei
 SkyView sky_view(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                  const PixelWindow& target, const SkyViewRequest& r, const HorizonOptions& options) {
     if (r.directions < 1) throw UsageError("the sky view needs at least one direction");
-    SkyView view(target.pixel_count(), r.directions);
+    SkyView view(target.pixel_count(), r.directions, r.sums);
     std::vector<double> normals, up(target.pixel_count()), components;
     std::vector<float> horizon;
     const HorizonOptions shared = with_workspace(options);

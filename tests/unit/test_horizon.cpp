@@ -202,6 +202,30 @@ TEST(SkyView, AFlatOpenPixelHasSkyViewOneAndAValleyItsWalls) {
     EXPECT_NEAR(valley.skyfactor()[0], 1.0 - expected_sf, 1e-6);
 }
 
+TEST(SkyView, EachSumKeptAloneGivesTheSameBitsAndTheOthersAreRefused) {
+    const std::vector<float> horizon = {12.5f, -3.0f, NAN, 40.0f, 0.0f};
+    const std::vector<double> along = {0.3, -0.2, 0.1, NAN, 0.0}, up = {0.9, 0.95, 0.99, NAN, 1.0};
+    SkyView all(5, 4), svf(5, 4, {true, false, false, false}), openness(5, 4, {false, true, false, false});
+    SkyView skyfactor(5, 4, {false, false, true, false}), band(5, 4, {false, false, false, true});
+    for (int d = 0; d < 4; ++d) {
+        std::vector<float> h = horizon;
+        for (float& x : h) x += float(d);
+        for (SkyView* v : {&all, &svf, &openness, &skyfactor, &band}) v->add(h, along, up);
+    }
+    const auto same = [](const std::vector<float>& a, const std::vector<float>& b) {
+        return std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+    };
+    EXPECT_TRUE(same(all.svf(), svf.svf()));
+    EXPECT_TRUE(same(all.openness(), openness.openness()));
+    EXPECT_TRUE(same(all.skyfactor(), skyfactor.skyfactor()));
+    EXPECT_TRUE(same(all.horizon_band(), band.horizon_band()));
+    EXPECT_TRUE(std::isnan(band.horizon_band()[2]));  // nodata without the skyfactor's sums too
+    EXPECT_THROW(svf.skyfactor(), Error);
+    EXPECT_THROW(skyfactor.svf(), Error);
+    EXPECT_THROW(band.openness(), Error);
+    EXPECT_THROW(openness.horizon_band(), Error);
+}
+
 /// The real Earth: a located fbm DEM (UTM 31N, 90 m), several lattice blocks.
 Dem utm_dem(int w, int h) {
     Dem dem = dem_around(epsg_projected_keys(32631), 667000.0, 4890000.0, 90.0, 90.0, w, h);
