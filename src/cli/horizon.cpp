@@ -49,6 +49,9 @@ int run_raster(const HorizonCommandOptions& o) {
     Progress progress(t.engine.quiet);
     HorizonOptions options = run.options();
     options.above_ground = o.above_ground;
+    // Directions in turn share the lowered terrain (one block: all of them) and the memory of
+    // the canonical copy and the pyramid, as skyview's do.
+    if (dirs.size() > 1) options.workspace = make_horizon_workspace();
     OutputRaster raster = OutputRaster::float_bands(run.window().width, run.window().height);
     const auto report = progress.callback();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
@@ -101,6 +104,7 @@ int run_points(const HorizonCommandOptions& o) {
     std::vector<GroundPoint> ground;
     for (const PlacedPoint& p : placed) ground.push_back(p.ground);
     HorizonOptions options = run.options();
+    if (dirs.size() > 1) options.workspace = make_horizon_workspace();  // as the raster's directions
     std::vector<std::vector<float>> angles;
     for (const Direction& d : dirs) angles.push_back(run.point_horizons(d, ground, options));
     if (o.format == "pvsyst") {
