@@ -1,6 +1,6 @@
 // `hillshadow series INPUT --date YYYY-MM-DD --step DURATION ...`: the shadows of a day (or of
 // every day of --date-range) every step, and per-pixel sun hours, first and last light, beam,
-// and the sky's diffuse, reflected and global light.
+// and the sky's diffuse, reflected and global light; or, with --time, one instant's irradiances.
 // Every product equals what composing `mask --time` at each sample gives.
 #include <unistd.h>
 
@@ -44,6 +44,8 @@ struct SeriesOptions {
     TileOptions tiles;
     OutputOptions output;  ///< --of and --co; the names come from --outdir or -o
     std::string date, date_range, tz, from, to, step, products = "sunhours,firstlight,lastlight";
+    std::string time;             ///< --time: one instant instead of days
+    bool products_given = false;  ///< --products on the command line (--time's default differs)
     std::string outdir, prefix;
     bool separate = false;
     double above_ground = 0.0;
@@ -183,6 +185,14 @@ private:
     }
 };
 
+/// What a product's band says it is: for one instant, its quantity, unit and time (a day's
+/// products have no description).
+std::string product_description(const std::string& name, const std::string& instant_iso) {
+    if (instant_iso.empty()) return "";
+    if (name == "incidence") return "cosine of the beam's incidence at " + instant_iso;
+    return name + " irradiance, W/m2, at " + instant_iso;
+}
+
 /// One day's products into the batch (committed by the caller when every day is done).
 void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o, const Wanted& w, const DayPlan& day,
              const std::string& prefix, SeriesProgress& progress, int& done, BeamTotals& totals, OutputBatch& batch) {
@@ -212,8 +222,12 @@ void run_day(const ContextGrid& g, const Georef& georef, const SeriesOptions& o,
         else write_raster(prefix + "_masks" + ext, masks, georef, writer(o));
     }
     // The products are handed over to the writer, not copied: 4 bytes a pixel each.
+    const std::string instant_iso = o.time.empty() ? "" : day.sample_iso.front();
     const auto write_product = [&](bool wanted, const std::string& name, std::vector<float>& values) {
-        if (wanted) write_raster(prefix + "_" + name + ext, OutputRaster::floats(width, height, std::move(values)), georef, writer(o));
+        if (!wanted) return;
+        OutputRaster raster = OutputRaster::floats(width, height, std::move(values));
+        if (const std::string d = product_description(name, instant_iso); !d.empty()) raster.band_descriptions.push_back(d);
+        write_raster(prefix + "_" + name + ext, raster, georef, writer(o));
     };
     write_product(w.products.sunhours, "sunhours", r.sunhours);
     write_product(w.products.firstlight, "firstlight", r.firstlight);
@@ -362,13 +376,26 @@ SkySurface sky_surface(const Target& target, const ContextGrid& grid, const Seri
             albedo_values(o.sky.albedo, target.mosaic.input().width, target.mosaic.input().height, in_input)};
 }
 
+/// --time's products: what one instant has (no hours, first or last light); the default is
+/// global. @exception UsageError  a product of days.
+Wanted instant_products(const SeriesOptions& o) {
+    const Wanted w = parse_products(o.products_given ? o.products : "global");
+    if (w.products.sunhours || w.products.firstlight || w.products.lastlight)
+        throw UsageError("--time: sunhours, firstlight and lastlight need a day (--date); one instant gives masks, "
+                         "beam, incidence, diffuse, reflected and global");
+    return w;
+}
+
 int run_series_command(const SeriesOptions& o) {
-    Wanted w = parse_products(o.products);
+    const bool instant = !o.time.empty();
+    Wanted w = instant ? instant_products(o) : parse_products(o.products);
     if (w.products.any_sky() && !o.dni.empty())
         throw UsageError("diffuse, reflected and global need the sky's diffuse light: give --irradiance (ghi, dni, dhi) "
                          "or the clear sky, not --dni");
-    const DayWindow window = parse_day_window(o.step, o.from, o.to);
-    const std::vector<CivilDate> dates = dates_of(o);
+    // One instant: a day window of one sample (one mask at most in memory).
+    const double instant_unix = instant ? parse_time(o.time, o.tz).unix_seconds : 0.0;
+    const DayWindow window = instant ? DayWindow{86400.0, 0, 0} : parse_day_window(o.step, o.from, o.to);
+    const std::vector<CivilDate> dates = instant ? std::vector<CivilDate>{CivilDate{}} : dates_of(o);
     validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
     const std::string prefix = output_prefix(o);
     prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
@@ -380,7 +407,11 @@ int run_series_command(const SeriesOptions& o) {
     if (earth && !(o.sun.lat && o.sun.lon)) sun.window_places = window_places(target.mosaic.input(), target.mosaic.extent());
     std::vector<DayPlan> days;
     int total = 0;
-    for (const CivilDate& d : dates) {
+    if (instant) {
+        days.push_back(plan_instant(instant_unix, sun));
+        total = 1;
+    }
+    for (const CivilDate& d : instant ? std::vector<CivilDate>{} : dates) {
         days.push_back(plan_day(d, window.from_minutes, window.to_minutes, window.step_seconds, sun));
         total += int(days.back().samples.size());
         check_sample_count(std::size_t(total), o.step);
@@ -446,14 +477,19 @@ Command setup_series(CLI::App& parent) {
     auto* date = app->add_option("--date", o->date, "The day, YYYY-MM-DD (local to --tz)");
     auto* range = app->add_option("--date-range", o->date_range, "Every day FROM..TO (YYYY-MM-DD..YYYY-MM-DD)");
     date->excludes(range);
+    auto* time = app->add_option("--time", o->time,
+                                 "One instant instead of days, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with "
+                                 "--tz: beam, incidence, diffuse, reflected, global in W/m2 (default products: global)");
     app->add_option("--tz", o->tz, "IANA time zone of the day and clock times (default: UTC)");
-    app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM or window)");
-    app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
-    app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s")->required();
-    app->add_option("--products", o->products,
-                    "Comma-separated: masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, reflected, global")
-        ->capture_default_str();
-    app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
+    auto* from = app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM or window)");
+    auto* to = app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
+    auto* step = app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s (required with --date or --date-range)");
+    auto* products = app->add_option("--products", o->products,
+                                     "Comma-separated: masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, "
+                                     "reflected, global")
+                         ->capture_default_str();
+    auto* separate = app->add_flag("--separate", o->separate, "masks: one file per step, PREFIX_HHMM.tif, instead of one multi-band file");
+    time->excludes(date)->excludes(range)->excludes(from)->excludes(to)->excludes(step)->excludes(separate);
     auto* outdir = app->add_option("--outdir", o->outdir, "Write DIR/<input stem>_<product>.tif (DIR is created when missing)");
     auto* prefix = app->add_option("-o,--prefix", o->prefix, "Write PREFIX_<product>.tif (its folder is created when missing)");
     outdir->excludes(prefix);
@@ -469,10 +505,11 @@ Command setup_series(CLI::App& parent) {
     add_light_options(app, o->light);
     add_engine_options(app, o->engine);
     add_tile_options(app, o->tiles);
-    app->callback([app, date, range, outdir, prefix] {
-        if (date->count() + range->count() == 0) throw CLI::RequiredError("--date or --date-range");
+    app->callback([o, date, range, time, step, products, outdir, prefix] {
+        if (time->count() + date->count() + range->count() == 0) throw CLI::RequiredError("--date, --date-range or --time");
+        if (time->count() == 0 && step->count() == 0) throw CLI::RequiredError("--step");
         if (outdir->count() + prefix->count() == 0) throw CLI::RequiredError("--outdir or -o");
-        (void)app;
+        o->products_given = products->count() > 0;
     });
     return {app, [o] { return run_series_command(*o); }};
 }

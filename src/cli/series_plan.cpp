@@ -202,6 +202,17 @@ SunWindow earth_window(const CivilDate& date, const SunContext& sun, double step
     return hull;
 }
 
+/// The sample at t (its sun, clock time and ISO name) appended to the day.
+void append_sample(DayPlan& day, const SampleTime& t, const SunContext& sun) {
+    const LightParams lp = light_at(t.unix_seconds, sun);
+    SeriesSample sample{t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, day.date, sun.tz), canonical_light(lp)};
+    sample.grid_azimuth_deg = lp.azimuth_deg;
+    sample.altitude_deg = lp.altitude_deg;
+    day.samples.push_back(sample);
+    day.sample_params.push_back(lp);
+    day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
+}
+
 }  // namespace
 
 DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, const std::optional<int>& to_minutes,
@@ -227,15 +238,19 @@ DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, 
     day.to_unix = std::round(day.to_unix);
     if (day.to_unix < day.from_unix)
         throw UsageError("the window of " + iso_date(date) + " ends before it starts (--from/--to)");
-    for (const SampleTime& t : sample_times(day.from_unix, day.to_unix, step_seconds)) {
-        const LightParams lp = light_at(t.unix_seconds, sun);
-        SeriesSample sample{t.unix_seconds, t.weight_hours, clock_hours(t.unix_seconds, date, sun.tz), canonical_light(lp)};
-        sample.grid_azimuth_deg = lp.azimuth_deg;
-        sample.altitude_deg = lp.altitude_deg;
-        day.samples.push_back(sample);
-        day.sample_params.push_back(lp);
-        day.sample_iso.push_back(format_iso(t.unix_seconds, offset_at(t.unix_seconds, sun.tz)));
-    }
+    for (const SampleTime& t : sample_times(day.from_unix, day.to_unix, step_seconds)) append_sample(day, t, sun);
+    return day;
+}
+
+DayPlan plan_instant(double unix_seconds, const SunContext& sun) {
+    DayPlan day;
+    const double t = std::round(unix_seconds);  // whole seconds, as a day's samples
+    day.date = local_date(t, offset_at(t, sun.tz));
+    day.from_unix = day.to_unix = t;
+    day.window_note = "the instant of --time";
+    // An hour's weight: an irradiance of E W/m2 held for an hour is E Wh/m2, so the sums of
+    // beam, diffuse, reflected and global are the instant's irradiances in W/m2.
+    append_sample(day, {t, 1.0}, sun);
     return day;
 }
 

@@ -78,6 +78,11 @@ struct DayPlan {
 DayPlan plan_day(const CivilDate& date, const std::optional<int>& from_minutes, const std::optional<int>& to_minutes,
                  double step_seconds, const SunContext& sun);
 
+/// One instant (series --time): a single sample at unix_seconds (rounded to whole seconds)
+/// weighing one hour, so that the sums of irradiance are W/m2; the date is the instant's own,
+/// local to the sun context's tz.
+DayPlan plan_instant(double unix_seconds, const SunContext& sun);
+
 /// The sun context of a run over a DEM (series, points): the place (--lat/--lon, else the DEM
 /// centre), its height, the convergence, refraction, tz and the ground pixel sizes. -v reports
 /// it, naming `command`. @exception UsageError  a DEM that cannot be located without --lat/--lon.

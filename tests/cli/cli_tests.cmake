@@ -135,6 +135,9 @@ add_test(NAME cli.horizon_skyview COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/
          ${HILLSHADOW_SHARED_DEM_DIR})
 add_test(NAME cli.plateau_sunrise COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/plateau_sunrise.py ${HS} ${OUT})
 add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
+# series --time: one instant's irradiances (W/m2) equal the day series' one-hour sample at
+# that instant pixel for pixel, real Earth and flat; its mask equals mask --time.
+add_test(NAME cli.series_instant COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_instant.sh ${HS} ${SAMPLE} ${OUT})
 # The sky's light (diffuse, reflected, global) against pvlib's plane-of-array models on planes,
 # a plain and a V-valley; time stamps; bad rows. pvlib is the test-only oracle that
 # scripts/install-deps.sh puts in .oracle-venv (the test fails, never skips, without it).

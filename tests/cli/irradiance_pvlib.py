@@ -15,7 +15,9 @@ plane-of-array models of photovoltaic practice, on terrain that casts no shadow:
    rasters; a bad row and a gap name their lines;
  * --albedo FILE scales the reflected light; a raster of another size is refused; three
    columns that break the closure are reported;
- * --date-range writes each day's products and their totals.
+ * --date-range writes each day's products and their totals;
+ * one instant (--time) gives the irradiances themselves, W/m2, equal to pvlib's at that
+   instant within the same tolerances.
 The samples with the sun at or below the horizon bring nothing (hillshadow's convention, as
 r.sun), so pvlib's sums run over the samples with the sun above it.
 usage: irradiance_pvlib.py HILLSHADOW OUT_DIR"""
@@ -114,8 +116,9 @@ def samples():
     return times, weights
 
 
-def pvlib_sums(tilt, azimuth, model, lat, lon, albedo=0.2):
-    times, weights = samples()
+def pvlib_sums(tilt, azimuth, model, lat, lon, albedo=0.2, instants=None):
+    """pvlib's sums over the samples; over `instants` (each weighing one hour), their W/m2."""
+    times, weights = samples() if instants is None else (instants, np.ones(len(instants)))
     sp = pvlib.solarposition.get_solarposition(times, lat, lon, altitude=0.0, pressure=PRESSURE * 100.0,
                                                temperature=TEMPERATURE, delta_t=DELTA_T, method="nrel_numpy")
     zen, az = sp["apparent_zenith"].to_numpy(), sp["azimuth"].to_numpy()
@@ -260,5 +263,20 @@ for p in ("diffuse", "reflected", "global"):
     total = centre(os.path.join(out, f"range_{p}.tif"))
     if not (abs(total - sum(days)) <= 1e-6 * total and min(days) > 0):
         fail(f"--date-range {p}: total {total} against the days' {days}")
+
+# 8. One instant (series --time): the irradiances themselves, W/m2, against pvlib's at that
+# instant, a morning and an afternoon one, on a plane facing south-east.
+t35 = math.tan(math.radians(35.0))
+facing = make_dem("instant_plane", lambda e, n: -t35 * (e * math.sin(math.radians(120.0)) + n * math.cos(math.radians(120.0))))
+for stamp in ("2026-06-21T07:40:00Z", "2026-06-21T14:30:00Z"):
+    for model, tolerance in TOLERANCE.items():
+        prefix = os.path.join(out, f"instant_{stamp[11:13]}_{model}")
+        r = run("series", facing, "--time", stamp, "--flat-earth", "--products", "beam,diffuse,reflected,global",
+                "--diffuse-model", model, "--irradiance", utc_csv, "--delta-t", str(DELTA_T), "-o", prefix, "-v", "-q")
+        got = {p: centre(f"{prefix}_{p}.tif") for p in ("beam", "diffuse", "reflected", "global")}
+        lat, lon, _, gx, _ = place(r.stderr)
+        tilt = math.degrees(math.atan(t35 * PX / gx))
+        want = pvlib_sums(tilt, 120.0, model, lat, lon, instants=pd.DatetimeIndex([stamp]))
+        compare(f"instant {stamp} slope 35 aspect 120 {model} (W/m2)", got, want, tolerance)
 
 sys.exit(1 if failures else 0)
