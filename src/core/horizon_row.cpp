@@ -271,6 +271,12 @@ inline float highest_of(const float* c, int count) {
 /// Lines top .. bottom (absolute, toward the light) sampled for the listed points: the steps of
 /// grid_point_horizon on lines it does not skip.
 void sample_lines(const RowWalk& r, int top, int bottom, const int* list, std::size_t count) {
+    // The lines are far from the row, mostly out of the caches: ask for every cell the loops
+    // below will read first, so that the misses overlap instead of following one another.
+    for (int vs = top; vs >= bottom; --vs) {
+        const float* row = r.g.row(vs) - r.steps.shift[std::size_t(r.v - vs)] + r.u0;
+        for (std::size_t n = 0; n < count; ++n) __builtin_prefetch(row + list[n]);
+    }
     for (int vs = top; vs >= bottom; --vs) {
         const int d = r.v - vs;
         const float* row = r.g.row(vs);
@@ -348,6 +354,12 @@ void walk_run(const RowWalk& r, int j, int b, std::size_t count, std::vector<int
         if (run.j == r.pyramid.first_level) {
             sample_lines(r, ((run.b + 1) << run.j) - 1, run.b << run.j, buf.data() + run.end, kept);
             continue;
+        }
+        // The halves' rows are tested next, for these points: ask for their cells now (as
+        // sample_lines does for its lines).
+        for (const int half : {2 * run.b + 1, 2 * run.b}) {
+            const float* cols = r.pyramid.row(run.j - 1, half) + r.centre0 + r.columns.first;
+            for (std::size_t n = run.end; n < run.end + kept; ++n) __builtin_prefetch(cols + buf[n]);
         }
         runs.push_back({run.j - 1, 2 * run.b, run.end, run.end + kept});      // the far half, after
         runs.push_back({run.j - 1, 2 * run.b + 1, run.end, run.end + kept});  // the near half
