@@ -159,6 +159,13 @@ PointEngine point_engine(const std::string& name) {
     return PointEngine::Auto;
 }
 
+/// The shadow column of a state: 1 shadow, 0 lit, empty (null) for nodata.
+Cell state_cell(std::uint8_t s) {
+    if (s == kMaskNodata) return {"shadow", "", "null"};
+    const std::string v = s == kMaskShadow ? "1" : "0";
+    return {"shadow", v, v};
+}
+
 /// --time: one shadow state per point.
 std::string run_instant(const PointsOptions& o, const Dem& dem, const PointFile& file,
                         const std::vector<PlacedPoint>& placed) {
@@ -180,8 +187,7 @@ std::string run_instant(const PointsOptions& o, const Dem& dem, const PointFile&
     Table table(o.format == "jsonl");
     for (std::size_t i = 0; i < placed.size(); ++i) {
         Row row = point_cells(file.points[i], placed[i], engine.status()[i]);
-        const std::uint8_t s = states[i];
-        row.push_back(s == kMaskNodata ? Cell{"shadow", "", "null"} : Cell{"shadow", s == kMaskShadow ? "1" : "0", s == kMaskShadow ? "1" : "0"});
+        row.push_back(state_cell(states[i]));
         table.add(row);
     }
     return table.str();
@@ -196,9 +202,16 @@ std::vector<CivilDate> dates_of(const PointsOptions& o) {
 
 /// Bounds of a run, as series.
 
+/// The days of --date / --date-range, or the one instant of --time with --products (a sample
+/// weighing an hour: its sums are W/m2, as series --time's).
 std::vector<DayPlan> plan_days(const PointsOptions& o, const SunContext& sun, const SkySource& source) {
-    const DayWindow window = parse_day_window(o.step, o.from, o.to);
     std::vector<DayPlan> days;
+    if (!o.sun.time.empty()) {
+        days.push_back(plan_instant(parse_time(o.sun.time, o.sun.tz).unix_seconds, sun));
+        set_dni(days, source);
+        return days;
+    }
+    const DayWindow window = parse_day_window(o.step, o.from, o.to);
     std::size_t total = 0;
     for (const CivilDate& d : dates_of(o)) {
         days.push_back(plan_day(d, window.from_minutes, window.to_minutes, window.step_seconds, sun));
@@ -236,7 +249,8 @@ SkySurface point_sky_surface(const PointsOptions& o, const Dem& dem, const std::
     return s;
 }
 
-/// --date / --date-range: per point and day, the --products columns.
+/// --date / --date-range: per point and day, the --products columns; --time with --products:
+/// per point the instant, its shadow state and the products' irradiances (W/m2).
 std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& file,
                      const std::vector<PlacedPoint>& placed) {
     SunContext sun = sun_context(dem, o.input, o.sun, o.light, o.engine, o.sun.tz, "points");
@@ -274,22 +288,28 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
     const PointShadowEngine probe(dem.heights, dem.width, dem.height, ground, shadow_options(o.engine), PointEngine::RayCast);
     Table table(o.format == "jsonl");
     const std::size_t n = placed.size();
+    const bool instant = !o.sun.time.empty();
     for (const DayPlan& day : days) {
         if (day.samples.empty()) warn(o.engine, iso_date(day.date) + ": no sample (" + day.window_note + ")");
         const PointSeriesResult r =
             run_point_series(dem.heights, dem.width, dem.height, ground, day.samples, sun.base, shadow_options(o.engine),
-                             point_engine(o.engine_name), o.timeline, &products);
+                             point_engine(o.engine_name), o.timeline || instant, &products);
         const std::vector<double>* columns[] = {&r.sunhours, &r.firstlight, &r.lastlight, &r.beam,
                                                 &r.diffuse, &r.reflected, &r.global};
         for (std::size_t i = 0; i < n; ++i) {
             Row row = point_cells(file.points[i], placed[i], probe.status()[i]);
-            row.push_back(text_cell("date", iso_date(day.date)));
+            if (instant) {
+                row.push_back(text_cell("time", day.sample_iso.front()));
+                row.push_back(state_cell(r.timeline[i]));
+            } else {
+                row.push_back(text_cell("date", iso_date(day.date)));
+            }
             for (std::size_t k = 0; k < wanted.size(); ++k)
                 if (wanted[k]) row.push_back(number_cell(kDayProducts[k], (*columns[k])[i], kProductDigits));
             std::vector<std::uint8_t> timeline;
             if (o.timeline)
                 for (std::size_t k = 0; k < day.samples.size(); ++k) timeline.push_back(r.timeline[k * n + i]);
-            table.add(row, o.timeline ? &timeline : nullptr, o.timeline ? &day.sample_iso : nullptr);
+            table.add(row, o.timeline && !instant ? &timeline : nullptr, o.timeline && !instant ? &day.sample_iso : nullptr);
         }
     }
     return table.str();
@@ -298,11 +318,14 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
 int run_points_command(const PointsOptions& o) {
     const bool instant = !o.sun.time.empty();
     if (!instant && o.step.empty()) throw UsageError("--step is required with --date or --date-range");
-    if (instant && (!o.step.empty() || o.timeline || !o.from.empty() || !o.to.empty() || !o.dni.empty() ||
-                    !o.sky.irradiance.empty() || o.products_given))
-        throw UsageError("--step, --from, --to, --dni, --irradiance, --products and --timeline go with --date or "
-                         "--date-range, not --time");
+    if (instant && (!o.step.empty() || o.timeline || !o.from.empty() || !o.to.empty()))
+        throw UsageError("--step, --from, --to and --timeline go with --date or --date-range, not --time");
+    if (instant && !o.products_given && (!o.dni.empty() || !o.sky.irradiance.empty()))
+        throw UsageError("--time: --dni and --irradiance go with --products (beam, diffuse, reflected, global)");
     const std::vector<bool> wanted = day_products(o.products);
+    if (instant && o.products_given && (wanted[0] || wanted[1] || wanted[2]))
+        throw UsageError("--time: sunhours, firstlight and lastlight need a day (--date); one instant gives beam, "
+                         "diffuse, reflected and global");
     if ((wanted[4] || wanted[5] || wanted[6]) && !o.dni.empty())
         throw UsageError("diffuse, reflected and global need the sky's diffuse light: give --irradiance (ghi, dni, dhi) "
                          "or the clear sky, not --dni");
@@ -311,7 +334,9 @@ int run_points_command(const PointsOptions& o) {
     Target target = open_target(o.input, TileOptions{});
     const Dem& dem = target.dem;
     const std::vector<PlacedPoint> placed = place_points(dem, file, o.above_ground);
-    const std::string text = instant ? run_instant(o, dem, file, placed) : run_days(o, dem, file, placed);
+    // --time alone: the shadow states; with --products, the instant's irradiances too.
+    const std::string text =
+        instant && !o.products_given ? run_instant(o, dem, file, placed) : run_days(o, dem, file, placed);
     write_table(text, o.output);
     return 0;
 }
@@ -346,7 +371,8 @@ Command setup_points(CLI::App& parent) {
                     ->check(CLI::ExistingFile);
     auto* products = app->add_option("--products", o->products,
                                      "Day columns, comma-separated: sunhours, firstlight, lastlight, beam, diffuse, "
-                                     "reflected, global (written in that order)")
+                                     "reflected, global (written in that order); with --time: beam, diffuse, reflected, "
+                                     "global, W/m2")
                          ->capture_default_str();
     add_sky_options(app, o->sky, dni);
     app->add_option("-o,--output", o->output, "Write the table to FILE (atomically) instead of standard output");

@@ -62,6 +62,32 @@ assert all(r["status"] == "ok" for r in rows)
 sys.exit(1 if bad else 0)
 EOF
 
+# One instant with --products: the irradiances (W/m2) equal series --time's rasters, the
+# shadow column mask --time's.
+t=2026-06-21T07:30
+sky=(--tz America/New_York --linke 3.5 --directions 8)
+"$hs" series "$dem" --time $t "${sky[@]}" --products beam,diffuse,reflected,global -o "$out/i" -q
+"$hs" points "$dem" "$out/pts.csv" --time $t "${sky[@]}" --products beam,diffuse,reflected,global -o "$out/instant_w.csv" -q
+"$hs" mask "$dem" "$out/mi.tif" --time $t --tz America/New_York -q
+for p in beam diffuse reflected global; do gdallocationinfo -valonly "$out/i_$p.tif" <"$out/pts.csv.pix" >"$out/i_$p.txt"; done
+gdallocationinfo -valonly "$out/mi.tif" <"$out/pts.csv.pix" >"$out/i_mask.txt"
+python3 - "$out" <<'EOF'
+import csv, math, struct, sys
+out = sys.argv[1]
+f32 = lambda t: struct.unpack("f", struct.pack("f", float(t) if t.strip() not in ("", "nan", "-nan") else float("nan")))[0]
+rows = list(csv.DictReader(open(out + "/instant_w.csv")))
+bad = 0
+for p in ("beam", "diffuse", "reflected", "global"):
+    ref = [f32(l) for l in open("%s/i_%s.txt" % (out, p))]
+    diff = [k for k, r in enumerate(rows) if not (f32(r[p]) == ref[k] or (math.isnan(ref[k]) and math.isnan(f32(r[p]))))]
+    print("instant %s: %d of %d points differ from series --time's raster" % (p, len(diff), len(rows)))
+    bad += len(diff)
+mask = [int(float(l)) for l in open(out + "/i_mask.txt")]
+diff = [k for k, r in enumerate(rows) if int(r["shadow"]) != mask[k] or r["time"] != "2026-06-21T07:30:00-04:00"]
+print("instant shadow and time: %d of %d points differ (%d in shadow)" % (len(diff), len(rows), sum(mask)))
+sys.exit(1 if bad + len(diff) else 0)
+EOF
+
 # A measured series (GHI and DHI stamped in UTC, DNI by closure: the same at every height, one
 # value per frame) with Hay-Davies: the points still equal the rasters bit for bit.
 python3 - "$out/sky.csv" <<'EOF'
