@@ -124,8 +124,9 @@ std::vector<float> earth_horizon_at_points(const std::vector<float>& heights, in
                                            int grid_y0, const std::vector<GroundPoint>& points,
                                            const std::vector<EarthFrame>& frames, const HorizonOptions& options);
 
-/// Which of SkyView's products a sky view accumulates (each costs two doubles of memory per
-/// pixel and a pass over them per direction; the horizon band two sums).
+/// Which of SkyView's products a sky view accumulates: each keeps a double per pixel (the
+/// horizon band two), updated in every direction, and skyfactor and the band share the up
+/// components (one more).
 struct SkySums {
     bool svf = true, openness = true, skyfactor = true, band = true;
 };
@@ -149,7 +150,6 @@ public:
 private:
     int n_;
     int added_ = 0;
-    SkySums sums_;
     std::vector<double> sin_sum_, zenith_sum_, hidden_sum_, up_, band_weight_, band_open_;
 };
 

@@ -395,12 +395,13 @@ int run_series_command(const SeriesOptions& o) {
     // One instant: a day window of one sample (one mask at most in memory).
     const double instant_unix = instant ? parse_time(o.time, o.tz).unix_seconds : 0.0;
     const DayWindow window = instant ? DayWindow{86400.0, 0, 0} : parse_day_window(o.step, o.from, o.to);
-    const std::vector<CivilDate> dates = instant ? std::vector<CivilDate>{CivilDate{}} : dates_of(o);
+    const std::vector<CivilDate> dates = instant ? std::vector<CivilDate>{} : dates_of(o);
+    const bool several_days = dates.size() > 1;  // a date range: each day's files and the totals
     validate_creation_options(o.output.creation_options, resolve_output_format(o.output.format, "x" + extension(o)));
     const std::string prefix = output_prefix(o);
     prepare_output_folder(prefix, first_output(prefix, w, extension(o)));
     Target target =
-        open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, dates.size() > 1));
+        open_target(o.input, o.tiles, series_bytes_per_pixel(w, window, o.separate, several_days));
     SunContext sun = sun_context(target.dem, o.input, o.sun, o.light, o.engine, o.tz, "series");
     const std::optional<EarthDays> earth =
         earth_days(target.mosaic.input(), target.window, o.sun, o.input, o.light, sun.base, o.tiles.max_distance);
@@ -411,7 +412,7 @@ int run_series_command(const SeriesOptions& o) {
         days.push_back(plan_instant(instant_unix, sun));
         total = 1;
     }
-    for (const CivilDate& d : instant ? std::vector<CivilDate>{} : dates) {
+    for (const CivilDate& d : dates) {
         days.push_back(plan_day(d, window.from_minutes, window.to_minutes, window.step_seconds, sun));
         total += int(days.back().samples.size());
         check_sample_count(std::size_t(total), o.step);
@@ -459,10 +460,10 @@ int run_series_command(const SeriesOptions& o) {
     // All or nothing: every product of every day is renamed into place together, at the end.
     OutputBatch batch;
     for (const DayPlan& day : days) {
-        const std::string day_prefix = dates.size() > 1 ? prefix + "_" + compact_date(day.date) : prefix;
+        const std::string day_prefix = several_days ? prefix + "_" + compact_date(day.date) : prefix;
         run_day(grid, target.dem.georef, o, w, day, day_prefix, progress, done, totals, batch);
     }
-    if (dates.size() > 1 && beam) write_range_totals(grid, target.dem.georef, o, w, totals, prefix, batch);
+    if (several_days && beam) write_range_totals(grid, target.dem.georef, o, w, totals, prefix, batch);
     batch.commit();
     return 0;
 }
@@ -480,7 +481,7 @@ Command setup_series(CLI::App& parent) {
     auto* time = app->add_option("--time", o->time,
                                  "One instant instead of days, ISO 8601: 2026-06-21T08:30[:ss][Z|+hh:mm], or local with "
                                  "--tz: beam, incidence, diffuse, reflected, global in W/m2 (default products: global)");
-    app->add_option("--tz", o->tz, "IANA time zone of the day and clock times (default: UTC)");
+    app->add_option("--tz", o->tz, "IANA time zone of the day, the clock times and --time (default: UTC)");
     auto* from = app->add_option("--from", o->from, "Start, local HH:MM (default: sunrise at the centre of the DEM or window)");
     auto* to = app->add_option("--to", o->to, "End, local HH:MM (default: sunset at the centre of the DEM or window)");
     auto* step = app->add_option("--step", o->step, "Time between samples: 10m, 15min, 1h, 90s (required with --date or --date-range)");

@@ -49,7 +49,7 @@ double sky_hidden(double horizon_deg, double along, double up) {
     return hidden((90.0 - horizon_deg) * kDeg, std::sin(H), std::cos(H), along, up);
 }
 
-SkyView::SkyView(std::size_t pixels, int directions, SkySums sums) : n_(directions), sums_(sums) {
+SkyView::SkyView(std::size_t pixels, int directions, SkySums sums) : n_(directions) {
     if (directions < 1) throw UsageError("the sky view needs at least one direction");
     if (sums.svf) sin_sum_.assign(pixels, 0.0);
     if (sums.openness) zenith_sum_.assign(pixels, 0.0);
