@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Seamless tiles: a DEM cut into tiles, each tile computed with the tile folder (or a VRT of it)
 # as --context, mosaicked with gdalbuildvrt, equals the run on the whole mosaic bit for bit —
-# for mask, relief (with and without -compute_edges, multidirectional) and every series
+# for mask, relief (with and without -compute_edges, multidirectional) and every series (a day, one --time)
 # product; --srcwin and --projwin equal the cropped whole run; every output keeps its target's
 # georeferencing (gdalinfo). Lights are fixed (grid azimuth, --pixel-size --force-pixel-size,
 # series at a given --lat/--lon/--convergence) so that every tile uses the whole run's light.
@@ -129,6 +129,23 @@ for p in masks sunhours firstlight lastlight beam incidence diffuse reflected gl
   same_pixels "$out/earth_$p.vrt" "$out/whole_earth_$p.tif" || fail "real-Earth series $p: the tiled mosaic differs from the whole run"
 done
 echo "ok: real-Earth series masks, sunhours, firstlight, lastlight, beam, incidence, diffuse, reflected, global ($(gdalinfo "$out/whole_earth_masks.tif" | grep -c '^Band ') samples)"
+
+# One instant's irradiances (series --time, W/m2) at a low morning sun, the day's third sample
+# (wherever the DEM is): the same.
+when=$(gdalinfo "$out/whole_earth_masks.tif" | grep -A1 '^Band 3 ' | sed -n 's/.*Description = //p')
+instant=(--time "$when" --directions 3 --products masks,beam,incidence,diffuse,reflected,global)
+"$hs" series "$out/whole.tif" -o "$out/whole_instant" "${instant[@]}" -q
+rm -rf "$out/instant"; mkdir -p "$out/instant"
+for t in "${tiles[@]}"; do
+  "$hs" series "$t" -o "$out/instant/$(basename "$t" .tif)" "${instant[@]}" -q --context "$out/tiles.vrt" || fail "series --time failed on $t"
+done
+for p in masks beam incidence diffuse reflected global; do
+  gdalbuildvrt -q -overwrite "$out/instant_$p.vrt" "$out"/instant/*_$p.tif
+  same_pixels "$out/instant_$p.vrt" "$out/whole_instant_$p.tif" || fail "series --time $p: the tiled mosaic differs from the whole run"
+done
+lit=$(gdalinfo -stats "$out/whole_instant_beam.tif" | sed -n 's/.*STATISTICS_MAXIMUM=//p')
+awk -v m="$lit" 'BEGIN { exit !(m > 0) }' || fail "series --time $when: no beam anywhere (the sun should be up)"
+echo "ok: real-Earth series --time $when masks, beam, incidence, diffuse, reflected, global (beam up to $lit W/m2)"
 
 # --srcwin and --projwin: a window of the whole DEM, the rest of it as context.
 read -r X0 Y0 WW WH <<<"$((W / 3 + 1)) $((H / 4 + 3)) $((W / 3)) $((H / 2))"
