@@ -15,6 +15,10 @@ using namespace horizon_walk;
 
 namespace {
 
+/// A cell index clamped into a row of W cells: where a prefetch may point (a ray that leaves
+/// the map asks for its row's edge, never outside the grid).
+inline std::ptrdiff_t cell_in_row(std::int64_t u, int W) { return std::ptrdiff_t(std::clamp<std::int64_t>(u, 0, W - 1)); }
+
 /// The largest aligned run of lines from vs = v - d in which no sample of the ray can reach
 /// its band (0: none), from the sheared columns [lo, hi] the ray stays in. `reach` carries the
 /// level to try first between calls: one above the last run skipped (a ray that could not
@@ -274,8 +278,9 @@ void sample_lines(const RowWalk& r, int top, int bottom, const int* list, std::s
     // The lines are far from the row, mostly out of the caches: ask for every cell the loops
     // below will read first, so that the misses overlap instead of following one another.
     for (int vs = top; vs >= bottom; --vs) {
-        const float* row = r.g.row(vs) - r.steps.shift[std::size_t(r.v - vs)] + r.u0;
-        for (std::size_t n = 0; n < count; ++n) __builtin_prefetch(row + list[n]);
+        const float* row = r.g.row(vs);
+        const std::int64_t first = std::int64_t(r.u0) - r.steps.shift[std::size_t(r.v - vs)];
+        for (std::size_t n = 0; n < count; ++n) __builtin_prefetch(row + cell_in_row(first + list[n], r.g.W));
     }
     for (int vs = top; vs >= bottom; --vs) {
         const int d = r.v - vs;
@@ -417,10 +422,16 @@ void horizon_row(const CanonicalGrid& g, const ShearedPyramid& pyramid, const Li
     near.floor.resize(n);
     near.second.assign(n, -INFINITY);
     for (int u = u0; u < u1; ++u) near.w[std::size_t(u - u0)] = double(cells[u]) + above_ground;
-    near_lines(g, steps, v, u0, u1, near);
-    const int lines = near_line_count(v);
     thread_local RowMemo memo;
     const bool memo_usable = memo.follows(g, v, u0, u1);
+    // The seeds' samples lie on far lines: asked for before the near lines, they arrive while
+    // those are computed.
+    if (memo_usable)
+        for (int u = u0; u < u1; ++u)
+            if (const int l = memo.at(u - steps.shift[1]); l >= 0 && l < v)
+                __builtin_prefetch(g.row(l) + cell_in_row(u - steps.shift[std::size_t(v - l)], g.W));
+    near_lines(g, steps, v, u0, u1, near);
+    const int lines = near_line_count(v);
     thread_local std::vector<int> walkers;
     walkers.clear();
     double* floor = near.floor.data();
