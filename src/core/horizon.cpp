@@ -13,28 +13,38 @@ namespace {
 
 using namespace horizon_walk;
 
-MaxPyramid::Level first_level(const CanonicalGrid& g) {
-    MaxPyramid::Level l{(g.W + 1) / 2, (g.N + 1) / 2, {}};
-    l.max.assign(std::size_t(l.W) * std::size_t(l.N), -INFINITY);
+/// Level 1 into l (its memory reused) and, per line, the highest valid cell into row_max: one
+/// pass over the grid, its lines in parallel.
+void first_level(const CanonicalGrid& g, MaxPyramid::Level& l, std::vector<float>& row_max) {
+    l.W = (g.W + 1) / 2;
+    l.N = (g.N + 1) / 2;
+    l.max.resize(std::size_t(l.W) * std::size_t(l.N));
+    row_max.resize(std::size_t(g.N));
 #pragma omp parallel for schedule(static)
-    for (int bv = 0; bv < l.N; ++bv)
+    for (int bv = 0; bv < l.N; ++bv) {
+        float* out = l.max.data() + std::size_t(bv) * std::size_t(l.W);
+        std::fill(out, out + l.W, -INFINITY);
         for (int v = 2 * bv; v < std::min(g.N, 2 * bv + 2); ++v) {
             const float* row = g.row(v);
-            float* out = l.max.data() + std::size_t(bv) * std::size_t(l.W);
-            for (int u = 0; u < g.W; ++u) out[u / 2] = higher(out[u / 2], row[u]);
+            float highest = -INFINITY;
+            for (int u = 0; u < g.W; ++u) {
+                out[u / 2] = higher(out[u / 2], row[u]);
+                highest = higher(highest, row[u]);
+            }
+            row_max[std::size_t(v)] = highest;
         }
-    return l;
+    }
 }
 
-MaxPyramid::Level next_level(const MaxPyramid::Level& below) {
-    MaxPyramid::Level l{(below.W + 1) / 2, (below.N + 1) / 2, {}};
+void next_level(const MaxPyramid::Level& below, MaxPyramid::Level& l) {
+    l.W = (below.W + 1) / 2;
+    l.N = (below.N + 1) / 2;
     l.max.assign(std::size_t(l.W) * std::size_t(l.N), -INFINITY);
     for (int v = 0; v < below.N; ++v)
         for (int u = 0; u < below.W; ++u) {
             float& m = l.max[std::size_t(v / 2) * std::size_t(l.W) + std::size_t(u / 2)];
             m = higher(m, below.at(u, v));
         }
-    return l;
 }
 
 /// The highest cell that the samples of lines [vs - 2^j + 1, vs] can read, from level j:
@@ -50,27 +60,51 @@ float run_bound(const MaxPyramid::Level& level, int j, const QueryPoint& P, doub
     return m;
 }
 
-/// Per line v, the highest valid cell of lines 0 .. v (-inf for none).
+/// Each line's highest valid cell made the highest of lines 0 .. v (-inf for none).
+void running_max(std::vector<float>& row_max) {
+    float running = -INFINITY;
+    for (float& m : row_max) m = running = higher(running, m);
+}
+
+/// Per line v, the highest valid cell of lines 0 .. v: the lines' own in parallel, then their
+/// running maximum (the same floats in any order: a maximum is exact).
 std::vector<float> lines_up_to(const CanonicalGrid& g) {
     std::vector<float> up_to(std::size_t(g.N));
-    float running = -INFINITY;
+#pragma omp parallel for schedule(static)
     for (int v = 0; v < g.N; ++v) {
         const float* row = g.row(v);
-        for (int u = 0; u < g.W; ++u) running = higher(running, row[u]);
-        up_to[std::size_t(v)] = running;
+        float highest = -INFINITY;
+        for (int u = 0; u < g.W; ++u) highest = higher(highest, row[u]);
+        up_to[std::size_t(v)] = highest;
     }
+    running_max(up_to);
     return up_to;
 }
 
 }  // namespace
 
-MaxPyramid build_max_pyramid(const CanonicalGrid& g) {
+MaxPyramid build_max_pyramid(const CanonicalGrid& g, MaxPyramid* reuse) {
     MaxPyramid p;
-    p.up_to = lines_up_to(g);
-    if (g.W <= 1 && g.N <= 1) return p;
-    p.levels.push_back(first_level(g));
-    while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30)
-        p.levels.push_back(next_level(p.levels.back()));
+    if (reuse) p = std::move(*reuse);
+    std::vector<MaxPyramid::Level> spare = std::move(p.levels);  // their memory, level by level
+    p.levels.clear();
+    p.levels.reserve(30);
+    const auto next_slot = [&]() -> MaxPyramid::Level& {
+        MaxPyramid::Level& l = p.levels.emplace_back();
+        if (p.levels.size() <= spare.size()) l.max = std::move(spare[p.levels.size() - 1].max);
+        return l;
+    };
+    if (g.W <= 1 && g.N <= 1) {  // no level; the line maxima alone
+        MaxPyramid::Level unused;
+        first_level(g, unused, p.up_to);
+    } else {
+        first_level(g, next_slot(), p.up_to);
+        while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30) {
+            MaxPyramid::Level& l = next_slot();
+            next_level(p.levels[p.levels.size() - 2], l);
+        }
+    }
+    running_max(p.up_to);
     return p;
 }
 

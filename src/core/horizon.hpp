@@ -57,7 +57,8 @@ struct MaxPyramid {
     /// Per line v, the highest cell of lines 0 .. v: what a ray from beyond line v still crosses.
     std::vector<float> up_to;
 };
-MaxPyramid build_max_pyramid(const CanonicalGrid& g);
+/// reuse (may be null): a pyramid whose buffers the new one takes over (their pages reused).
+MaxPyramid build_max_pyramid(const CanonicalGrid& g, MaxPyramid* reuse = nullptr);
 
 /// A sample that may decide the horizon's rounding: its height and its distance in v-steps.
 struct HorizonCandidate {

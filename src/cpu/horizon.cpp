@@ -90,7 +90,7 @@ float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& ru
 }  // namespace
 
 /// The buffers a workspace keeps: the last lowered region (with what it was lowered from) and
-/// the memory of the last canonical copy and sheared pyramid.
+/// the memory of the last canonical copy, sheared pyramid and point queries' pyramid.
 struct HorizonWorkspace {
     struct Lowered {
         const float* grid = nullptr;
@@ -101,6 +101,7 @@ struct HorizonWorkspace {
     } lowered;
     core::Buffer<float> canonical;
     core::ShearedPyramid sheared;
+    core::MaxPyramid points;  ///< the square blocks of point queries
 };
 
 std::shared_ptr<HorizonWorkspace> make_horizon_workspace() { return std::make_shared<HorizonWorkspace>(); }
@@ -125,13 +126,14 @@ struct FrameGrid {
             steps = core::line_steps(light.Lu, canonical.N);
             sheared = core::build_sheared_pyramid(canonical, steps, ws ? &ws->sheared : nullptr);
         } else {
-            pyramid = core::build_max_pyramid(canonical);
+            pyramid = core::build_max_pyramid(canonical, ws ? &ws->points : nullptr);
         }
     }
     ~FrameGrid() {
         if (!workspace) return;
         if (!canonical.h.empty()) workspace->canonical = std::move(canonical.h);
         if (!sheared.levels.empty()) workspace->sheared = std::move(sheared);
+        if (!pyramid.levels.empty()) workspace->points = std::move(pyramid);
     }
     FrameGrid(const FrameGrid&) = delete;
     FrameGrid& operator=(const FrameGrid&) = delete;
