@@ -88,6 +88,29 @@ TEST(Horizon, TheSweepEqualsTheBruteForceBitForBit) {
             }
 }
 
+/// The point sweep (square-block pyramid) against the brute force at the same points: pixel
+/// centres and points between them, on the ground and above it, bit for bit, with one
+/// workspace for all the directions as a sky view of points shares it.
+TEST(Horizon, ThePointSweepEqualsTheBruteForceBitForBit) {
+    for (const Terrain& t : terrains()) {
+        std::vector<GroundPoint> points;
+        for (int k = 0; k < 150; ++k) {
+            const double col = std::fmod(k * 7.31, t.width - 1.0), row = std::fmod(k * 3.17 + 0.5, t.height - 1.0);
+            points.push_back({k % 3 == 0 ? std::round(col) : col, k % 3 == 0 ? std::round(row) : row, k % 4 == 0 ? 2.5 : 0.0});
+        }
+        HorizonOptions sweep, brute;
+        sweep.workspace = make_horizon_workspace();
+        brute.engine = HorizonEngine::Brute;
+        for (double az : directions()) {
+            const LightParams d = direction(az, 30.0, 20.0);
+            EXPECT_EQ(bitwise_differences(horizon_at_points(t.h, t.width, t.height, points, d, sweep),
+                                          horizon_at_points(t.h, t.width, t.height, points, d, brute)),
+                      0u)
+                << t.name << " azimuth " << az;
+        }
+    }
+}
+
 TEST(Horizon, ThePortableSweepEqualsTheBruteForceBitForBit) {
     // The near lines run as AVX2 where the CPU has it (as the SMap's pass 0): the portable
     // machine code must give the same bits.
