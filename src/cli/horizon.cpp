@@ -47,11 +47,8 @@ int run_raster(const HorizonCommandOptions& o) {
     if (dirs.empty()) throw UsageError("give --azimuth, --grid-azimuth or --directions");
     run.read_for(dirs);
     Progress progress(t.engine.quiet);
-    HorizonOptions options = run.options();
+    HorizonOptions options = run.options(dirs.size());
     options.above_ground = o.above_ground;
-    // Directions in turn share the lowered terrain (one block: all of them) and the memory of
-    // the canonical copy and the pyramid, as skyview's do.
-    if (dirs.size() > 1) options.workspace = make_horizon_workspace();
     OutputRaster raster = OutputRaster::float_bands(run.window().width, run.window().height);
     const auto report = progress.callback();
     for (std::size_t i = 0; i < dirs.size(); ++i) {
@@ -103,8 +100,7 @@ int run_points(const HorizonCommandOptions& o) {
                          std::to_string(placed.size()) + " points");
     std::vector<GroundPoint> ground;
     for (const PlacedPoint& p : placed) ground.push_back(p.ground);
-    HorizonOptions options = run.options();
-    if (dirs.size() > 1) options.workspace = make_horizon_workspace();  // as the raster's directions
+    HorizonOptions options = run.options(dirs.size());
     std::vector<std::vector<float>> angles;
     for (const Direction& d : dirs) angles.push_back(run.point_horizons(d, ground, options));
     if (o.format == "pvsyst") {

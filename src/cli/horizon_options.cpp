@@ -123,10 +123,11 @@ void HorizonRun::read_for(const std::vector<Direction>& directions) {
     grid_ = context_grid(target_, reach, o_.tiles, margin_, o_.sun.verbose);
 }
 
-HorizonOptions HorizonRun::options() const {
+HorizonOptions HorizonRun::options(std::size_t directions) const {
     HorizonOptions h;
     h.engine = o_.backend == "brute" ? HorizonEngine::Brute : HorizonEngine::Sweep;
     h.threads = o_.engine.threads;
+    if (directions > 1) h.workspace = make_horizon_workspace();
     return h;
 }
 

@@ -70,7 +70,9 @@ public:
                                       const HorizonOptions& options) const;
     /// The target's sky view (read_for's directions must be these, from true north).
     SkyView sky_view(int directions, SkySums sums, const HorizonOptions& options) const;
-    HorizonOptions options() const;
+    /// The engine, threads and, for more than one direction, a workspace they share (the
+    /// lowered terrain, the memory of the canonical copy and the pyramids).
+    HorizonOptions options(std::size_t directions) const;
     const Georef& target_georef() const { return target_.dem.georef; }
     const PixelWindow& window() const { return grid_.target; }
 

@@ -56,7 +56,7 @@ int run_skyview(const SkyviewOptions& o) {
     HorizonRun run(t, 1, 64.0 + 8.0 * sum_arrays + 4.0 * double(products.size()));
     run.read_for(resolve_directions(run.dem(), t, {}, {}, o.directions));
     Progress progress(t.engine.quiet);
-    HorizonOptions options = run.options();
+    HorizonOptions options = run.options(std::size_t(o.directions));
     options.progress = progress.callback();
     const SkyView view = run.sky_view(o.directions, sums, options);
     progress.finish();

@@ -13,38 +13,40 @@ namespace {
 
 using namespace horizon_walk;
 
-/// Level 1 into l (its memory reused) and, per line, the highest valid cell into row_max: one
-/// pass over the grid, its lines in parallel.
-void first_level(const CanonicalGrid& g, MaxPyramid::Level& l, std::vector<float>& row_max) {
-    l.W = (g.W + 1) / 2;
-    l.N = (g.N + 1) / 2;
-    l.max.resize(std::size_t(l.W) * std::size_t(l.N));
-    row_max.resize(std::size_t(g.N));
-#pragma omp parallel for schedule(static)
-    for (int bv = 0; bv < l.N; ++bv) {
-        float* out = l.max.data() + std::size_t(bv) * std::size_t(l.W);
-        std::fill(out, out + l.W, -INFINITY);
-        for (int v = 2 * bv; v < std::min(g.N, 2 * bv + 2); ++v) {
-            const float* row = g.row(v);
-            float highest = -INFINITY;
-            for (int u = 0; u < g.W; ++u) {
-                out[u / 2] = higher(out[u / 2], row[u]);
-                highest = higher(highest, row[u]);
-            }
-            row_max[std::size_t(v)] = highest;
-        }
-    }
+/// The next of the spare buffers (a reused pyramid's, in order), or a new one: its memory.
+std::vector<float> spare_buffer(std::vector<std::vector<float>>& spare, std::size_t& next) {
+    return next < spare.size() ? std::move(spare[next++]) : std::vector<float>();
 }
 
-void next_level(const MaxPyramid::Level& below, MaxPyramid::Level& l) {
-    l.W = (below.W + 1) / 2;
-    l.N = (below.N + 1) / 2;
+/// A buffer of n values v, from the spare buffers' next one where there is one.
+std::vector<float> filled(std::vector<std::vector<float>>& spare, std::size_t& next, std::size_t n, float v) {
+    std::vector<float> b = spare_buffer(spare, next);
+    b.assign(n, v);
+    return b;
+}
+
+MaxPyramid::Level first_level(const CanonicalGrid& g, std::vector<float> storage) {
+    MaxPyramid::Level l{(g.W + 1) / 2, (g.N + 1) / 2, std::move(storage)};
+    l.max.assign(std::size_t(l.W) * std::size_t(l.N), -INFINITY);
+#pragma omp parallel for schedule(static)
+    for (int bv = 0; bv < l.N; ++bv)
+        for (int v = 2 * bv; v < std::min(g.N, 2 * bv + 2); ++v) {
+            const float* row = g.row(v);
+            float* out = l.max.data() + std::size_t(bv) * std::size_t(l.W);
+            for (int u = 0; u < g.W; ++u) out[u / 2] = higher(out[u / 2], row[u]);
+        }
+    return l;
+}
+
+MaxPyramid::Level next_level(const MaxPyramid::Level& below, std::vector<float> storage) {
+    MaxPyramid::Level l{(below.W + 1) / 2, (below.N + 1) / 2, std::move(storage)};
     l.max.assign(std::size_t(l.W) * std::size_t(l.N), -INFINITY);
     for (int v = 0; v < below.N; ++v)
         for (int u = 0; u < below.W; ++u) {
             float& m = l.max[std::size_t(v / 2) * std::size_t(l.W) + std::size_t(u / 2)];
             m = higher(m, below.at(u, v));
         }
+    return l;
 }
 
 /// The highest cell that the samples of lines [vs - 2^j + 1, vs] can read, from level j:
@@ -60,12 +62,6 @@ float run_bound(const MaxPyramid::Level& level, int j, const QueryPoint& P, doub
     return m;
 }
 
-/// Each line's highest valid cell made the highest of lines 0 .. v (-inf for none).
-void running_max(std::vector<float>& row_max) {
-    float running = -INFINITY;
-    for (float& m : row_max) m = running = higher(running, m);
-}
-
 /// Per line v, the highest valid cell of lines 0 .. v: the lines' own in parallel, then their
 /// running maximum (the same floats in any order: a maximum is exact).
 std::vector<float> lines_up_to(const CanonicalGrid& g) {
@@ -77,34 +73,24 @@ std::vector<float> lines_up_to(const CanonicalGrid& g) {
         for (int u = 0; u < g.W; ++u) highest = higher(highest, row[u]);
         up_to[std::size_t(v)] = highest;
     }
-    running_max(up_to);
+    float running = -INFINITY;
+    for (float& m : up_to) m = running = higher(running, m);
     return up_to;
 }
 
 }  // namespace
 
 MaxPyramid build_max_pyramid(const CanonicalGrid& g, MaxPyramid* reuse) {
+    std::vector<std::vector<float>> spare;  // the reused pyramid's levels, in order
+    if (reuse)
+        for (MaxPyramid::Level& l : reuse->levels) spare.push_back(std::move(l.max));
+    std::size_t next_buffer = 0;
     MaxPyramid p;
-    if (reuse) p = std::move(*reuse);
-    std::vector<MaxPyramid::Level> spare = std::move(p.levels);  // their memory, level by level
-    p.levels.clear();
-    p.levels.reserve(30);
-    const auto next_slot = [&]() -> MaxPyramid::Level& {
-        MaxPyramid::Level& l = p.levels.emplace_back();
-        if (p.levels.size() <= spare.size()) l.max = std::move(spare[p.levels.size() - 1].max);
-        return l;
-    };
-    if (g.W <= 1 && g.N <= 1) {  // no level; the line maxima alone
-        MaxPyramid::Level unused;
-        first_level(g, unused, p.up_to);
-    } else {
-        first_level(g, next_slot(), p.up_to);
-        while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30) {
-            MaxPyramid::Level& l = next_slot();
-            next_level(p.levels[p.levels.size() - 2], l);
-        }
-    }
-    running_max(p.up_to);
+    p.up_to = lines_up_to(g);
+    if (g.W <= 1 && g.N <= 1) return p;
+    p.levels.push_back(first_level(g, spare_buffer(spare, next_buffer)));
+    while ((p.levels.back().W > 1 || p.levels.back().N > 1) && p.levels.size() < 30)
+        p.levels.push_back(next_level(p.levels.back(), spare_buffer(spare, next_buffer)));
     return p;
 }
 
@@ -169,13 +155,6 @@ LineSteps line_steps(double Lu, int lines) {
 
 namespace {
 
-/// A buffer of n values v, from the spare buffers' next one where there is one (its memory).
-std::vector<float> filled(std::vector<std::vector<float>>& spare, std::size_t& next, std::size_t n, float v) {
-    std::vector<float> b = next < spare.size() ? std::move(spare[next]) : std::vector<float>();
-    ++next;
-    b.assign(n, v);
-    return b;
-}
 
 }  // namespace
 

@@ -57,15 +57,15 @@ void block_normal(const std::vector<float>& heights, int width, int height, cons
 
 EarthBeam::EarthBeam(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                      const PixelWindow& target, const std::vector<EarthFrame>& frames, const SeriesProducts& products)
-    : grid_x0_(grid_x0), grid_y0_(grid_y0), target_(target), products_(products) {
+    : target_(target), products_(products) {
     const std::size_t n = target.pixel_count();
     east_.resize(n), north_.resize(n), up_.resize(n), weight_.resize(n), node_.resize(n);
-    for (const EarthFrame& f : frames) blocks_.push_back(f.block);
     lowest_m_ = std::numeric_limits<double>::infinity();
     highest_m_ = -lowest_m_;
     for (const EarthFrame& f : frames) {
         const sun::SurfaceNormal normal(heights, width, height, block_ground(products.ground, f));
         const PixelWindow block{f.block.x0 - grid_x0, f.block.y0 - grid_y0, f.block.width, f.block.height};
+        blocks_.push_back(block);
 #pragma omp parallel for schedule(static)
         for (int r = 0; r < block.height; ++r)
             for (int c = 0; c < block.width; ++c) {
@@ -189,8 +189,7 @@ void EarthBeam::add_row(const FrameTerms& terms, const std::uint8_t* mask, std::
 
 void EarthBeam::flush(SeriesResult& r) {
     for (std::size_t fi = 0; fi < blocks_.size(); ++fi) {
-        const PixelWindow block{blocks_[fi].x0 - grid_x0_, blocks_[fi].y0 - grid_y0_, blocks_[fi].width,
-                                blocks_[fi].height};
+        const PixelWindow& block = blocks_[fi];
 #pragma omp parallel for schedule(static)
         for (int row = 0; row < block.height; ++row) {
             const std::size_t first = std::size_t(block.y0 + row - target_.y0) * target_.width + (block.x0 - target_.x0);

@@ -83,10 +83,9 @@ private:
     };
     void add_row(const FrameTerms& t, const std::uint8_t* mask, std::size_t first, std::size_t count,
                  SeriesResult& r) const;
-    int grid_x0_, grid_y0_;
     PixelWindow target_;
     const SeriesProducts& products_;
-    std::vector<PixelWindow> blocks_;  ///< each frame's block, in the input grid
+    std::vector<PixelWindow> blocks_;  ///< each frame's block, in the grid's coordinates
     /// Per target pixel, fixed over the samples: the normal's components (east, north, up), and
     /// where its height falls in every sample's table of energies, BeamEnergy::at's node
     /// (from floor(lowest_m)) and weight, so that a sample's loop reads them as they are.
