@@ -304,33 +304,41 @@ PixelWindow EarthDays::region(const std::vector<DayPlan>& days, double lowest, d
 
 std::size_t EarthDays::set_frames(std::vector<DayPlan>& days, const PixelWindow& grid, double lowest,
                                   double highest) const {
-    struct Reach {
-        PixelWindow all;
-        std::size_t largest = 0;
-    };
-    std::map<std::pair<int, int>, Reach> reach;  // by the block's origin
+    std::map<std::pair<int, int>, std::vector<EarthFrame*>> by_block;  // each block's frames, in time order
     for (DayPlan& d : days)
         for (SeriesSample& s : d.samples) {
             s.frames = frames_at(s.unix_seconds, lowest, highest);
             s.grid_x0 = grid.x0;
             s.grid_y0 = grid.y0;
-            for (const EarthFrame& f : s.frames) {
-                Reach& r = reach[{f.block.x0, f.block.y0}];
-                r.all = window_union(r.all, f.region);
-                r.largest = std::max(r.largest, window_intersection(f.region, grid).pixel_count());
-            }
+            for (EarthFrame& f : s.frames) by_block[{f.block.x0, f.block.y0}].push_back(&f);
         }
-    // Where the sun's path makes the union much larger (small blocks, long reaches), each
-    // sample keeps its own region: an SMap over the union would cost more than the copies.
-    const auto shared = [&](const Reach& r) {
-        return double(window_intersection(r.all, grid).pixel_count()) <= 1.25 * double(r.largest);
-    };
-    for (DayPlan& d : days)
-        for (SeriesSample& s : d.samples)
-            for (EarthFrame& f : s.frames)
-                if (const Reach& r = reach[{f.block.x0, f.block.y0}]; shared(r)) f.region = r.all;
     std::size_t held = 0;
-    for (const auto& [block, r] : reach) held += shared(r) ? window_intersection(r.all, grid).pixel_count() : r.largest;
+    for (auto& [block, frames] : by_block) held += share_regions(frames, grid);
+    return held;
+}
+
+std::size_t share_regions(const std::vector<EarthFrame*>& frames, const PixelWindow& grid) {
+    // The sun moves a little from one sample to the next, and so does a block's region: runs of
+    // samples share the union of their regions while it costs little more than the largest
+    // of them (an SMap over a larger region sweeps only the lines that can shadow the block,
+    // core/shadow_lines.hpp; the copies are what a larger region costs).
+    constexpr double kSlack = 1.25;
+    std::size_t held = 0;
+    for (std::size_t i = 0; i < frames.size();) {
+        PixelWindow all = window_intersection(frames[i]->region, grid);
+        std::size_t largest = all.pixel_count(), j = i + 1;
+        for (; j < frames.size(); ++j) {
+            const PixelWindow own = window_intersection(frames[j]->region, grid);
+            const PixelWindow both = window_union(all, own);
+            const std::size_t big = std::max(largest, own.pixel_count());
+            if (double(both.pixel_count()) > kSlack * double(big)) break;
+            all = both;
+            largest = big;
+        }
+        for (std::size_t k = i; k < j; ++k) frames[k]->region = all;
+        held = std::max(held, all.pixel_count());
+        i = j;
+    }
     return held;
 }
 

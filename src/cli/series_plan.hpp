@@ -103,13 +103,18 @@ struct EarthDays {
     /// What every sample's frames can reach.
     PixelWindow region(const std::vector<DayPlan>& days, double lowest, double highest) const;
     /// Sets every sample's frames (grid origin grid.x0, grid.y0: input grid) and gives each
-    /// frame the region its block keeps over the run: the union of the block's regions where
-    /// that costs little more than its largest single one (every sample's answer is the same
-    /// on a larger region, and the block's lowered heights and engine then serve the whole run),
-    /// else the frame's own. Returns the pixels of the regions the blocks hold at once: what
-    /// EarthShadowEngine keeps (kEarthBlockBytesPerPixel each) on top of the grid.
+    /// frame the region its block keeps over a run of samples (share_regions). Returns the
+    /// pixels of the regions the blocks hold at once: what EarthShadowEngine keeps
+    /// (kEarthBlockBytesPerPixel each) on top of the grid.
     std::size_t set_frames(std::vector<DayPlan>& days, const PixelWindow& grid, double lowest, double highest) const;
 };
+
+/// Gives one block's frames (in time order) the regions the block keeps: each run of
+/// consecutive samples the union of their regions (clipped to grid), the longest run whose
+/// union is at most 1.25x its largest region. Every sample's answer is the same on a larger
+/// region, and the block's lowered heights and engine then serve the whole run. Returns the
+/// largest of those unions (pixels): what the block holds at once.
+std::size_t share_regions(const std::vector<EarthFrame*>& frames, const PixelWindow& grid);
 
 /// What a real-Earth series holds per pixel of a block's region besides the grid: its lowered
 /// heights (4), the canonical copy of an octant that transposes or flips (4), the SMap's buffers

@@ -163,8 +163,10 @@ struct SMap {
 /// higher one is never the answer: the section 9 "overwrite" rule). Writes only those beams'
 /// elements of smap.next, so disjoint beam ranges can run in parallel. line_end (default: N)
 /// stops the sweep before that line: links point to lower lines only, so the links of lines
-/// below it are complete.
-void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end = -1);
+/// below it are complete. line_begin (default 0) starts it there: no link names a line before
+/// it, which is exact for queries that no line before it can shadow (core/shadow_lines.hpp).
+void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end = -1,
+                           int line_begin = 0);
 
 /// The paper's Pass0 alone, for line v: colour of every stored element (1 = Black).
 void classify_line(const CanonicalGrid& g, const SMapGeometry& geo, int v, std::uint8_t* colour);

@@ -40,7 +40,8 @@ private:
 
 }  // namespace
 
-void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end) {
+void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, int beam_end, int line_end,
+                           int line_begin) {
     const SMapGeometry& geo = smap.geo;
     const double slack = 2.0 * geo.delta;
     const bool improved = smap.kind == LinkKind::Improved;
@@ -54,7 +55,7 @@ void build_links_for_beams(const CanonicalGrid& g, SMap& smap, int beam_begin, i
     std::vector<ElementInfo> infos(stacks.size());  // one line of the beams, kMaxBlock at a time
     // Lines in increasing v: every line's links point to lines already swept.
     const int lines = line_end < 0 ? geo.N : std::min(line_end, geo.N);
-    for (int v = 0; v < lines; ++v) {
+    for (int v = std::max(line_begin, 0); v < lines; ++v) {
         // The beams of this block stored on line v form one run.
         const int first = std::max(beam_begin, -geo.floor_luv[v] - kColumnOffset);
         const int last = std::min(beam_end, geo.stride - geo.floor_luv[v] - kColumnOffset);

@@ -9,6 +9,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/core/smap_classify.cpp
   src/core/smap_links.cpp
   src/core/smap_query.cpp
+  src/core/shadow_lines.cpp
 )
 list(APPEND HILLSHADOW_SOURCES src/core/hillshade.cpp)
 # The horizon's near lines select the best slope per point (above ? slope : best): as for the

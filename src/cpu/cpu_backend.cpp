@@ -178,15 +178,26 @@ core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
 }
 
 void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
-                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus) {
+                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus, int first_line) {
     smap.geo = core::make_geometry(g, light);
     smap.kind = kind;
     const core::SMapGeometry& geo = smap.geo;
-    // The sweep over every beam writes every link, so the buffer kept from the last light
-    // needs no fill; a focus (or the doubling steps) leaves links unwritten: kNoLink first.
-    if (pass1 == Pass1::Sweep && !focus) smap.next.resize(std::size_t(geo.stride) * geo.N);
-    else smap.next.assign(std::size_t(geo.stride) * geo.N, core::kNoLink);
     const int nthreads = resolve_threads(threads);
+    const int line_begin = focus ? std::clamp(first_line, 0, geo.N) : 0;
+    // The sweep over every beam writes every link, so the buffer kept from the last light
+    // needs no fill; a focus leaves links of its lines unwritten (kNoLink first) and those of
+    // the lines before its first are never read; the doubling steps need kNoLink everywhere.
+    if (pass1 == Pass1::Sweep && !focus) {
+        smap.next.resize(std::size_t(geo.stride) * geo.N);
+    } else if (pass1 == Pass1::Sweep) {
+        smap.next.resize(std::size_t(geo.stride) * geo.N);
+        const int line_end = focus->v0 + focus->N;
+#pragma omp parallel for num_threads(nthreads) schedule(static)
+        for (int v = line_begin; v < std::min(line_end, geo.N); ++v)
+            std::fill_n(smap.next.data() + std::size_t(v) * geo.stride, geo.stride, core::kNoLink);
+    } else {
+        smap.next.assign(std::size_t(geo.stride) * geo.N, core::kNoLink);
+    }
 
     if (pass1 == Pass1::Sweep) {
         int first = geo.min_beam(), last = geo.max_beam(), line_end = geo.N;
@@ -204,7 +215,7 @@ void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::Ra
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
         for (int task = 0; task < tasks; ++task) {
             const int begin = first + task * width;
-            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + width), line_end);
+            core::build_links_for_beams(g, smap, begin, std::min(last + 1, begin + width), line_end, line_begin);
         }
         return;
     }

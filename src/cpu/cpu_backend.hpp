@@ -59,10 +59,13 @@ private:
 core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
                       core::LinkKind kind, Pass1 pass1, int threads);
 /// The same, reusing smap's buffers (for many lights over one DEM). With a focus, only the
-/// links that queries of the focus's points can follow are built (its beams, lines up to its
-/// last line; Pass1::Sweep only): every other link is kNoLink and must not be followed.
+/// links that queries of the focus's points can follow are built (its beams, lines from
+/// first_line up to its last line; Pass1::Sweep only): every other link of those lines is
+/// kNoLink, and none may be followed. first_line: a line before which none can shadow a point
+/// of the focus (core::first_shadowing_line; 0 is always right).
 void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
-                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus = nullptr);
+                  core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus = nullptr,
+                  int first_line = 0);
 
 using Progress = std::function<void(double)>;
 

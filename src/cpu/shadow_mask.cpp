@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/canonical.hpp"
+#include "core/shadow_lines.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
@@ -30,6 +31,31 @@ std::unique_ptr<VulkanShadowEngine> make_gpu_engine(const ShadowOptions& o) {
     return nullptr;  // the CPU
 }
 
+/// For a target inside the grid, the first line that can shadow its rect (core/shadow_lines.hpp):
+/// a real-Earth frame's block needs the lines of its own sun's reach, not all of a region cut
+/// for the day's lowest sun. Keeps the canonical copy's line maxima while the octant stays and
+/// the rect's lowest cell while the rect stays too (a frame's block over a day).
+class FocusLines {
+public:
+    int first_line(const core::CanonicalGrid& grid, const Octant& octant, const cpu::CanonicalRect& rect,
+                   const core::RayLight& ray) {
+        const bool same_rect = rect_.u0 == rect.u0 && rect_.v0 == rect.v0 && rect_.W == rect.W && rect_.N == rect.N;
+        if (!valid_ || octant_ != octant) maxima_ = core::line_chunk_maxima(grid);
+        if (!valid_ || octant_ != octant || !same_rect) lowest_ = core::lowest_in_rect(grid, rect.u0, rect.v0, rect.W, rect.N);
+        valid_ = true;
+        octant_ = octant;
+        rect_ = rect;
+        return core::first_shadowing_line(maxima_, grid.W, ray, rect.u0, rect.v0, rect.W, rect.N, lowest_);
+    }
+
+private:
+    bool valid_ = false;
+    Octant octant_;
+    cpu::CanonicalRect rect_;
+    core::LineChunkMaxima maxima_;
+    float lowest_ = INFINITY;
+};
+
 }  // namespace
 
 struct ShadowEngine::State {
@@ -38,12 +64,13 @@ struct ShadowEngine::State {
     ShadowOptions options;
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;           ///< buffers reused from light to light
+    FocusLines focus;
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
     std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
 };
 
 ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int height, const ShadowOptions& options)
-    : state_(new State{heights, width, height, options, {}, {}, nullptr, {}}) {
+    : state_(new State{heights, width, height, options, {}, {}, {}, nullptr, {}}) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height)) {
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
@@ -116,7 +143,8 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
     } else {
         const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect);
+        const int first_line = whole ? 0 : st.focus.first_line(grid, light.octant, rect, ray);
+        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect, first_line);
         cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground, rows);
     }
 }
