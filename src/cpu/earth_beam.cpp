@@ -11,15 +11,10 @@
 
 namespace hillshadow::cpu {
 
-namespace {
-
-/// The DNI energy of a sample at a node (whole metres): 0 with the frame's sun down.
 double node_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double node_m) {
     if (f.canonical.below_horizon || !(f.light.altitude_deg > 0)) return 0.0;
     return p.dni_at(s, f.light.altitude_deg, node_m) * s.weight_hours;
 }
-
-}  // namespace
 
 BeamEnergy::BeamEnergy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double lowest_m,
                        double highest_m)
@@ -29,12 +24,6 @@ BeamEnergy::BeamEnergy(const SeriesSample& s, const EarthFrame& f, const SeriesP
         table_.push_back(node_energy(s, f, p, node));
         any_ = any_ || table_.back() > 0;
     }
-}
-
-double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double height_m) {
-    const double node = std::floor(height_m);
-    const double a = node_energy(s, f, p, node), b = node_energy(s, f, p, node + 1.0);
-    return a + (height_m - node) * (b - a);
 }
 
 LightParams block_ground(const LightParams& ground, const EarthFrame& f) {

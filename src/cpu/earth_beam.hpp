@@ -38,8 +38,9 @@ private:
     bool any_ = false;
 };
 
-/// The energy at one height, as BeamEnergy computes it (for points, one height each).
-double beam_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double height_m);
+/// The energy at one node (whole metres), as BeamEnergy tabulates it: 0 with the frame's sun
+/// down. Points take their heights between two nodes as BeamEnergy::at does.
+double node_energy(const SeriesSample& s, const EarthFrame& f, const SeriesProducts& p, double node_m);
 
 /// The ground light parameters of the pixels of frame f's block: `ground`'s, with the ground
 /// pixel sizes at the block's centre (their surface normals' sizes).

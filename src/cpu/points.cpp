@@ -3,9 +3,10 @@
 #include "hillshadow/points.hpp"
 
 #include <algorithm>
-#include <map>
-#include <tuple>
+#include <array>
 #include <cmath>
+#include <compare>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -222,65 +223,128 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
 
 namespace {
 
-/// A point's place in the real Earth's frames: the frame whose block holds its nearest pixel.
-const EarthFrame* frame_of_point(const SeriesSample& s, const GroundPoint& p) {
-    return cpu::frame_holding(s.frames, int(std::round(p.col)) + s.grid_x0, int(std::round(p.row)) + s.grid_y0);
+/// Each point's frame: the index, in every sample's frames, of the frame whose block holds its
+/// nearest pixel (-1: none, or no frames: a flat series). Every sample has the same blocks in
+/// the same order (the lattice's blocks of the target), which is checked sample by sample.
+std::vector<int> frames_of_points(const std::vector<SeriesSample>& samples, const std::vector<GroundPoint>& points,
+                                  const std::vector<PointStatus>& status) {
+    std::vector<int> out(points.size(), -1);
+    if (samples.empty() || samples.front().frames.empty()) return out;
+    const SeriesSample& s = samples.front();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (status[i] != PointStatus::Ok) continue;
+        const int col = int(std::round(points[i].col)) + s.grid_x0, row = int(std::round(points[i].row)) + s.grid_y0;
+        for (std::size_t k = 0; k < s.frames.size(); ++k)
+            if (s.frames[k].block.contains({col, row, 1, 1})) {
+                out[i] = int(k);
+                break;
+            }
+    }
+    return out;
 }
 
+void check_same_blocks(const SeriesSample& s, const SeriesSample& first) {
+    bool same = s.frames.size() == first.frames.size();
+    for (std::size_t k = 0; same && k < s.frames.size(); ++k) same = s.frames[k].block == first.frames[k].block;
+    if (!same) throw Error("run_point_series: the samples' frames are not the same blocks");
+}
+
+/// The nodes a sample's height-dependent terms are evaluated at for every point at once: per
+/// frame the whole metres below and above each of its points' heights (or one node per frame
+/// where the terms do not vary with height), as the rasters' tables hold them
+/// (cpu::BeamEnergy, cpu::SkySums), so that a pixel centre's point gets the raster's bits.
+class PointNodes {
+public:
+    /// metres: the points' heights, or null for one node per frame.
+    PointNodes(const std::vector<int>& frame, const std::vector<double>* metres) : below_(frame.size(), 0) {
+        for (std::size_t i = 0; i < frame.size(); ++i)
+            if (frame[i] >= 0) {
+                const double node = metres ? std::floor((*metres)[i]) : 0.0;
+                keys_.push_back({frame[i], node});
+                if (metres) keys_.push_back({frame[i], node + 1.0});
+            }
+        std::sort(keys_.begin(), keys_.end());
+        keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+        for (std::size_t i = 0; i < frame.size(); ++i)
+            if (frame[i] >= 0) {
+                const Key k{frame[i], metres ? std::floor((*metres)[i]) : 0.0};
+                below_[i] = std::uint32_t(std::lower_bound(keys_.begin(), keys_.end(), k) - keys_.begin());
+            }
+        by_height_ = metres != nullptr;
+    }
+    std::size_t size() const { return keys_.size(); }
+    int frame(std::size_t key) const { return keys_[key].frame; }
+    double node(std::size_t key) const { return keys_[key].node; }
+    /// Point i's node below its height (its key) and above (the next key: the same frame's
+    /// next whole metre, which is always a key), or the frame's one node.
+    std::size_t below(std::size_t i) const { return below_[i]; }
+    std::size_t above(std::size_t i) const { return by_height_ ? below_[i] + 1 : below_[i]; }
+
+private:
+    struct Key {
+        int frame;
+        double node;
+        auto operator<=>(const Key&) const = default;
+    };
+    std::vector<Key> keys_;
+    std::vector<std::uint32_t> below_;
+    bool by_height_ = false;
+};
+
+/// A value at height z between its nodes' values a (at floor(z)) and b: the tables' arithmetic.
+inline double between(double a, double b, double z) { return a + (z - std::floor(z)) * (b - a); }
+
 /// The sky's sums of the points, as cpu::SkySums adds them for the rasters (cpu/sky_sums.hpp):
-/// per point the sums of its block's terms at the whole metres below and above its height (one
+/// per point the sums of its frame's terms at the whole metres below and above its height (one
 /// node where they do not vary with it), and its circumsolar sum.
 class PointSky {
 public:
-    PointSky(const SeriesProducts& p, std::size_t points) : p_(p), below_(points), above_(points), circumsolar_(points) {}
-    /// Adds a sample's terms for point i (of a frame's block, or the flat frame's: f null), at
-    /// height z (metres); returns its circumsolar energy per unit of lit max(0, cos theta).
-    double add(std::size_t i, const SeriesSample& s, double altitude_deg, const EarthFrame* f, double z) {
-        const bool by_height = f && p_.sky_varies_with_height;
-        const double node = by_height ? std::floor(z) : 0.0;
-        const cpu::SkyTerms a = by_height ? terms(s, altitude_deg, f, node) : terms(s, altitude_deg, f, std::nan(""), -1e300);
+    /// by_height: the terms vary with the height (nodes' metres), else one node per frame.
+    PointSky(const SeriesProducts& p, const PointNodes& nodes, std::size_t points, bool by_height)
+        : p_(p), nodes_(nodes), below_(points), above_(points), circumsolar_(points), table_(nodes.size()),
+          by_height_(by_height) {}
+    /// A sample's terms at every node whose frame has the sun up (altitude_deg per frame).
+    void next_sample(const SeriesSample& s, const std::vector<double>& altitude_deg, const std::vector<char>& sun_up) {
+        for (std::size_t k = 0; k < nodes_.size(); ++k) {
+            const std::size_t f = std::size_t(nodes_.frame(k));
+            if (sun_up[f])
+                table_[k] = cpu::sky_terms(p_, s, altitude_deg[f], by_height_ ? nodes_.node(k) : kNaN);
+        }
+    }
+    /// Adds the sample's terms for point i at height z (metres); returns its circumsolar energy
+    /// per unit of lit max(0, cos theta).
+    double add(std::size_t i, double z) {
+        const cpu::SkyTerms& a = table_[nodes_.below(i)];
         add_to(below_[i], a);
-        if (!by_height) return a.circumsolar;
-        const cpu::SkyTerms b = terms(s, altitude_deg, f, node + 1.0);
+        if (!by_height_) return a.circumsolar;
+        const cpu::SkyTerms& b = table_[nodes_.above(i)];
         add_to(above_[i], b);
-        return a.circumsolar + (z - node) * (b.circumsolar - a.circumsolar);
+        return between(a.circumsolar, b.circumsolar, z);
     }
     void add_circumsolar(std::size_t i, double v) { circumsolar_[i] += v; }
-    /// The point's diffuse and reflected sums (f: its block's frame, null for a flat frame).
-    double diffuse(std::size_t i, const EarthFrame* f, double z) const {
-        return circumsolar_[i] + (double(p_.sky->sky_view[i]) * at(i, &cpu::SkyTerms::isotropic, f, z) +
-                                  double(p_.sky->horizon_band[i]) * at(i, &cpu::SkyTerms::horizon, f, z));
+    double diffuse(std::size_t i, double z) const {
+        return circumsolar_[i] + (double(p_.sky->sky_view[i]) * at(i, &cpu::SkyTerms::isotropic, z) +
+                                  double(p_.sky->horizon_band[i]) * at(i, &cpu::SkyTerms::horizon, z));
     }
-    double reflected(std::size_t i, const EarthFrame* f, double z) const {
+    double reflected(std::size_t i, double z) const {
         const std::vector<float>& a = p_.sky->albedo;
-        return double(a.size() == 1 ? a[0] : a[i]) * (1.0 - double(p_.sky->sky_view[i])) * at(i, &cpu::SkyTerms::ghi, f, z);
+        return double(a.size() == 1 ? a[0] : a[i]) * (1.0 - double(p_.sky->sky_view[i])) * at(i, &cpu::SkyTerms::ghi, z);
     }
-    /// A new sample: its terms are evaluated once per block and node.
-    void next_sample() { cache_.clear(); }
 
 private:
-    /// key: the node's, or a height no node has for the one value of a flat frame (NaN, which
-    /// the table's order cannot hold).
-    cpu::SkyTerms terms(const SeriesSample& s, double altitude_deg, const EarthFrame* f, double node) {
-        return terms(s, altitude_deg, f, node, node);
-    }
-    cpu::SkyTerms terms(const SeriesSample& s, double altitude_deg, const EarthFrame* f, double node, double key_node) {
-        const auto key = std::make_tuple(f ? f->block.x0 : 0, f ? f->block.y0 : 0, key_node);
-        if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
-        return cache_[key] = cpu::sky_terms(p_, s, altitude_deg, node);
-    }
     static void add_to(cpu::SkyTerms& sum, const cpu::SkyTerms& t) {
         sum.isotropic += t.isotropic, sum.horizon += t.horizon, sum.ghi += t.ghi;
     }
-    double at(std::size_t i, double cpu::SkyTerms::*term, const EarthFrame* f, double z) const {
-        if (!(f && p_.sky_varies_with_height)) return below_[i].*term;
-        const double node = std::floor(z);
-        return below_[i].*term + (z - node) * (above_[i].*term - below_[i].*term);
+    double at(std::size_t i, double cpu::SkyTerms::*term, double z) const {
+        if (!by_height_) return below_[i].*term;
+        return between(below_[i].*term, above_[i].*term, z);
     }
     const SeriesProducts& p_;
+    const PointNodes& nodes_;
     std::vector<cpu::SkyTerms> below_, above_;
     std::vector<double> circumsolar_;
-    std::map<std::tuple<int, int, double>, cpu::SkyTerms> cache_;
+    std::vector<cpu::SkyTerms> table_;
+    bool by_height_ = false;
 };
 
 }  // namespace
@@ -302,19 +366,31 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
     const bool sky = products && products->any_sky();
     if (sky && (!products->sky || products->sky->sky_view.size() != n || products->sky->horizon_band.size() != n))
         throw Error("run_point_series: the sky view does not match the points");
-    std::optional<PointSky> sky_sums;
-    if (sky) sky_sums.emplace(*products, n);
-    // A point's height in metres (the real Earth's sky terms vary with it).
-    const auto metres = [&](std::size_t i) { return e.ground_height()[i] * (products ? products->metres_per_height_unit : 1.0); };
+    // Each point's frame (a flat series: the one frame 0 of every point with a height).
+    std::vector<int> frame = frames_of_points(samples, points, e.status());
+    if (!frames)
+        for (std::size_t i = 0; i < n; ++i) frame[i] = e.status()[i] == PointStatus::Ok ? 0 : -1;
+    // A point's height in metres (the real Earth's terms vary with it).
+    std::vector<double> metres(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i)
+        if (frame[i] >= 0) metres[i] = e.ground_height()[i] * (products ? products->metres_per_height_unit : 1.0);
     for (std::size_t i = 0; i < n; ++i) {
         if (e.status()[i] != PointStatus::Ok) continue;
         const int row = int(std::round(points[i].row)), col = int(std::round(points[i].col));
-        const EarthFrame* f = frames ? frame_of_point(samples.front(), points[i]) : nullptr;
-        if (f) cpu::block_normal(heights, width, height, *f, ground, col, row, normals.data() + 3 * i);
-        else normal.at(row, col, normals.data() + 3 * i);
+        if (!frames) normal.at(row, col, normals.data() + 3 * i);
+        else if (frame[i] >= 0)
+            cpu::block_normal(heights, width, height, samples.front().frames[std::size_t(frame[i])], ground, col, row,
+                              normals.data() + 3 * i);
     }
+    const bool sky_by_height = frames && products && products->sky_varies_with_height;
+    const PointNodes beam_nodes(frame, frames ? &metres : nullptr), sky_nodes(frame, sky_by_height ? &metres : nullptr);
+    std::optional<PointSky> sky_sums;
+    if (sky) sky_sums.emplace(*products, sky_nodes, n, sky_by_height);
     PointSeriesResult out;
     std::vector<std::uint8_t> states;
+    std::vector<double> energy(beam_nodes.size()), altitude;
+    std::vector<char> sun_up;
+    std::vector<std::array<double, 3>> sun;  // per frame
     std::unique_ptr<EarthPointEngine> earth_states;  // the real Earth's blocks, kept over the samples
     for (const SeriesSample& s : samples) {
         if (!s.frames.empty()) {
@@ -326,37 +402,49 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
             e.compute(s.light, states);
         }
         if (timeline) out.timeline.insert(out.timeline.end(), states.begin(), states.end());
-        double sun[3];
-        sun_vector(s.grid_azimuth_deg, s.altitude_deg, sun);
+        // Per frame: its sun, whether it is up, and (as every point of the frame needs them)
+        // the sample's terms at the frame's nodes.
+        const std::size_t nf = frames ? s.frames.size() : 1;
+        if (frames) check_same_blocks(s, samples.front());
+        altitude.assign(nf, s.altitude_deg);
+        sun_up.assign(nf, 1);
+        sun.assign(nf, {});
+        for (std::size_t k = 0; k < nf; ++k) {
+            const EarthFrame* f = frames ? &s.frames[k] : nullptr;
+            if (f) {
+                altitude[k] = f->light.altitude_deg;
+                sun_up[k] = !f->canonical.below_horizon && f->light.altitude_deg > 0;
+            }
+            sun_vector(f ? f->light.azimuth_deg : s.grid_azimuth_deg, altitude[k], sun[k].data());
+        }
+        if (frames)
+            for (std::size_t k = 0; k < beam_nodes.size(); ++k)
+                energy[k] = cpu::node_energy(s, s.frames[std::size_t(beam_nodes.frame(k))], *products, beam_nodes.node(k));
+        if (sky) sky_sums->next_sample(s, altitude, sun_up);
         const float w = float(s.weight_hours), clock = float(s.local_clock_hours);
-        const double energy = s.dni_wm2 * s.weight_hours;
-        if (sky) sky_sums->next_sample();
-        for (std::size_t i = 0; i < n; ++i) {
-            const EarthFrame* f = frames && e.status()[i] == PointStatus::Ok ? frame_of_point(s, points[i]) : nullptr;
+        const double flat_energy = s.dni_wm2 * s.weight_hours;
+#pragma omp parallel for num_threads(cpu::resolve_threads(options.threads)) schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
+            const std::size_t i = std::size_t(ii);
+            const int fi = frame[i];
             // The sky's sums get every sample with the sun up, lit or not (as SkySums::add).
-            const bool sun_up = frames ? f && !f->canonical.below_horizon && f->light.altitude_deg > 0 : true;
-            const double circumsolar = sky && e.status()[i] == PointStatus::Ok && sun_up
-                                           ? sky_sums->add(i, s, frames ? f->light.altitude_deg : s.altitude_deg, f, metres(i))
-                                           : 0.0;
+            const double circumsolar = sky && fi >= 0 && sun_up[std::size_t(fi)] ? sky_sums->add(i, metres[i]) : 0.0;
             if (states[i] != kMaskLit) continue;
             hours[i] += w;
             if (std::isnan(first[i])) first[i] = clock;
             last[i] = clock;
+            if (fi < 0) continue;
             const double* nv = normals.data() + 3 * i;
+            const double* fs = sun[std::size_t(fi)].data();
+            const double c = nv[0] * fs[0] + nv[1] * fs[1] + nv[2] * fs[2];
             if (frames) {
                 // As cpu::EarthBeam does for the raster's pixel.
-                if (!f) continue;
-                const double z = e.ground_height()[i] * products->metres_per_height_unit;
-                const double fe = cpu::beam_energy(s, *f, *products, z);
-                double fs[3];
-                sun_vector(f->light.azimuth_deg, f->light.altitude_deg, fs);
-                const double c = nv[0] * fs[0] + nv[1] * fs[1] + nv[2] * fs[2];
+                const double fe = between(energy[beam_nodes.below(i)], energy[beam_nodes.above(i)], metres[i]);
                 if (fe > 0) beam[i] += fe * (c > 0 ? c : 0.0);
                 if (circumsolar > 0 && c > 0) sky_sums->add_circumsolar(i, circumsolar * c);
                 continue;
             }
-            const double c = nv[0] * sun[0] + nv[1] * sun[1] + nv[2] * sun[2];
-            if (s.dni_wm2 > 0 && c > 0) beam[i] += energy * c;
+            if (s.dni_wm2 > 0 && c > 0) beam[i] += flat_energy * c;
             if (circumsolar > 0) sky_sums->add_circumsolar(i, circumsolar * (c > 0 ? c : 0.0));
         }
     }
@@ -367,8 +455,9 @@ PointSeriesResult run_point_series(const std::vector<float>& heights, int width,
         out.lastlight.push_back(ok ? double(last[i]) : kNaN);
         out.beam.push_back(ok ? double(float(beam[i])) : kNaN);
         if (!sky) continue;
-        const EarthFrame* f = frames && ok ? frame_of_point(samples.front(), points[i]) : nullptr;
-        const double d = ok ? sky_sums->diffuse(i, f, metres(i)) : kNaN, r = ok ? sky_sums->reflected(i, f, metres(i)) : kNaN;
+        const bool summed = ok && frame[i] >= 0;
+        const double d = summed ? sky_sums->diffuse(i, metres[i]) : ok ? 0.0 : kNaN;
+        const double r = summed ? sky_sums->reflected(i, metres[i]) : ok ? 0.0 : kNaN;
         out.diffuse.push_back(ok ? double(float(d)) : kNaN);
         out.reflected.push_back(ok ? double(float(r)) : kNaN);
         out.global.push_back(ok ? double(float(beam[i] + d + r)) : kNaN);
