@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -345,21 +346,39 @@ void point_horizons(const std::vector<float>& heights, int width, int height, co
     const FrameGrid fg(heights, width, height, light, options.engine, false, options.workspace.get());
     const core::CanonicalSize size = core::canonical_size(width, height, light.octant);
     const Octant& o = light.octant;
+    // original -> canonical, as PointShadowEngine (exact for integers)
+    const auto canonical = [&](std::size_t i) {
+        const GroundPoint& p = placed.points[i];
+        const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
+        return core::QueryPoint{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
+                                placed.w[i]};
+    };
+    // The walks read cells and pyramid blocks far from their points, mostly out of the caches:
+    // taken in the order of their rays across the light (u - Lu v), neighbouring walks read
+    // nearly the same lines' cells and blocks, which the last walk has just brought in (10 000
+    // random points on 2048^2, 16 directions: 0.53 -> 0.50 s; the ray casts of the points
+    // gained nothing measurable from it). Each point's answer is its own.
+    std::vector<std::pair<double, std::size_t>> order;
+    order.reserve(which.size());
+    for (std::size_t i : which) {
+        const core::QueryPoint P = canonical(i);
+        order.push_back({P.u - light.Lu * P.v, i});
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<float> sorted(order.size());  // in that order, then scattered (the threads' stores would share lines)
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
     {
         core::HorizonRay ray;
 #pragma omp for schedule(dynamic, 16)
-        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(which.size()); ++k) {
-            const std::size_t i = which[std::size_t(k)];
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(order.size()); ++k) {
+            const std::size_t i = order[std::size_t(k)].second;
             const GroundPoint& p = placed.points[i];
-            // original -> canonical, as PointShadowEngine (exact for integers)
-            const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
-            const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
-                                     placed.w[i]};
+            const core::QueryPoint P = canonical(i);
             core::horizon_slope(fg.canonical, fg.sweep(options.engine), light.Lu, P, ray);
-            out[i] = tilt.earth ? tilted_angle(ray, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
+            sorted[std::size_t(k)] = tilt.earth ? tilted_angle(ray, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
         }
     }
+    for (std::size_t k = 0; k < order.size(); ++k) out[order[k].second] = sorted[k];
 }
 
 }  // namespace
