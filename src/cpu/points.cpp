@@ -53,17 +53,24 @@ RayBounds ray_bounds(const core::CanonicalGrid& g, const Octant& octant) {
     b.columns = (g.W + RayBounds::kColumns - 1) / RayBounds::kColumns;
     const int lines = (g.N + RayBounds::kLines - 1) / RayBounds::kLines;
     b.blocks.assign(std::size_t(lines) * std::size_t(b.columns), kNone);
-    float running = kNone;
-    for (int v = 0; v < g.N; ++v) {
-        const float* row = g.row(v);
-        float* out = b.blocks.data() + std::size_t(v / RayBounds::kLines) * std::size_t(b.columns);
-        for (int u = 0; u < g.W; ++u) {
-            raise(running, row[u]);
-            raise(out[u / RayBounds::kColumns], row[u]);
-            if (u % RayBounds::kColumns == 0 && u > 0) raise(out[u / RayBounds::kColumns - 1], row[u]);
+    // Each block line's blocks and each line's own highest cell in parallel (a block line is
+    // one thread's), then the running maximum (a maximum is exact in any order).
+#pragma omp parallel for schedule(static)
+    for (int bv = 0; bv < lines; ++bv) {
+        float* out = b.blocks.data() + std::size_t(bv) * std::size_t(b.columns);
+        for (int v = bv * RayBounds::kLines; v < std::min(g.N, (bv + 1) * RayBounds::kLines); ++v) {
+            const float* row = g.row(v);
+            float highest = kNone;
+            for (int u = 0; u < g.W; ++u) {
+                raise(highest, row[u]);
+                raise(out[u / RayBounds::kColumns], row[u]);
+                if (u % RayBounds::kColumns == 0 && u > 0) raise(out[u / RayBounds::kColumns - 1], row[u]);
+            }
+            b.up_to[std::size_t(v)] = highest;
         }
-        b.up_to[std::size_t(v)] = running;
     }
+    float running = kNone;
+    for (float& m : b.up_to) raise(running, m), m = running;
     return b;
 }
 
