@@ -116,11 +116,13 @@ struct EarthDays {
 /// largest of those unions (pixels): what the block holds at once.
 std::size_t share_regions(const std::vector<EarthFrame*>& frames, const PixelWindow& grid);
 
-/// What a real-Earth series holds per pixel of a block's region besides the grid: its lowered
-/// heights (4), the canonical copy of an octant that transposes or flips (4), the SMap's buffers
-/// and the beam's frame tables. Peak RSS over the --flat-earth run's, a day at 30-minute steps,
-/// per pixel held: 10.7 (sun hours, 3601² at 1", 40 Mpx held by 9 blocks), 11.3 (1201² at 3"),
-/// 13.8 (sun hours and beam, 2048² UTM, one block): 14, the largest.
+/// What a real-Earth series holds per pixel of a block's region besides the grid: the lowered
+/// heights' canonical copy (4; the Vulkan backend also keeps the lowered heights, 4 more), the
+/// SMap's buffers and the beam's frame tables. Peak RSS over the --flat-earth run's, a day at
+/// 30-minute steps, per pixel held, with the lowered heights kept: 10.7 (sun hours, 3601² at
+/// 1", 40 Mpx held by 9 blocks), 11.3 (1201² at 3"), 13.8 (sun hours and beam, 2048² UTM, one
+/// block): 14, the largest. The CPU backends, which lower where they copy, hold less (3601²:
+/// 676 -> 506 MB in all): 14 stays the bound, the Vulkan backend's.
 inline constexpr double kEarthBlockBytesPerPixel = 14.0;
 /// The real Earth of a day run over `target` of `input`, or nullopt where the model is flat
 /// (earth_clock_sun).

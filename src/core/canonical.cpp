@@ -213,14 +213,14 @@ constexpr int kBlock = 16;  ///< cells per side of the transposed copy's blocks:
 /// neither side touches a cache line twice. (Writing 16 bytes at a time into rows 8 KB apart,
 /// as a 4 x 4 transpose straight into the grid does, evicts partly written lines: the rows
 /// of a power-of-two grid all fall into the same few L1 sets.)
-void copy_block_transposed(const float* src, int width, int height, const Octant& o, int x0, int y0, float* dst,
+void copy_block_transposed(const float* rows, int width, int height, const Octant& o, int x0, int y0, float* dst,
                            RangeAccumulator& range) {
     const CanonicalSize c = canonical_size(width, height, o);
     alignas(64) float t[kBlock][kBlock];  // t[k]: original column x0 + k, rows y0 .. y0 + 15
 #if defined(__SSE2__)
     for (int i = 0; i < kBlock; i += 4)
         for (int j = 0; j < kBlock; j += 4) {
-            const float* p = src + std::size_t(y0 + i) * width + (x0 + j);
+            const float* p = rows + std::size_t(i) * width + (x0 + j);
             __m128 r0 = _mm_loadu_ps(p), r1 = _mm_loadu_ps(p + width), r2 = _mm_loadu_ps(p + 2 * std::size_t(width)),
                    r3 = _mm_loadu_ps(p + 3 * std::size_t(width));
             range.add(r0);
@@ -236,7 +236,7 @@ void copy_block_transposed(const float* src, int width, int height, const Octant
 #else
     for (int i = 0; i < kBlock; ++i)
         for (int j = 0; j < kBlock; ++j) {
-            const float h = src[std::size_t(y0 + i) * width + (x0 + j)];
+            const float h = rows[std::size_t(i) * width + (x0 + j)];
             range.add(h);
             t[j][i] = h;
         }
@@ -319,7 +319,8 @@ CellRange to_canonical_transposed(const float* src, int width, int height, const
         // canonical rows' runs.
 #pragma omp for schedule(static) nowait
         for (int x0 = 0; x0 < full_x; x0 += kBlock)
-            for (int y0 = 0; y0 < full_y; y0 += kBlock) copy_block_transposed(src, width, height, o, x0, y0, dst, range);
+            for (int y0 = 0; y0 < full_y; y0 += kBlock)
+                copy_block_transposed(src + std::size_t(y0) * width, width, height, o, x0, y0, dst, range);
 #pragma omp for schedule(static) nowait
         for (int y = 0; y < height; ++y)  // the cells off the blocks, one by one
             for (int x = (y < full_y ? full_x : 0); x < width; ++x) {
@@ -329,6 +330,42 @@ CellRange to_canonical_transposed(const float* src, int width, int height, const
                 range.add(h);
                 dst[std::size_t(v) * c.W + u] = h;
             }
+    });
+}
+
+CellRange to_canonical_from_bands(int width, int height, const Octant& o, const BandFill& fill, float* dst) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    const int bands = (height + kBlock - 1) / kBlock, full_x = width - width % kBlock;
+    return range_in_parallel([&](RangeAccumulator& range) {
+        std::vector<float> band(std::size_t(kBlock) * std::size_t(width));
+#pragma omp for schedule(static) nowait
+        for (int b = 0; b < bands; ++b) {
+            const int y0 = b * kBlock, rows = std::min(kBlock, height - y0);
+            fill(y0, rows, band.data());
+            if (o.transpose) {
+                if (rows == kBlock)
+                    for (int x0 = 0; x0 < full_x; x0 += kBlock) copy_block_transposed(band.data(), width, height, o, x0, y0, dst, range);
+                for (int i = 0; i < rows; ++i)  // the cells off the blocks, one by one
+                    for (int x = rows == kBlock ? full_x : 0; x < width; ++x) {
+                        int u, v;
+                        original_to_canonical(x, y0 + i, width, height, o, u, v);
+                        const float h = band[std::size_t(i) * width + x];
+                        range.add(h);
+                        dst[std::size_t(v) * c.W + u] = h;
+                    }
+                continue;
+            }
+            for (int i = 0; i < rows; ++i) {
+                const float* from = band.data() + std::size_t(i) * width;
+                float* to = dst + std::size_t(o.flip_v ? height - 1 - (y0 + i) : y0 + i) * std::size_t(width);
+                if (o.flip_u) {
+                    add_run<true>(from, std::size_t(width), range, to);
+                } else {
+                    add_run<false>(from, std::size_t(width), range);
+                    std::copy_n(from, width, to);
+                }
+            }
+        }
     });
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "hillshadow/light.hpp"
@@ -61,6 +62,12 @@ CellRange cell_range(const float* cells, std::size_t n);
 /// for a transposed octant (by 16 x 16 blocks).
 CellRange to_canonical_rows_reversed(const float* src, int width, int height, const Octant& o, float* dst);
 CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst);
+/// The canonical copy, with its range, of a grid that exists only band by band: fill(y0, rows,
+/// band) writes original rows y0 .. y0 + rows - 1 (rows <= 16, width cells each) into band,
+/// and each thread asks for its own bands (a lowering of the heights, computed where it is
+/// copied, without a grid of lowered heights in the original layout).
+using BandFill = std::function<void(int y0, int rows, float* band)>;
+CellRange to_canonical_from_bands(int width, int height, const Octant& o, const BandFill& fill, float* dst);
 
 /// Copies a canonical-layout grid back into the original layout (cache-blocked): into dst
 /// (resized; every element is written, so a buffer kept from the last light is reused as it

@@ -35,18 +35,23 @@ namespace {
 
 /// The rows of `region` of the width-wide grid `from`, lowered into `to` (region-wide rows;
 /// `to` may be `from` itself when the region is the whole grid).
+/// Row r of the region lowered: the one formula of every lowering.
+void lower_row(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
+               std::int64_t anchor_row, const DropForm& drop, int r, float* to) {
+    const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
+    const float* from = from_grid + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
+    for (int c = 0; c < region.width; ++c) {
+        const double dc = double(std::int64_t(region.x0 + c) - anchor_col);
+        to[c] = float(double(from[c]) - drop.at(dc, dr));
+    }
+}
+
 void lower_rows(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
                 std::int64_t anchor_row, const DropForm& drop, float* to_region) {
 #pragma omp parallel for schedule(static) if (region.height > 64)
-    for (int r = 0; r < region.height; ++r) {
-        const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
-        const float* from = from_grid + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
-        float* to = to_region + std::size_t(r) * std::size_t(region.width);
-        for (int c = 0; c < region.width; ++c) {
-            const double dc = double(std::int64_t(region.x0 + c) - anchor_col);
-            to[c] = float(double(from[c]) - drop.at(dc, dr));
-        }
-    }
+    for (int r = 0; r < region.height; ++r)
+        lower_row(from_grid, width, region, anchor_col, anchor_row, drop, r,
+                  to_region + std::size_t(r) * std::size_t(region.width));
 }
 
 }  // namespace
@@ -56,6 +61,18 @@ std::vector<float> lowered_region(const std::vector<float>& h, int width, const 
     std::vector<float> out(region.pixel_count());
     lower_rows(h.data(), width, region, anchor_col, anchor_row, drop, out.data());
     return out;
+}
+
+CellRange lowered_canonical(const std::vector<float>& h, int width, const PixelWindow& region, std::int64_t anchor_col,
+                            std::int64_t anchor_row, const DropForm& drop, const Octant& o, float* dst) {
+    return to_canonical_from_bands(
+        region.width, region.height, o,
+        [&](int y0, int rows, float* band) {
+            for (int i = 0; i < rows; ++i)
+                lower_row(h.data(), width, region, anchor_col, anchor_row, drop, y0 + i,
+                          band + std::size_t(i) * std::size_t(region.width));
+        },
+        dst);
 }
 
 void lower_in_place(std::vector<float>& h, int width, int height, std::int64_t anchor_col, std::int64_t anchor_row,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/canonical.hpp"
 #include "hillshadow/light.hpp"
 #include "hillshadow/raster.hpp"
 
@@ -55,6 +56,11 @@ inline PixelStep light_step(const CanonicalLight& l) {
 /// them (a tile, its mosaic). NaN (nodata) stays NaN. OpenMP's default team.
 std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
                                   std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop);
+/// The canonical copy for octant o of lowered_region(h, width, region, ...), with its range,
+/// into dst (region.pixel_count() cells): the same cells bit for bit, lowered band by band
+/// where they are copied, so that no lowered grid in the original layout is made.
+CellRange lowered_canonical(const std::vector<float>& h, int width, const PixelWindow& region, std::int64_t anchor_col,
+                            std::int64_t anchor_row, const DropForm& drop, const Octant& o, float* dst);
 /// lowered_region of the whole width x height grid, written over h itself.
 void lower_in_place(std::vector<float>& h, int width, int height, std::int64_t anchor_col, std::int64_t anchor_row,
                     const DropForm& drop);

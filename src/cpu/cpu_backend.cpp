@@ -242,6 +242,31 @@ void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const
     query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground, out);
 }
 
+int FocusLines::first_line(const core::CanonicalGrid& grid, const Octant& octant, const CanonicalRect& rect,
+                           const core::RayLight& ray) {
+    const bool same_rect = rect_.u0 == rect.u0 && rect_.v0 == rect.v0 && rect_.W == rect.W && rect_.N == rect.N;
+    if (!valid_ || octant_ != octant) maxima_ = core::line_chunk_maxima(grid);
+    if (!valid_ || octant_ != octant || !same_rect) lowest_ = core::lowest_in_rect(grid, rect.u0, rect.v0, rect.W, rect.N);
+    valid_ = true;
+    octant_ = octant;
+    rect_ = rect;
+    return core::first_shadowing_line(maxima_, grid.W, ray, rect.u0, rect.v0, rect.W, rect.N, lowest_);
+}
+
+void mask_rect(const core::CanonicalGrid& grid, const CanonicalLight& light, const CanonicalRect& rect,
+               const ShadowOptions& o, core::SMap& smap, FocusLines& focus, const MaskRows& rows) {
+    const core::RayLight ray{light.Lu, light.s};
+    if (o.backend == Backend::Brute) {
+        query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
+        return;
+    }
+    const bool whole = rect.u0 == 0 && rect.v0 == 0 && rect.W == grid.W && rect.N == grid.N;
+    const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
+    const int first_line = whole ? 0 : focus.first_line(grid, light.octant, rect, ray);
+    rebuild_smap(smap, grid, ray, kind, Pass1::Sweep, o.threads, whole ? nullptr : &rect, first_line);
+    query_rect_smap(smap, grid, rect, o.threads, o.progress, o.above_ground, rows);
+}
+
 namespace {
 
 /// query_grid's per-pixel test for the reference ray cast.

@@ -2,13 +2,16 @@
 // threads = 0 uses every core. Progress callbacks are called from the calling thread only.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
+#include "core/shadow_lines.hpp"
 #include "core/smap.hpp"
 #include "hillshadow/light.hpp"
+#include "hillshadow/shadow.hpp"
 
 namespace hillshadow::cpu {
 
@@ -102,5 +105,34 @@ void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const
                      const Progress& progress, double above_ground, const MaskRows& out);
 void query_rect_brute(const core::CanonicalGrid& g, const core::RayLight& light, const CanonicalRect& rect,
                       int threads, const Progress& progress, double above_ground, const MaskRows& out);
+
+/// For a rect inside a grid, the first line that can shadow it (core/shadow_lines.hpp): a
+/// real-Earth frame's block needs the lines of its own sun's reach, not all of a region cut
+/// for the day's lowest sun. Keeps the grid's line maxima while the octant stays and the
+/// rect's lowest cell while the rect stays too (a frame's block over a day); forget() when
+/// the grid's cells change.
+class FocusLines {
+public:
+    int first_line(const core::CanonicalGrid& grid, const Octant& octant, const CanonicalRect& rect,
+                   const core::RayLight& ray);
+    void forget() { valid_ = false; }
+
+private:
+    bool valid_ = false;
+    Octant octant_;
+    CanonicalRect rect_;
+    core::LineChunkMaxima maxima_;
+    float lowest_ = INFINITY;
+};
+
+/// Backend::Auto's choice of the Vulkan device: a real GPU (not a CPU implementation such as
+/// lavapipe) is present.
+bool real_gpu_present();
+
+/// The mask of rect under light (not below the horizon) by a CPU backend (brute, smap,
+/// smap-paper: options.backend; Auto and Vulkan take the SMap), into rows: what ShadowEngine
+/// computes on the CPU, with its buffers (smap, focus) kept by the caller from light to light.
+void mask_rect(const core::CanonicalGrid& grid, const CanonicalLight& light, const CanonicalRect& rect,
+               const ShadowOptions& options, core::SMap& smap, FocusLines& focus, const MaskRows& rows);
 
 }  // namespace hillshadow::cpu

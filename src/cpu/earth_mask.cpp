@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -57,14 +58,96 @@ void shade_below_horizon(const EarthFrame& f, const PixelWindow& block_in_input,
         }
 }
 
+/// A frame's mask on the CPU backends, straight from the grid's heights: the canonical copy of
+/// each octant is made from them with the lowering computed where it is copied
+/// (core::lowered_canonical), so no lowered grid in the original layout is held: 4 bytes a
+/// pixel of the region instead of 8 where the octant transposes or flips u, and one pass over
+/// it instead of two. The same cells bit for bit, so the same answers as a ShadowEngine on
+/// the lowered region (what the Vulkan backend still takes).
+class LoweredFrameMask {
+public:
+    LoweredFrameMask(const std::vector<float>& heights, int width, const PixelWindow& region, std::int64_t anchor_col,
+                     std::int64_t anchor_row, const core::DropForm& drop, const ShadowOptions& options)
+        : heights_(heights), width_(width), region_(region), anchor_col_(anchor_col), anchor_row_(anchor_row),
+          drop_(drop), options_(options) {}
+
+    /// The mask of target (region coordinates) under light, row-major, as ShadowEngine::compute.
+    void compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask) {
+        if (light.below_horizon) {
+            mask.resize(target.pixel_count());
+            for (int r = 0; r < target.height; ++r)
+                for (int c = 0; c < target.width; ++c) {
+                    const float h = heights_[std::size_t(region_.y0 + target.y0 + r) * std::size_t(width_) +
+                                             std::size_t(region_.x0 + target.x0 + c)];
+                    mask[std::size_t(r) * target.width + c] = std::isnan(h) ? kMaskNodata : kMaskShadow;
+                }
+            return;
+        }
+        const core::CanonicalGrid& grid = for_octant(light.octant);
+        const cpu::CanonicalRect rect = cpu::canonical_rect(target.x0, target.y0, target.width, target.height,
+                                                            region_.width, region_.height, light.octant);
+        cpu::mask_rect(grid, light, rect, options_, smap_, focus_, cpu::original_rows(rect, light.octant, mask));
+    }
+    void set_progress(std::function<void(double)> progress) { options_.progress = std::move(progress); }
+
+private:
+    const core::CanonicalGrid& for_octant(const Octant& o) {
+        if (have_ && o == octant_) return grid_;
+        const core::CanonicalSize size = core::canonical_size(region_.width, region_.height, o);
+        grid_.W = size.W;
+        grid_.N = size.N;
+        grid_.h.resize(region_.pixel_count());  // uninitialised: the copy writes every cell
+        const core::CellRange range =
+            core::lowered_canonical(heights_, width_, region_, anchor_col_, anchor_row_, drop_, o, grid_.h.data());
+        grid_.min_height = range.lo;
+        grid_.max_height = range.hi;
+        grid_.may_have_nodata = range.nodata > 0;
+        focus_.forget();
+        octant_ = o;
+        have_ = true;
+        return grid_;
+    }
+
+    const std::vector<float>& heights_;
+    int width_;
+    PixelWindow region_;  ///< in the grid
+    std::int64_t anchor_col_, anchor_row_;
+    core::DropForm drop_;
+    ShadowOptions options_;
+    bool have_ = false;
+    Octant octant_;
+    core::CanonicalGrid grid_;
+    core::SMap smap_;
+    cpu::FocusLines focus_;
+};
+
+/// The CPU backends take LoweredFrameMask; the Vulkan device (or Auto's choice of it) a
+/// ShadowEngine on the lowered region.
+bool lowers_where_it_copies(const ShadowOptions& o) {
+    return o.backend == Backend::SMap || o.backend == Backend::SMapPaper || o.backend == Backend::Brute ||
+           (o.backend == Backend::Auto && !cpu::real_gpu_present());
+}
+
 }  // namespace
 
-/// A block's lowered region and its engine, kept while the block's anchor and region stay.
+/// A block's lowered region and its engine, kept while the block's anchor and region stay:
+/// on the CPU the frame mask that lowers as it copies, else the lowered heights and a
+/// ShadowEngine on them.
 struct EarthShadowEngine::Cached {
     int anchor_col = 0, anchor_row = 0;
     PixelWindow region;  ///< grid coordinates
     std::vector<float> lowered;
     std::unique_ptr<ShadowEngine> engine;
+    std::unique_ptr<LoweredFrameMask> cpu;
+    bool ready() const { return engine || cpu; }
+    void compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask) {
+        if (cpu) cpu->compute(light, target, mask);
+        else engine->compute(light, target, mask);
+    }
+    void set_progress(std::function<void(double)> progress) {
+        if (cpu) cpu->set_progress(std::move(progress));
+        else engine->set_progress(std::move(progress));
+    }
 };
 
 struct EarthShadowEngine::State {
@@ -73,15 +156,19 @@ struct EarthShadowEngine::State {
     ShadowOptions options;
     std::map<std::pair<int, int>, Cached> blocks;  ///< by the block's origin (input grid)
     bool keep_blocks = true;
+    bool cpu_frames = false;  ///< lowers_where_it_copies(options), asked once
 };
 
 
 
 EarthShadowEngine::EarthShadowEngine(const std::vector<float>& heights, int width, int height, int grid_x0,
                                      int grid_y0, const ShadowOptions& options)
-    : state_(std::make_unique<State>(State{heights, width, height, grid_x0, grid_y0, options, {}})) {
+    : state_(std::make_unique<State>(State{heights, width, height, grid_x0, grid_y0, options, {}, true,
+                                           lowers_where_it_copies(options)})) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("earth_shadow_mask: the height grid does not match its size");
+    if (!(options.above_ground >= 0.0 && std::isfinite(options.above_ground)))  // as ShadowEngine
+        throw Error("shadow_mask: the height above ground must be finite and >= 0");
 }
 
 EarthShadowEngine::~EarthShadowEngine() = default;
@@ -99,13 +186,19 @@ EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFram
     const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
     const PixelWindow region = frame_region(f, st.grid_x0, st.grid_y0, st.width, st.height);
     if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
-    if (c.engine && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
+    if (c.ready() && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
     c.engine.reset();
+    c.cpu.reset();
+    c.lowered = {};
     c.anchor_col = f.anchor_col;
     c.anchor_row = f.anchor_row;
     c.region = region;
-    c.lowered = core::lowered_region(st.heights, st.width, region, std::int64_t(f.anchor_col) - st.grid_x0,
-                                     std::int64_t(f.anchor_row) - st.grid_y0, drop_of(f));
+    const std::int64_t anchor_col = std::int64_t(f.anchor_col) - st.grid_x0, anchor_row = std::int64_t(f.anchor_row) - st.grid_y0;
+    if (st.cpu_frames) {
+        c.cpu = std::make_unique<LoweredFrameMask>(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f), options);
+        return c;
+    }
+    c.lowered = core::lowered_region(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f));
     c.engine = std::make_unique<ShadowEngine>(c.lowered, c.region.width, c.region.height, options);
     return c;
 }
@@ -115,7 +208,7 @@ void EarthShadowEngine::frame_into(Cached& c, const EarthFrame& f, const PixelWi
                                    std::vector<std::uint8_t>& part, std::vector<std::uint8_t>& mask) const {
     const State& st = *state_;
     const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
-    c.engine->compute(f.canonical, moved(block, -c.region.x0, -c.region.y0), part);
+    c.compute(f.canonical, moved(block, -c.region.x0, -c.region.y0), part);
     shade_below_horizon(f, f.block, part);
     for (int r = 0; r < block.height; ++r)
         std::copy_n(part.data() + std::size_t(r) * block.width, block.width,
@@ -144,7 +237,7 @@ void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const Pix
                 st.options.progress((double(done) + x * double(n)) / double(std::max<std::size_t>(total, 1)));
             };
         Cached& c = cached(f, o);
-        c.engine->set_progress(o.progress);
+        c.set_progress(o.progress);
         frame_into(c, f, target, part, mask);
         if (!st.keep_blocks) c = Cached{};
         done += f.block.pixel_count();
@@ -183,7 +276,7 @@ void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frame
             const std::size_t k = order[std::size_t(n)];
             try {
                 Cached& c = prepare(*slots[k], frames[k], one);
-                c.engine->set_progress(nullptr);
+                c.set_progress(nullptr);
                 frame_into(c, frames[k], target, part, mask);
                 if (!st.keep_blocks) c = Cached{};
             } catch (...) {

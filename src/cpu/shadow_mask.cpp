@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "core/canonical.hpp"
-#include "core/shadow_lines.hpp"
 #include "cpu/cpu_backend.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
@@ -13,48 +12,27 @@
 
 namespace hillshadow {
 
-namespace {
+namespace cpu {
 
-/// Backend::Auto's choice: a real GPU (not a CPU implementation such as lavapipe).
-bool gpu_present() {
+bool real_gpu_present() {
     for (const VulkanDeviceInfo& d : vulkan_devices())
         if (d.type == "discrete" || d.type == "integrated") return true;
     return false;
 }
+
+}  // namespace cpu
+
+namespace {
+
 
 std::unique_ptr<VulkanShadowEngine> make_gpu_engine(const ShadowOptions& o) {
     if (o.backend == Backend::Vulkan) {
         if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
         return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
     }
-    if (o.backend == Backend::Auto && gpu_present()) return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
+    if (o.backend == Backend::Auto && cpu::real_gpu_present()) return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
     return nullptr;  // the CPU
 }
-
-/// For a target inside the grid, the first line that can shadow its rect (core/shadow_lines.hpp):
-/// a real-Earth frame's block needs the lines of its own sun's reach, not all of a region cut
-/// for the day's lowest sun. Keeps the canonical copy's line maxima while the octant stays and
-/// the rect's lowest cell while the rect stays too (a frame's block over a day).
-class FocusLines {
-public:
-    int first_line(const core::CanonicalGrid& grid, const Octant& octant, const cpu::CanonicalRect& rect,
-                   const core::RayLight& ray) {
-        const bool same_rect = rect_.u0 == rect.u0 && rect_.v0 == rect.v0 && rect_.W == rect.W && rect_.N == rect.N;
-        if (!valid_ || octant_ != octant) maxima_ = core::line_chunk_maxima(grid);
-        if (!valid_ || octant_ != octant || !same_rect) lowest_ = core::lowest_in_rect(grid, rect.u0, rect.v0, rect.W, rect.N);
-        valid_ = true;
-        octant_ = octant;
-        rect_ = rect;
-        return core::first_shadowing_line(maxima_, grid.W, ray, rect.u0, rect.v0, rect.W, rect.N, lowest_);
-    }
-
-private:
-    bool valid_ = false;
-    Octant octant_;
-    cpu::CanonicalRect rect_;
-    core::LineChunkMaxima maxima_;
-    float lowest_ = INFINITY;
-};
 
 }  // namespace
 
@@ -64,7 +42,7 @@ struct ShadowEngine::State {
     ShadowOptions options;
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;           ///< buffers reused from light to light
-    FocusLines focus;
+    cpu::FocusLines focus;
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
     std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
 };
@@ -133,20 +111,11 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         return;
     }
     const core::CanonicalGrid& grid = st.canonical.for_octant(st.heights, st.width, st.height, light.octant);
-    const core::RayLight ray{light.Lu, light.s};
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(target.x0, target.y0, target.width, target.height, st.width, st.height, light.octant);
     // The query writes the target's mask in its own layout: canonical rows are its rows or
     // (transposed octants) its columns (see cpu::original_rows).
-    const cpu::MaskRows rows = cpu::original_rows(rect, light.octant, mask);
-    if (o.backend == Backend::Brute) {
-        cpu::query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
-    } else {
-        const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
-        const int first_line = whole ? 0 : st.focus.first_line(grid, light.octant, rect, ray);
-        cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, o.threads, whole ? nullptr : &rect, first_line);
-        cpu::query_rect_smap(st.smap, grid, rect, o.threads, o.progress, o.above_ground, rows);
-    }
+    cpu::mask_rect(grid, light, rect, o, st.smap, st.focus, cpu::original_rows(rect, light.octant, mask));
 }
 
 std::vector<std::uint8_t> shadow_mask(const std::vector<float>& heights, int width, int height,

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <utility>
 
 #include "exactness.hpp"
 #include "hillshadow/earth.hpp"
+#include "core/earth_frame.hpp"
 #include "core/smap.hpp"
 #include "hillshadow/geodesy.hpp"
 #include "hillshadow/series.hpp"
@@ -81,6 +83,36 @@ TEST(EarthFrames, EveryBackendGivesTheSameCurvedMask) {
                 EXPECT_EQ(count_mismatches(smap, mask_of(dem, all, sun, b), dem.width), 0u)
                     << "azimuth " << az << ", altitude " << alt << ", backend " << int(b);
         }
+}
+
+TEST(EarthFrames, LoweringWhereItCopiesGivesTheLoweredRegionsCanonicalCopy) {
+    // Odd sizes (partial 16-cell blocks both ways), a window off the grid's origin, nodata.
+    Terrain t = fbm(203, 150, 11, 700.0);
+    t.at(40, 33) = NAN;
+    const PixelWindow region{7, 5, 181, 141};
+    const core::DropForm drop{3.1e-5, -4.7e-7, 2.2e-5};
+    for (int o = 0; o < 8; ++o) {
+        const Octant octant{(o & 1) != 0, (o & 2) != 0, (o & 4) != 0};
+        const std::vector<float> lowered = core::lowered_region(t.h, t.width, region, 90, 70, drop);
+        std::vector<float> expected(lowered.size());
+        const core::CanonicalSize c = core::canonical_size(region.width, region.height, octant);
+        for (int y = 0; y < region.height; ++y)
+            for (int x = 0; x < region.width; ++x) {
+                int u = 0, v = 0;
+                core::original_to_canonical(x, y, region.width, region.height, octant, u, v);
+                expected[std::size_t(v) * c.W + u] = lowered[std::size_t(y) * region.width + x];
+            }
+        std::vector<float> got(region.pixel_count(), -1.0f);
+        const core::CellRange range = core::lowered_canonical(t.h, t.width, region, 90, 70, drop, octant, got.data());
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < got.size(); ++i)
+            differing += std::memcmp(&got[i], &expected[i], sizeof(float)) != 0;
+        EXPECT_EQ(differing, 0u) << "octant " << o;
+        const core::CellRange whole = core::cell_range(lowered.data(), lowered.size());
+        EXPECT_EQ(range.lo, whole.lo);
+        EXPECT_EQ(range.hi, whole.hi);
+        EXPECT_EQ(range.nodata, 1u);
+    }
 }
 
 TEST(EarthFrames, SpendingTheHeightsGivesTheSameMask) {
