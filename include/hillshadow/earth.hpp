@@ -139,7 +139,6 @@ public:
 private:
     struct Cached;  // a block's lowered region and engine (src/cpu/earth_mask.cpp)
     struct State;
-    Cached& cached(const EarthFrame& f, const ShadowOptions& options);
     Cached& prepare(Cached& c, const EarthFrame& f, const ShadowOptions& options);
     void frame_into(Cached& c, const EarthFrame& f, const PixelWindow& target, std::vector<std::uint8_t>& part,
                     std::vector<std::uint8_t>& mask) const;

@@ -71,6 +71,20 @@ public:
         : heights_(heights), width_(width), region_(region), anchor_col_(anchor_col), anchor_row_(anchor_row),
           drop_(drop), options_(options) {}
 
+    /// Another region or anchor of the same grid: what was kept of the last one is dropped,
+    /// its buffers' memory kept (a day's blocks change their regions and anchors near sunrise
+    /// and sunset; fresh pages for each new copy were 15 % of a 3601² day's CPU time).
+    void reset(const PixelWindow& region, std::int64_t anchor_col, std::int64_t anchor_row, const core::DropForm& drop,
+               const ShadowOptions& options) {
+        region_ = region;
+        anchor_col_ = anchor_col;
+        anchor_row_ = anchor_row;
+        drop_ = drop;
+        options_ = options;
+        have_ = false;
+        focus_.forget();
+    }
+
     /// The mask of target (region coordinates) under light, row-major, as ShadowEngine::compute.
     void compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask) {
         if (light.below_horizon) {
@@ -148,6 +162,17 @@ struct EarthShadowEngine::Cached {
         if (cpu) cpu->set_progress(std::move(progress));
         else engine->set_progress(std::move(progress));
     }
+    /// A single mask frees each block's buffers once its part is written, and the next frame
+    /// on the same thread takes them over (frames come largest first, so they fit): fresh
+    /// pages are touched once per thread, not once per frame. The taken frame mask holds
+    /// another block's region and anchor, so prepare resets it.
+    void take_buffers(std::unique_ptr<LoweredFrameMask>& spare) {
+        if (!cpu && spare) cpu = std::move(spare);
+    }
+    void give_buffers(std::unique_ptr<LoweredFrameMask>& spare) {
+        spare = std::move(cpu);
+        *this = Cached{};
+    }
 };
 
 struct EarthShadowEngine::State {
@@ -175,12 +200,9 @@ EarthShadowEngine::~EarthShadowEngine() = default;
 
 void EarthShadowEngine::keep_blocks(bool keep) { state_->keep_blocks = keep; }
 
-/// The block's lowered region and engine for this frame: the cached ones when the frame has
-/// the same anchor and region (a day's samples away from sunrise), else new ones.
-EarthShadowEngine::Cached& EarthShadowEngine::cached(const EarthFrame& f, const ShadowOptions& options) {
-    return prepare(state_->blocks[{f.block.x0, f.block.y0}], f, options);
-}
-
+/// The block's lowered region and engine for this frame: kept when the frame has the same
+/// anchor and region (a day's samples away from sunrise), else made anew (on the CPU, in the
+/// buffers the block holds).
 EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFrame& f, const ShadowOptions& options) {
     const State& st = *state_;
     const PixelWindow block = moved(f.block, -st.grid_x0, -st.grid_y0);
@@ -188,14 +210,14 @@ EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFram
     if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
     if (c.ready() && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
     c.engine.reset();
-    c.cpu.reset();
     c.lowered = {};
     c.anchor_col = f.anchor_col;
     c.anchor_row = f.anchor_row;
     c.region = region;
     const std::int64_t anchor_col = std::int64_t(f.anchor_col) - st.grid_x0, anchor_row = std::int64_t(f.anchor_row) - st.grid_y0;
     if (st.cpu_frames) {
-        c.cpu = std::make_unique<LoweredFrameMask>(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f), options);
+        if (c.cpu) c.cpu->reset(region, anchor_col, anchor_row, drop_of(f), options);
+        else c.cpu = std::make_unique<LoweredFrameMask>(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f), options);
         return c;
     }
     c.lowered = core::lowered_region(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f));
@@ -230,16 +252,19 @@ void EarthShadowEngine::compute(const std::vector<EarthFrame>& frames, const Pix
     if (cpu_backend && team > 1 && frames.size() >= std::size_t(2 * team)) return compute_in_parallel(frames, target, mask, team);
     std::size_t done = 0;
     std::vector<std::uint8_t> part;
+    std::unique_ptr<LoweredFrameMask> spare;
     for (const EarthFrame& f : frames) {
         ShadowOptions o = st.options;
         if (st.options.progress)
             o.progress = [&, n = f.block.pixel_count()](double x) {
                 st.options.progress((double(done) + x * double(n)) / double(std::max<std::size_t>(total, 1)));
             };
-        Cached& c = cached(f, o);
+        Cached& slot = st.blocks[{f.block.x0, f.block.y0}];
+        if (!st.keep_blocks) slot.take_buffers(spare);
+        Cached& c = prepare(slot, f, o);
         c.set_progress(o.progress);
         frame_into(c, f, target, part, mask);
-        if (!st.keep_blocks) c = Cached{};
+        if (!st.keep_blocks) c.give_buffers(spare);
         done += f.block.pixel_count();
     }
     if (st.options.progress) st.options.progress(1.0);
@@ -271,14 +296,16 @@ void EarthShadowEngine::compute_in_parallel(const std::vector<EarthFrame>& frame
 #pragma omp parallel num_threads(team)
     {
         std::vector<std::uint8_t> part;
+        std::unique_ptr<LoweredFrameMask> spare;  // this thread's, from frame to frame
 #pragma omp for schedule(dynamic, 1)
         for (std::ptrdiff_t n = 0; n < std::ptrdiff_t(frames.size()); ++n) {
             const std::size_t k = order[std::size_t(n)];
             try {
+                if (!st.keep_blocks) slots[k]->take_buffers(spare);
                 Cached& c = prepare(*slots[k], frames[k], one);
                 c.set_progress(nullptr);
                 frame_into(c, frames[k], target, part, mask);
-                if (!st.keep_blocks) c = Cached{};
+                if (!st.keep_blocks) c.give_buffers(spare);
             } catch (...) {
 #pragma omp critical(earth_frames_failure)
                 if (!failure) failure = std::current_exception();
