@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "core/canonical.hpp"
 #include "core/earth_frame.hpp"
@@ -99,10 +101,23 @@ struct HorizonWorkspace {
         double drop[3] = {0, 0, 0};
         PixelWindow region;
         std::vector<float> heights;
+        std::uint64_t generation = 0;  ///< counts the lowerings: heights' content changes with it
     } lowered;
     core::Buffer<float> canonical;
     core::ShearedPyramid sheared;
-    core::MaxPyramid points;  ///< the square blocks of point queries
+    /// The point queries' canonical grid and square blocks. They depend on the grid and the
+    /// octant alone, not on the direction within it, so the next direction of the same octant
+    /// takes them as they are (16 directions: 8 copies and pyramids instead of 16).
+    struct PointsKey {
+        const float* source = nullptr;
+        int width = 0, height = 0;
+        Octant octant;
+        std::uint64_t generation = 0;
+        bool operator==(const PointsKey&) const = default;
+    };
+    std::optional<PointsKey> points_key;
+    core::CanonicalGrid points_grid;
+    core::MaxPyramid points;
 };
 
 std::shared_ptr<HorizonWorkspace> make_horizon_workspace() { return std::make_shared<HorizonWorkspace>(); }
@@ -114,27 +129,45 @@ namespace {
 /// workspace, its buffers come from there and go back when it is done.
 struct FrameGrid {
     HorizonWorkspace* workspace;
+    std::optional<HorizonWorkspace::PointsKey> points_key;  ///< set: the grid and pyramid go back to the workspace whole
     core::CanonicalGrid canonical;
     core::LineSteps steps;
     core::ShearedPyramid sheared;
     core::MaxPyramid pyramid;
     FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e,
               bool grid_rows, HorizonWorkspace* ws = nullptr)
-        : workspace(ws),
-          canonical(cpu::make_canonical_grid(heights, width, height, light.octant, ws ? &ws->canonical : nullptr)) {
-        if (e != HorizonEngine::Sweep) return;
+        : workspace(ws) {
+        const bool sweep = e == HorizonEngine::Sweep;
+        if (ws && sweep && !grid_rows) {
+            points_key = HorizonWorkspace::PointsKey{heights.data(), width, height, light.octant, ws->lowered.generation};
+            if (ws->points_key == points_key) {  // the last direction's octant, on the same grid
+                canonical = std::move(ws->points_grid);
+                pyramid = std::move(ws->points);
+                return;
+            }
+            canonical = cpu::make_canonical_grid(heights, width, height, light.octant, &ws->points_grid.h);
+            pyramid = core::build_max_pyramid(canonical, &ws->points);
+            return;
+        }
+        canonical = cpu::make_canonical_grid(heights, width, height, light.octant, ws ? &ws->canonical : nullptr);
+        if (!sweep) return;
         if (grid_rows) {
             steps = core::line_steps(light.Lu, canonical.N);
             sheared = core::build_sheared_pyramid(canonical, steps, ws ? &ws->sheared : nullptr);
         } else {
-            pyramid = core::build_max_pyramid(canonical, ws ? &ws->points : nullptr);
+            pyramid = core::build_max_pyramid(canonical, nullptr);
         }
     }
     ~FrameGrid() {
         if (!workspace) return;
+        if (points_key) {
+            workspace->points_grid = std::move(canonical);
+            workspace->points = std::move(pyramid);
+            workspace->points_key = points_key;
+            return;
+        }
         if (!canonical.h.empty()) workspace->canonical = std::move(canonical.h);
         if (!sheared.levels.empty()) workspace->sheared = std::move(sheared);
-        if (!pyramid.levels.empty()) workspace->points = std::move(pyramid);
     }
     FrameGrid(const FrameGrid&) = delete;
     FrameGrid& operator=(const FrameGrid&) = delete;
@@ -253,7 +286,8 @@ LoweredRegion lowered_shared(const std::vector<float>& heights, int width, int h
     } else {
         l = lowered(heights, width, height, grid_x0, grid_y0, f, margin);
     }
-    c = {heights.data(), width, height, anchor_col, anchor_row, {f.drop_cc, f.drop_cr, f.drop_rr}, l.region, {}};
+    c = {heights.data(), width,      height, anchor_col, anchor_row, {f.drop_cc, f.drop_cr, f.drop_rr},
+         l.region,      {},         c.generation + (same ? 0 : 1)};
     return l;
 }
 
