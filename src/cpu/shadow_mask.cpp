@@ -24,7 +24,6 @@ bool real_gpu_present() {
 
 namespace {
 
-
 std::unique_ptr<VulkanShadowEngine> make_gpu_engine(const ShadowOptions& o) {
     if (o.backend == Backend::Vulkan) {
         if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
@@ -42,7 +41,7 @@ struct ShadowEngine::State {
     ShadowOptions options;
     cpu::CanonicalCache canonical;  ///< canonical copy for the last light's octant
     core::SMap smap;           ///< buffers reused from light to light
-    cpu::FocusLines focus;
+    cpu::FocusLines focus;     ///< the first line that can shadow a target window
     std::unique_ptr<VulkanShadowEngine> gpu;  ///< set when the work goes to a Vulkan device
     std::vector<std::uint8_t> scratch;        ///< the device's whole-grid mask for a target window
 };
