@@ -58,9 +58,15 @@ void lower_rows(const float* from_grid, int width, const PixelWindow& region, st
 
 std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
                                   std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop) {
-    std::vector<float> out(region.pixel_count());
-    lower_rows(h.data(), width, region, anchor_col, anchor_row, drop, out.data());
+    std::vector<float> out;
+    lower_region_into(out, h, width, region, anchor_col, anchor_row, drop);
     return out;
+}
+
+void lower_region_into(std::vector<float>& out, const std::vector<float>& h, int width, const PixelWindow& region,
+                       std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop) {
+    out.resize(region.pixel_count());
+    lower_rows(h.data(), width, region, anchor_col, anchor_row, drop, out.data());
 }
 
 CellRange lowered_canonical(const std::vector<float>& h, int width, const PixelWindow& region, std::int64_t anchor_col,

@@ -56,6 +56,10 @@ inline PixelStep light_step(const CanonicalLight& l) {
 /// them (a tile, its mosaic). NaN (nodata) stays NaN. OpenMP's default team.
 std::vector<float> lowered_region(const std::vector<float>& h, int width, const PixelWindow& region,
                                   std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop);
+/// lowered_region into out, whose memory it keeps where it is large enough (a block whose
+/// anchor moves near sunrise lowers its region again into the same pages).
+void lower_region_into(std::vector<float>& out, const std::vector<float>& h, int width, const PixelWindow& region,
+                       std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop);
 /// The canonical copy for octant o of lowered_region(h, width, region, ...), with its range,
 /// into dst (region.pixel_count() cells): the same cells bit for bit, lowered band by band
 /// where they are copied, so that no lowered grid in the original layout is made.

@@ -210,7 +210,6 @@ EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFram
     if (!region.contains(block)) throw Error("earth_shadow_mask: a frame's block is not inside the height grid");
     if (c.ready() && c.anchor_col == f.anchor_col && c.anchor_row == f.anchor_row && c.region == region) return c;
     c.engine.reset();
-    c.lowered = {};
     c.anchor_col = f.anchor_col;
     c.anchor_row = f.anchor_row;
     c.region = region;
@@ -220,7 +219,7 @@ EarthShadowEngine::Cached& EarthShadowEngine::prepare(Cached& c, const EarthFram
         else c.cpu = std::make_unique<LoweredFrameMask>(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f), options);
         return c;
     }
-    c.lowered = core::lowered_region(st.heights, st.width, region, anchor_col, anchor_row, drop_of(f));
+    core::lower_region_into(c.lowered, st.heights, st.width, region, anchor_col, anchor_row, drop_of(f));
     c.engine = std::make_unique<ShadowEngine>(c.lowered, c.region.width, c.region.height, options);
     return c;
 }
@@ -384,8 +383,8 @@ EarthPointEngine::Block& EarthPointEngine::block_for(const EarthFrame& f) {
             block.contains({int(std::lround(points_[i].col)), int(std::lround(points_[i].row)), 1, 1}))
             b.mine.push_back(i);
     if (b.mine.empty()) return b;
-    b.lowered = core::lowered_region(heights_, width_, b.region, std::int64_t(f.anchor_col) - grid_x0_,
-                                     std::int64_t(f.anchor_row) - grid_y0_, drop_of(f));
+    core::lower_region_into(b.lowered, heights_, width_, b.region, std::int64_t(f.anchor_col) - grid_x0_,
+                            std::int64_t(f.anchor_row) - grid_y0_, drop_of(f));
     std::vector<GroundPoint> local;
     for (std::size_t i : b.mine)
         local.push_back({points_[i].col - b.region.x0, points_[i].row - b.region.y0, points_[i].above_ground});
