@@ -309,7 +309,7 @@ std::string run_days(const PointsOptions& o, const Dem& dem, const PointFile& fi
             std::vector<std::uint8_t> timeline;
             if (o.timeline)
                 for (std::size_t k = 0; k < day.samples.size(); ++k) timeline.push_back(r.timeline[k * n + i]);
-            table.add(row, o.timeline && !instant ? &timeline : nullptr, o.timeline && !instant ? &day.sample_iso : nullptr);
+            table.add(row, o.timeline ? &timeline : nullptr, o.timeline ? &day.sample_iso : nullptr);  // --time refuses --timeline
         }
     }
     return table.str();

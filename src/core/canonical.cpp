@@ -251,6 +251,19 @@ void copy_block_transposed(const float* rows, int width, int height, const Octan
     }
 }
 
+/// Cells x0 .. width - 1 of original row y (row: its first cell) one by one into a transposed
+/// octant's copy: the cells the 16 x 16 blocks leave.
+void copy_cells_transposed(const float* row, int x0, int width, int y, int height, const Octant& o, float* dst,
+                           RangeAccumulator& range) {
+    const CanonicalSize c = canonical_size(width, height, o);
+    for (int x = x0; x < width; ++x) {
+        int u, v;
+        original_to_canonical(x, y, width, height, o, u, v);
+        range.add(row[x]);
+        dst[std::size_t(v) * c.W + u] = row[x];
+    }
+}
+
 /// Runs work(range) on every thread of a parallel region (work holds orphaned `omp for
 /// nowait` loops that add the cells they visit to the thread's range) and combines the ranges.
 template <typename Work>
@@ -312,7 +325,6 @@ CellRange to_canonical_rows_reversed(const float* src, int width, int height, co
 }
 
 CellRange to_canonical_transposed(const float* src, int width, int height, const Octant& o, float* dst) {
-    const CanonicalSize c = canonical_size(width, height, o);
     const int full_x = width - width % kBlock, full_y = height - height % kBlock;
     return range_in_parallel([&](RangeAccumulator& range) {
         // Bands of kBlock original columns (canonical rows) per step: each thread writes whole
@@ -323,18 +335,11 @@ CellRange to_canonical_transposed(const float* src, int width, int height, const
                 copy_block_transposed(src + std::size_t(y0) * width, width, height, o, x0, y0, dst, range);
 #pragma omp for schedule(static) nowait
         for (int y = 0; y < height; ++y)  // the cells off the blocks, one by one
-            for (int x = (y < full_y ? full_x : 0); x < width; ++x) {
-                int u, v;
-                original_to_canonical(x, y, width, height, o, u, v);
-                const float h = src[std::size_t(y) * width + x];
-                range.add(h);
-                dst[std::size_t(v) * c.W + u] = h;
-            }
+            copy_cells_transposed(src + std::size_t(y) * width, y < full_y ? full_x : 0, width, y, height, o, dst, range);
     });
 }
 
 CellRange to_canonical_from_bands(int width, int height, const Octant& o, const BandFill& fill, float* dst) {
-    const CanonicalSize c = canonical_size(width, height, o);
     const int bands = (height + kBlock - 1) / kBlock, full_x = width - width % kBlock;
     return range_in_parallel([&](RangeAccumulator& range) {
         std::vector<float> band(std::size_t(kBlock) * std::size_t(width));
@@ -346,13 +351,8 @@ CellRange to_canonical_from_bands(int width, int height, const Octant& o, const 
                 if (rows == kBlock)
                     for (int x0 = 0; x0 < full_x; x0 += kBlock) copy_block_transposed(band.data(), width, height, o, x0, y0, dst, range);
                 for (int i = 0; i < rows; ++i)  // the cells off the blocks, one by one
-                    for (int x = rows == kBlock ? full_x : 0; x < width; ++x) {
-                        int u, v;
-                        original_to_canonical(x, y0 + i, width, height, o, u, v);
-                        const float h = band[std::size_t(i) * width + x];
-                        range.add(h);
-                        dst[std::size_t(v) * c.W + u] = h;
-                    }
+                    copy_cells_transposed(band.data() + std::size_t(i) * width, rows == kBlock ? full_x : 0, width,
+                                          y0 + i, height, o, dst, range);
                 continue;
             }
             for (int i = 0; i < rows; ++i) {

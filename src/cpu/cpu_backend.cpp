@@ -242,11 +242,20 @@ void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const
     query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground, out);
 }
 
+void below_horizon_mask(const std::vector<float>& heights, int width, const PixelWindow& window,
+                        std::vector<std::uint8_t>& mask) {
+    mask.resize(window.pixel_count());
+    for (int r = 0; r < window.height; ++r)
+        for (int c = 0; c < window.width; ++c) {
+            const float h = heights[std::size_t(window.y0 + r) * std::size_t(width) + std::size_t(window.x0 + c)];
+            mask[std::size_t(r) * window.width + c] = std::isnan(h) ? kMaskNodata : kMaskShadow;
+        }
+}
+
 int FocusLines::first_line(const core::CanonicalGrid& grid, const Octant& octant, const CanonicalRect& rect,
                            const core::RayLight& ray) {
-    const bool same_rect = rect_.u0 == rect.u0 && rect_.v0 == rect.v0 && rect_.W == rect.W && rect_.N == rect.N;
     if (!valid_ || octant_ != octant) maxima_ = core::line_chunk_maxima(grid);
-    if (!valid_ || octant_ != octant || !same_rect) lowest_ = core::lowest_in_rect(grid, rect.u0, rect.v0, rect.W, rect.N);
+    if (!valid_ || octant_ != octant || rect_ != rect) lowest_ = core::lowest_in_rect(grid, rect.u0, rect.v0, rect.W, rect.N);
     valid_ = true;
     octant_ = octant;
     rect_ = rect;
@@ -260,7 +269,7 @@ void mask_rect(const core::CanonicalGrid& grid, const CanonicalLight& light, con
         query_rect_brute(grid, ray, rect, o.threads, o.progress, o.above_ground, rows);
         return;
     }
-    const bool whole = rect.u0 == 0 && rect.v0 == 0 && rect.W == grid.W && rect.N == grid.N;
+    const bool whole = rect == cpu::whole(grid);
     const core::LinkKind kind = o.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
     const int first_line = whole ? 0 : focus.first_line(grid, light.octant, rect, ray);
     rebuild_smap(smap, grid, ray, kind, Pass1::Sweep, o.threads, whole ? nullptr : &rect, first_line);

@@ -8,9 +8,11 @@
 #include <functional>
 #include <vector>
 
+#include "core/canonical.hpp"
 #include "core/shadow_lines.hpp"
 #include "core/smap.hpp"
 #include "hillshadow/light.hpp"
+#include "hillshadow/raster.hpp"
 #include "hillshadow/shadow.hpp"
 
 namespace hillshadow::cpu {
@@ -25,6 +27,7 @@ int resolve_threads(int threads);
 /// whose mask is wanted; the rest of the grid is terrain that can shadow them.
 struct CanonicalRect {
     int u0 = 0, v0 = 0, W = 0, N = 0;
+    bool operator==(const CanonicalRect&) const = default;
 };
 inline CanonicalRect whole(const core::CanonicalGrid& g) { return {0, 0, g.W, g.N}; }
 
@@ -124,6 +127,19 @@ private:
     core::LineChunkMaxima maxima_;
     float lowest_ = INFINITY;
 };
+
+/// The mask of a window of a width-wide grid under a light below the horizon: nodata where
+/// the height is NaN, shadow elsewhere (row-major, window.width x window.height, into mask).
+void below_horizon_mask(const std::vector<float>& heights, int width, const PixelWindow& window,
+                        std::vector<std::uint8_t>& mask);
+
+/// Where a point of the original grid (col, row, at height w) lies in the canonical frame of
+/// a width x height grid: core::original_to_canonical's map, exact for integers.
+inline core::QueryPoint canonical_point(double col, double row, double w, int width, int height, const Octant& o) {
+    const core::CanonicalSize size = core::canonical_size(width, height, o);
+    const double uu = o.transpose ? row : col, vv = o.transpose ? col : row;
+    return {o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv, w};
+}
 
 /// Backend::Auto's choice of the Vulkan device: a real GPU (not a CPU implementation such as
 /// lavapipe) is present.

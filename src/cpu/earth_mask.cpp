@@ -87,14 +87,8 @@ public:
 
     /// The mask of target (region coordinates) under light, row-major, as ShadowEngine::compute.
     void compute(const CanonicalLight& light, const PixelWindow& target, std::vector<std::uint8_t>& mask) {
-        if (light.below_horizon) {
-            mask.resize(target.pixel_count());
-            for (int r = 0; r < target.height; ++r)
-                for (int c = 0; c < target.width; ++c) {
-                    const float h = heights_[std::size_t(region_.y0 + target.y0 + r) * std::size_t(width_) +
-                                             std::size_t(region_.x0 + target.x0 + c)];
-                    mask[std::size_t(r) * target.width + c] = std::isnan(h) ? kMaskNodata : kMaskShadow;
-                }
+        if (light.below_horizon) {  // the raw heights have the lowered ones' nodata
+            cpu::below_horizon_mask(heights_, width_, moved(target, region_.x0, region_.y0), mask);
             return;
         }
         const core::CanonicalGrid& grid = for_octant(light.octant);

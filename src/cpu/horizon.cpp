@@ -378,14 +378,9 @@ void point_horizons(const std::vector<float>& heights, int width, int height, co
                     const std::vector<std::size_t>& which, const CanonicalLight& light, const AngleRule& rule,
                     const Tilt& tilt, const HorizonOptions& options, std::vector<float>& out) {
     const FrameGrid fg(heights, width, height, light, options.engine, false, options.workspace.get());
-    const core::CanonicalSize size = core::canonical_size(width, height, light.octant);
-    const Octant& o = light.octant;
-    // original -> canonical, as PointShadowEngine (exact for integers)
     const auto canonical = [&](std::size_t i) {
         const GroundPoint& p = placed.points[i];
-        const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
-        return core::QueryPoint{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
-                                placed.w[i]};
+        return cpu::canonical_point(p.col, p.row, placed.w[i], width, height, light.octant);
     };
     // The walks read cells and pyramid blocks far from their points, mostly out of the caches:
     // taken in the order of their rays across the light (u - Lu v), neighbouring walks read

@@ -213,15 +213,11 @@ void PointShadowEngine::compute(const CanonicalLight& light, std::vector<std::ui
             st.options.backend == Backend::SMapPaper ? core::LinkKind::Plain : core::LinkKind::Improved;
         cpu::rebuild_smap(st.smap, grid, ray, kind, cpu::Pass1::Sweep, st.options.threads);
     }
-    const core::CanonicalSize size = core::canonical_size(st.width, st.height, light.octant);
 #pragma omp parallel for num_threads(cpu::resolve_threads(st.options.threads)) schedule(dynamic, 64)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (st.status[std::size_t(i)] != PointStatus::Ok) continue;
         const GroundPoint& p = st.points[std::size_t(i)];
-        // original -> canonical, as core::original_to_canonical (exact for integers)
-        const double uu = o.transpose ? p.row : p.col, vv = o.transpose ? p.col : p.row;
-        const core::QueryPoint P{o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv,
-                                 st.w[std::size_t(i)]};
+        const core::QueryPoint P = cpu::canonical_point(p.col, p.row, st.w[std::size_t(i)], st.width, st.height, o);
         const bool shadow = smap ? core::smap_is_shadowed(st.smap, grid, P, /*grid_point=*/false)
                                  : ray_is_shadowed(grid, ray, P, *st.bounds);
         states[std::size_t(i)] = shadow ? kMaskShadow : kMaskLit;

@@ -92,12 +92,7 @@ void ShadowEngine::compute(const CanonicalLight& light, const PixelWindow& targe
         throw Error("shadow_mask: the target window is not inside the height grid");
     const bool whole = target.width == st.width && target.height == st.height;
     if (light.below_horizon) {
-        mask.resize(target.pixel_count());
-        for (int r = 0; r < target.height; ++r)
-            for (int c = 0; c < target.width; ++c) {
-                const float h = st.heights[std::size_t(target.y0 + r) * st.width + target.x0 + c];
-                mask[std::size_t(r) * target.width + c] = std::isnan(h) ? kMaskNodata : kMaskShadow;
-            }
+        cpu::below_horizon_mask(st.heights, st.width, target, mask);
         if (o.progress) o.progress(1.0);
         return;
     }

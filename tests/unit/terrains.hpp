@@ -21,6 +21,15 @@ inline Terrain blank(const std::string& name, int w, int ht, float value = 0.0f)
     return Terrain{name, w, ht, std::vector<float>(std::size_t(w) * ht, value)};
 }
 
+/// Terraces: heights in multiples of 10, so that with s = 1 many samples tie with the ray up
+/// to the last bit of the interpolation weight: exactly where the rounding of u' decides.
+inline Terrain terraces(int w, int ht, std::uint32_t seed) {
+    Terrain t = blank("terraces", w, ht);
+    std::mt19937 rng(seed);
+    for (float& v : t.h) v = float(10 * int(rng() % 6));
+    return t;
+}
+
 /// Fractional Brownian motion from summed octaves of bilinearly interpolated value noise.
 inline Terrain fbm(int w, int ht, std::uint32_t seed, double amplitude = 200.0) {
     Terrain t = blank("fbm", w, ht);

@@ -49,13 +49,6 @@ int lowest_hit_line(const core::CanonicalGrid& g, const core::RayLight& L, const
     return lowest;
 }
 
-Terrain terraces(int w, int h, std::uint32_t seed) {
-    Terrain t = blank("terraces", w, h);
-    std::mt19937 rng(seed);
-    for (float& v : t.h) v = float(10 * int(rng() % 6));
-    return t;
-}
-
 TEST(ShadowLines, NoHitLiesBeforeTheFirstLine) {
     const Terrain rough = with_voids(fbm(160, 150, 7, 120.0), 5), steps = terraces(120, 140, 3);
     std::mt19937 rng(11);

@@ -37,15 +37,6 @@ std::vector<std::uint8_t> whole_mask(const Terrain& t, const CanonicalLight& lig
     return window_mask(t.h, t.width, t.height, {0, 0, t.width, t.height}, light, backend);
 }
 
-/// Terraces: heights in multiples of 10, so that with s = 1 many samples tie with the ray up
-/// to the last bit of the interpolation weight: exactly where the rounding of u' decides.
-Terrain terraces(int w, int h, std::uint32_t seed) {
-    Terrain t = blank("terraces", w, h);
-    std::mt19937 rng(seed);
-    for (float& v : t.h) v = float(10 * int(rng() % 6));
-    return t;
-}
-
 /// The canonical lights of the usual test sweep, and lights with exact s = 1, 2, 0.5 and
 /// inexact Lu in every octant (the terraces' ties).
 std::vector<CanonicalLight> lights_for(const Terrain& t, bool ties, int every = 1) {
