@@ -155,7 +155,25 @@ void set_text_tags(TIFF* tif, const OutputRaster& raster, const WriteOptions& op
 /// with libdeflate (a TIFF DEFLATE strip is one zlib stream; libdeflate makes the same format
 /// 2-3x faster than zlib at the same level, and ZLEVEL keeps its meaning) and written raw, in
 /// order. Compressing is the slowest step of writing a mask, and libtiff does it on one thread.
-void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int band, int zlevel,
+///
+/// store_noise (the default level, no ZLEVEL given): a strip whose middle kProbeBytes DEFLATE
+/// shrinks by less than an eighth is written in DEFLATE's stored blocks (libdeflate's level 0:
+/// a valid zlib stream for every reader, 5 bytes per 64 KiB more than the raw bytes). Noisy
+/// Float32 values gain little (a horizon's angles on the 2048^2 bench DEM: 10 %, 1.6 MB) at
+/// a high price (0.13 s of CPU there, a sixth of the run); the probe costs a sixteenth of it. The choice depends on the strip's bytes
+/// alone, so the file is the same for any thread count.
+constexpr std::size_t kProbeBytes = 4096;
+
+/// Whether DEFLATE at z shrinks the middle kProbeBytes of data by at least an eighth (the
+/// middle: a strip's first cells are a row's edge, where products are often constant).
+bool worth_compressing(libdeflate_compressor* z, const unsigned char* data, std::size_t bytes, unsigned char* scratch,
+                       std::size_t scratch_size) {
+    if (bytes < 2 * kProbeBytes) return true;
+    const std::size_t size = libdeflate_zlib_compress(z, data + (bytes - kProbeBytes) / 2, kProbeBytes, scratch, scratch_size);
+    return size > 0 && size <= kProbeBytes - kProbeBytes / 8;
+}
+
+void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int band, int zlevel, bool store_noise,
                                    const std::string& target) {
     std::uint32_t rows_per_strip = 0;
     TIFFGetField(tif, TIFFTAG_ROWSPERSTRIP, &rows_per_strip);
@@ -172,18 +190,23 @@ void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int ba
 #pragma omp parallel reduction(&& : ok)
         {
             libdeflate_compressor* z = libdeflate_alloc_compressor(zlevel);
-            ok = z != nullptr;
+            libdeflate_compressor* stored = store_noise ? libdeflate_alloc_compressor(0) : nullptr;
+            ok = z != nullptr && (stored || !store_noise);
+            std::vector<unsigned char> probe(z ? libdeflate_zlib_compress_bound(z, kProbeBytes) : 0);
 #pragma omp for schedule(dynamic, 4)
             for (long k = 0; k < count; ++k) {
                 const std::size_t row = std::size_t(first + k) * rows_per_strip;
                 const std::size_t bytes = std::min<std::size_t>(rows_per_strip, raster.height - row) * row_bytes;
-                packed[k].resize(z ? libdeflate_zlib_compress_bound(z, bytes) : 0);
-                const std::size_t size =
-                    z ? libdeflate_zlib_compress(z, data + row * row_bytes, bytes, packed[k].data(), packed[k].size()) : 0;
+                const unsigned char* strip = data + row * row_bytes;
+                libdeflate_compressor* by = z;
+                if (ok && store_noise && !worth_compressing(z, strip, bytes, probe.data(), probe.size())) by = stored;
+                packed[k].resize(ok ? libdeflate_zlib_compress_bound(by, bytes) : 0);
+                const std::size_t size = ok ? libdeflate_zlib_compress(by, strip, bytes, packed[k].data(), packed[k].size()) : 0;
                 ok = size > 0 && ok;
                 packed[k].resize(size);
             }
             if (z) libdeflate_free_compressor(z);
+            if (stored) libdeflate_free_compressor(stored);
         }
         if (!ok) fail(target, "compressing a strip");
         for (long k = 0; k < count; ++k) {
@@ -253,7 +276,7 @@ void write_geotiff(const std::string& file_path, const std::string& target, cons
     for (int band = 0; band < raster.band_count(); ++band) {
         if (gtiff.tiled) write_tiles(tif.get(), raster, band, gtiff, target);
         else if (gtiff.compression == Compression::Deflate && gtiff.predictor <= 1)
-            write_strips_deflate_parallel(tif.get(), raster, band, zlevel, target);
+            write_strips_deflate_parallel(tif.get(), raster, band, zlevel, gtiff.zlevel == 0, target);
         else write_strips(tif.get(), raster, band, target);
     }
     if (!TIFFWriteDirectory(tif.get())) fail(target, "writing the TIFF directory");

@@ -132,6 +132,37 @@ TEST_F(Writer, DefaultDeflateLevelFollowsTheSampleType) {
     EXPECT_NE(real_default, write("f2.tif", real, {"ZLEVEL=2"}));
 }
 
+// Noise that DEFLATE barely shrinks is stored by the default output (geotiff_writer.cpp,
+// store_noise): the file stays DEFLATE, a little larger than the raw samples, and GDAL decodes
+// every sample; the strips of a compressible raster are still compressed, and an explicit
+// ZLEVEL compresses the noise too.
+TEST_F(Writer, DefaultOutputStoresStripsThatDeflateWouldNotShrink) {
+    require_gdalinfo();
+    const int width = 1000, height = 300;
+    std::vector<float> noise(std::size_t(width) * height);
+    std::uint32_t x = 12345;
+    for (float& v : noise) {
+        x = x * 1664525u + 1013904223u;  // a linear congruential generator: bits DEFLATE cannot predict
+        v = 1000.0f + float(x >> 8) * 1e-4f;
+    }
+    const std::uintmax_t raw = noise.size() * sizeof(float);
+    const std::string stored = dir_ + "/noise.tif", packed = dir_ + "/noise_z1.tif";
+    write_raster(stored, OutputRaster::floats(width, height, noise), {}, {});
+    write_raster(packed, OutputRaster::floats(width, height, noise), {}, with_options({"ZLEVEL=1"}));
+    EXPECT_EQ(test::gdalinfo(stored)["metadata"]["IMAGE_STRUCTURE"]["COMPRESSION"].string, "DEFLATE");
+    EXPECT_GT(fs::file_size(stored), raw);
+    EXPECT_LT(fs::file_size(stored), raw + raw / 100);
+    EXPECT_LT(fs::file_size(packed), raw);
+    ASSERT_TRUE(test::gdal_translate("-of ENVI", stored, dir_ + "/noise.raw"));
+    std::ifstream in(dir_ + "/noise.raw", std::ios::binary);
+    std::vector<float> decoded(noise.size());
+    in.read(reinterpret_cast<char*>(decoded.data()), std::streamsize(raw));
+    EXPECT_TRUE(in && same_heights(decoded, noise));
+    const std::string ramp_path = dir_ + "/ramp.tif";
+    write_raster(ramp_path, ramp(width, height, SampleType::Float32), {}, {});
+    EXPECT_LT(fs::file_size(ramp_path), raw - raw / 8);
+}
+
 TEST_F(Writer, CreationOptionsReachTheFile) {
     require_gdalinfo();
     struct Case {
