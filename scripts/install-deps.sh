@@ -47,13 +47,14 @@ else
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The test-only oracle: pvlib from PyPI, pinned, in a virtual environment beside the sources
-# (git ignores it). Only the tests use it; the product depends on Debian packages alone.
+# The test-only oracles: pvlib and whitebox-workflows from PyPI, pinned, in a virtual environment
+# beside the sources (git ignores it). Only the tests use it; the product depends on Debian
+# packages alone.
 root=$(cd "$(dirname "$0")/.." && pwd)
 venv="$root/.oracle-venv"
 requirements="$root/scripts/oracle-requirements.txt"
-if ! "$venv/bin/python" -c 'import pvlib' 2>/dev/null || ! cmp -s "$requirements" "$venv/requirements.txt"; then
-  echo "install-deps: creating $venv (pvlib, the test oracle)"
+if ! "$venv/bin/python" -c 'import pvlib, whitebox_workflows' 2>/dev/null || ! cmp -s "$requirements" "$venv/requirements.txt"; then
+  echo "install-deps: creating $venv (pvlib and whitebox-workflows, the test oracles)"
   python3 -m venv "$venv"
   # pip trusts its own certificate bundle unless told otherwise: point it at Debian's store
   # (which holds the machine's local CAs, a proxy's for one) unless pip is configured already.
@@ -64,5 +65,5 @@ if ! "$venv/bin/python" -c 'import pvlib' 2>/dev/null || ! cmp -s "$requirements
   "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"
   cp "$requirements" "$venv/requirements.txt"
 else
-  echo "install-deps: $venv already holds the pinned oracle"
+  echo "install-deps: $venv already holds the pinned oracles"
 fi
