@@ -94,6 +94,19 @@ MaxPyramid build_max_pyramid(const CanonicalGrid& g, MaxPyramid* reuse) {
     return p;
 }
 
+/// The sweep's two economies, neither of which changes a bit (core/horizon.hpp: a walk may
+/// sample any line it likes and skip only runs below the floor):
+/// - lines this near the point are sampled without a run's test: a run there rarely lies
+///   below the floor that only the first samples have set;
+/// - a run is tried first at one level above the last run skipped (a ray that could not skip
+///   2^j lines here rarely can 2^(j+2) a line further), as horizon_row's walk does, so that
+///   levels far above what the terrain allows are not tested at every line.
+/// Together: 10 000 points x 48 directions on the 2048^2 bench DEM, 1.23 -> 1.11 s (best of 5,
+/// interleaved runs; 0 or 16 near lines: 1.17 s). Walking several points in turns, each
+/// asking for its next line's cells while the others work, was slower: walks taken in the
+/// order of their rays already find their cells in the caches.
+constexpr double kNearSteps = 8;
+
 void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu, const QueryPoint& P, HorizonRay& ray,
                    std::size_t* samples) {
     ray.slope = -INFINITY;
@@ -103,6 +116,7 @@ void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu,
     const RayLight L{Lu, 0.0};
     const double highest = g.max_height;
     const double k_last = steps_to_line(P, 0);
+    int reach = 2;  // the level a run is tried from first
     for (int vs = int(v0); vs >= 0; --vs) {
         const SamplePos u = sample_position(P, L, vs);
         if (!inside_row(u, g.W)) return;
@@ -112,13 +126,14 @@ void horizon_slope(const CanonicalGrid& g, const MaxPyramid* pyramid, double Lu,
             // Nothing left toward the light can reach the band (the brute force's early exit).
             const double left = pyramid ? double(pyramid->up_to[std::size_t(vs)]) : double(g.max_height);
             if (below_band(float(left), P.w, k, k_last, floor_of_band)) return;
-            if (pyramid) {
-                const int levels = int(pyramid->levels.size());
-                int j = std::min(std::countr_zero(unsigned(vs) + 1u), levels);
+            if (pyramid && k > kNearSteps) {
+                const int top = std::min({std::countr_zero(unsigned(vs) + 1u), int(pyramid->levels.size()), reach});
+                int j = top;
                 for (; j >= 1; --j)
                     if (below_band(run_bound(pyramid->levels[std::size_t(j - 1)], j, P, Lu, vs, u.cell, g.W), P.w, k,
                                    steps_to_line(P, vs - (1 << j) + 1), floor_of_band))
                         break;
+                reach = j >= 1 ? j + 1 : std::max(1, top);
                 if (j >= 1) {
                     vs -= (1 << j) - 1;  // lines vs .. vs - 2^j + 1 are skipped; the loop steps past them
                     continue;
