@@ -160,8 +160,8 @@ void set_text_tags(TIFF* tif, const OutputRaster& raster, const WriteOptions& op
 /// shrinks by less than an eighth is written in DEFLATE's stored blocks (libdeflate's level 0:
 /// a valid zlib stream for every reader, 5 bytes per 64 KiB more than the raw bytes). Noisy
 /// Float32 values gain little (a horizon's angles on the 2048^2 bench DEM: 10 %, 1.6 MB) at
-/// a high price (0.13 s of CPU there, a sixth of the run); the probe costs a sixteenth of it. The choice depends on the strip's bytes
-/// alone, so the file is the same for any thread count.
+/// a high price (0.13 s of CPU there, a sixth of the run); the probe costs a sixteenth of it.
+/// The choice depends on the strip's bytes alone, so the file is the same for any thread count.
 constexpr std::size_t kProbeBytes = 4096;
 
 /// Whether DEFLATE at z shrinks the middle kProbeBytes of data by at least an eighth (the
