@@ -158,7 +158,7 @@ void set_text_tags(TIFF* tif, const OutputRaster& raster, const WriteOptions& op
 ///
 /// store_noise (the default level, no ZLEVEL given): a strip whose middle kProbeBytes DEFLATE
 /// shrinks by less than an eighth is written in DEFLATE's stored blocks (libdeflate's level 0:
-/// a valid zlib stream for every reader, 5 bytes per 64 KiB more than the raw bytes). Noisy
+/// a valid zlib stream for every reader, 16 bytes more than a 64 KiB strip's raw bytes). Noisy
 /// Float32 values gain little (a horizon's angles on the 2048^2 bench DEM: 10 %, 1.6 MB) at
 /// a high price (0.13 s of CPU there, a sixth of the run); the probe costs a sixteenth of it.
 /// The choice depends on the strip's bytes alone, so the file is the same for any thread count.
