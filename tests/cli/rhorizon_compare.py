@@ -4,7 +4,7 @@ pixels of 90 m): 8 directions, both tools on the same cropped file, r.horizon in
 its default sampling (a step of one cell, no distance limit). The agreement is printed per
 direction ("rhorizon: ..." lines) and bounded, not hidden: r.horizon steps each ray a cell at a
 time from the pixel and reads the terrain by its own interpolation, hillshadow samples every
-grid line the ray crosses with the mask's interpolation, so they differ most where the horizon
+line of the ray's major axis with the mask's interpolation, so they differ most where the horizon
 is near and steep (a sample's position moves the angle there), and agree on far horizons.
 usage: rhorizon_compare.py HILLSHADOW OUT_DIR SHARED_DEM_DIR
   (exit 77 = skipped: no shared DEM folder, or no GRASS unless HILLSHADOW_REQUIRE_TOOLS=1)"""
