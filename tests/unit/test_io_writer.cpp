@@ -142,7 +142,7 @@ TEST_F(Writer, DefaultOutputStoresStripsThatDeflateWouldNotShrink) {
     std::vector<float> noise(std::size_t(width) * height);
     std::uint32_t x = 12345;
     for (float& v : noise) {
-        x = x * 1664525u + 1013904223u;  // noise in the mantissas: DEFLATE saves only a few per cent
+        x = x * 1664525u + 1013904223u;  // noise in the mantissas: DEFLATE saves 12 %, the exponents
         v = 1000.0f + float(x >> 8) * 1e-4f;
     }
     const std::uintmax_t raw = noise.size() * sizeof(float);
