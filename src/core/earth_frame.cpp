@@ -33,9 +33,8 @@ int frame_block_pixels(double pixel_m) {
 
 namespace {
 
-/// The rows of `region` of the width-wide grid `from`, lowered into `to` (region-wide rows;
-/// `to` may be `from` itself when the region is the whole grid).
-/// Row r of the region lowered: the one formula of every lowering.
+/// Row r of `region` of the width-wide grid `from_grid`, lowered into `to`: the one formula of
+/// every lowering.
 void lower_row(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
                std::int64_t anchor_row, const DropForm& drop, int r, float* to) {
     const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
@@ -46,6 +45,8 @@ void lower_row(const float* from_grid, int width, const PixelWindow& region, std
     }
 }
 
+/// The rows of `region` lowered into `to_region` (region-wide rows; it may be `from_grid`
+/// itself when the region is the whole grid).
 void lower_rows(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
                 std::int64_t anchor_row, const DropForm& drop, float* to_region) {
 #pragma omp parallel for schedule(static) if (region.height > 64)

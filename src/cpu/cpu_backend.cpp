@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/canonical.hpp"
+#include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
 
 namespace hillshadow::cpu {
@@ -240,6 +241,11 @@ std::vector<std::uint8_t> query_grid_smap(const core::SMap& smap, const core::Ca
 void query_rect_smap(const core::SMap& smap, const core::CanonicalGrid& g, const CanonicalRect& rect, int threads,
                      const Progress& progress, double above_ground, const MaskRows& out) {
     query_rows_smap(smap, g, rect, threads, progress, nullptr, above_ground, out);
+}
+
+void check_above_ground(const ShadowOptions& options) {
+    if (!(options.above_ground >= 0.0 && std::isfinite(options.above_ground)))
+        throw Error("shadow_mask: the height above ground must be finite and >= 0");
 }
 
 void below_horizon_mask(const std::vector<float>& heights, int width, const PixelWindow& window,

@@ -128,6 +128,10 @@ private:
     float lowest_ = INFINITY;
 };
 
+/// The masks' rule for ShadowOptions::above_ground (finite, >= 0), for every engine that takes it.
+/// @exception Error  otherwise.
+void check_above_ground(const ShadowOptions& options);
+
 /// The mask of a window of a width-wide grid under a light below the horizon: nodata where
 /// the height is NaN, shadow elsewhere (row-major, window.width x window.height, into mask).
 void below_horizon_mask(const std::vector<float>& heights, int width, const PixelWindow& window,

@@ -178,16 +178,13 @@ struct EarthShadowEngine::State {
     bool cpu_frames = false;  ///< lowers_where_it_copies(options), asked once
 };
 
-
-
 EarthShadowEngine::EarthShadowEngine(const std::vector<float>& heights, int width, int height, int grid_x0,
                                      int grid_y0, const ShadowOptions& options)
     : state_(std::make_unique<State>(State{heights, width, height, grid_x0, grid_y0, options, {}, true,
                                            lowers_where_it_copies(options)})) {
     if (width <= 0 || height <= 0 || heights.size() != std::size_t(width) * std::size_t(height))
         throw Error("earth_shadow_mask: the height grid does not match its size");
-    if (!(options.above_ground >= 0.0 && std::isfinite(options.above_ground)))  // as ShadowEngine
-        throw Error("shadow_mask: the height above ground must be finite and >= 0");
+    cpu::check_above_ground(options);
 }
 
 EarthShadowEngine::~EarthShadowEngine() = default;

@@ -286,8 +286,8 @@ LoweredRegion lowered_shared(const std::vector<float>& heights, int width, int h
     } else {
         l = lowered(heights, width, height, grid_x0, grid_y0, f, margin);
     }
-    c = {heights.data(), width,      height, anchor_col, anchor_row, {f.drop_cc, f.drop_cr, f.drop_rr},
-         l.region,      {},         c.generation + (same ? 0 : 1)};
+    c = {heights.data(), width, height, anchor_col, anchor_row, {f.drop_cc, f.drop_cr, f.drop_rr}, l.region, {},
+         c.generation + (same ? 0 : 1)};
     return l;
 }
 

@@ -52,9 +52,11 @@ ShadowEngine::ShadowEngine(const std::vector<float>& heights, int width, int hei
         delete state_;
         throw Error("shadow_mask: the height grid does not match its size");
     }
-    if (!(options.above_ground >= 0.0 && std::isfinite(options.above_ground))) {
+    try {
+        cpu::check_above_ground(options);
+    } catch (...) {
         delete state_;
-        throw Error("shadow_mask: the height above ground must be finite and >= 0");
+        throw;
     }
     try {
         state_->gpu = make_gpu_engine(options);

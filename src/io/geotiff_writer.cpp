@@ -192,7 +192,7 @@ void write_strips_deflate_parallel(TIFF* tif, const OutputRaster& raster, int ba
             libdeflate_compressor* z = libdeflate_alloc_compressor(zlevel);
             libdeflate_compressor* stored = store_noise ? libdeflate_alloc_compressor(0) : nullptr;
             ok = z != nullptr && (stored || !store_noise);
-            std::vector<unsigned char> probe(z ? libdeflate_zlib_compress_bound(z, kProbeBytes) : 0);
+            std::vector<unsigned char> probe(z && store_noise ? libdeflate_zlib_compress_bound(z, kProbeBytes) : 0);
 #pragma omp for schedule(dynamic, 4)
             for (long k = 0; k < count; ++k) {
                 const std::size_t row = std::size_t(first + k) * rows_per_strip;
