@@ -18,6 +18,7 @@
 // Refraction with coefficient K bends the ray toward the ground with curvature K / R; over
 // the plane that is the same as an Earth of radius R / (1 - K), so drop scales by (1 - K).
 #include "core/earth_frame.hpp"
+#include "core/smap.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,15 +35,44 @@ int frame_block_pixels(double pixel_m) {
 namespace {
 
 /// Row r of `region` of the width-wide grid `from_grid`, lowered into `to`: the one formula of
-/// every lowering.
+/// every lowering, DropForm::at's operations in its order, so bit for bit drop.at(dc, dr).
+/// Written for vectors: what depends on the row alone (2 cr, rr dr dr) is computed once, each
+/// operation the same rounding; dc counts in doubles (integers, exact below 2^53), where the
+/// int64 -> double conversion per cell kept the loop scalar. An AVX2 copy takes 4 cells at a
+/// time (no fused operations: the build has -ffp-contract=off); olympic 3601^2 at 5 deg, 9
+/// frames: the lowering was 5 % of a mask.
+[[gnu::always_inline]] inline void lower_row_body(const float* from_grid, int width, const PixelWindow& region,
+                                                  std::int64_t anchor_col, std::int64_t anchor_row,
+                                                  const DropForm& drop, int r, float* __restrict to) {
+    const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
+    const double cr2 = 2.0 * drop.cr, row_term = drop.rr * dr * dr, cc = drop.cc;
+    const float* __restrict from = from_grid + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
+    const double dc0 = double(std::int64_t(region.x0) - anchor_col);
+    for (int c = 0; c < region.width; ++c) {
+        const double dc = dc0 + double(c);
+        to[c] = float(double(from[c]) - (cc * dc * dc + cr2 * dc * dr + row_term));
+    }
+}
+void lower_row_portable(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
+                        std::int64_t anchor_row, const DropForm& drop, int r, float* to) {
+    lower_row_body(from_grid, width, region, anchor_col, anchor_row, drop, r, to);
+}
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("avx2")]] void lower_row_avx2(const float* from_grid, int width, const PixelWindow& region,
+                                            std::int64_t anchor_col, std::int64_t anchor_row, const DropForm& drop,
+                                            int r, float* to) {
+    lower_row_body(from_grid, width, region, anchor_col, anchor_row, drop, r, to);
+}
+#else
+void lower_row_avx2(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
+                    std::int64_t anchor_row, const DropForm& drop, int r, float* to) {
+    lower_row_body(from_grid, width, region, anchor_col, anchor_row, drop, r, to);
+}
+#endif
 void lower_row(const float* from_grid, int width, const PixelWindow& region, std::int64_t anchor_col,
                std::int64_t anchor_row, const DropForm& drop, int r, float* to) {
-    const double dr = double(std::int64_t(region.y0 + r) - anchor_row);
-    const float* from = from_grid + std::size_t(region.y0 + r) * std::size_t(width) + region.x0;
-    for (int c = 0; c < region.width; ++c) {
-        const double dc = double(std::int64_t(region.x0 + c) - anchor_col);
-        to[c] = float(double(from[c]) - drop.at(dc, dr));
-    }
+    (pass0_uses_avx2() ? lower_row_avx2 : lower_row_portable)(from_grid, width, region, anchor_col, anchor_row, drop, r,
+                                                              to);
 }
 
 /// The rows of `region` lowered into `to_region` (region-wide rows; it may be `from_grid`

@@ -6,6 +6,33 @@
 
 namespace hillshadow::core {
 
+namespace {
+
+/// The extreme of the valid (non-NaN) cells p[0, n) under `further` (which of two is further
+/// out), `none` if there is none: eight independent lanes, so that the loop runs on vectors
+/// (one accumulator made each cell wait for the last; these two scans were 4 % of a real-Earth
+/// mask on 3601^2, every frame scanning its region). NaN never compares true, so it is
+/// skipped; the extreme of the values is the same in any order (a zero's sign aside, which
+/// no comparison here sees).
+template <class Further>
+float extreme_valid(const float* p, int n, float none, Further further) {
+    constexpr int kLanes = 8;
+    float lane[kLanes];
+    std::fill_n(lane, kLanes, none);
+    const int whole = n - n % kLanes;
+    for (int i = 0; i < whole; i += kLanes)
+        for (int k = 0; k < kLanes; ++k) lane[k] = further(p[i + k], lane[k]) ? p[i + k] : lane[k];
+    float out = none;
+    for (int i = whole; i < n; ++i) out = further(p[i], out) ? p[i] : out;
+    for (float v : lane) out = further(v, out) ? v : out;
+    return out;
+}
+
+float highest_valid(const float* p, int n) { return extreme_valid(p, n, -INFINITY, [](float a, float b) { return a > b; }); }
+float lowest_valid(const float* p, int n) { return extreme_valid(p, n, INFINITY, [](float a, float b) { return a < b; }); }
+
+}  // namespace
+
 LineChunkMaxima line_chunk_maxima(const CanonicalGrid& g) {
     LineChunkMaxima m;
     m.N = g.N;
@@ -15,10 +42,8 @@ LineChunkMaxima line_chunk_maxima(const CanonicalGrid& g) {
     for (int v = 0; v < g.N; ++v) {
         const float* row = g.row(v);
         for (int c = 0; c < m.chunks; ++c) {
-            float top = -INFINITY;
-            const int end = std::min(g.W, (c + 1) * LineChunkMaxima::kChunk);
-            for (int u = c * LineChunkMaxima::kChunk; u < end; ++u) top = row[u] > top ? row[u] : top;  // NaN ignored
-            m.max[std::size_t(v) * std::size_t(m.chunks) + std::size_t(c)] = top;
+            const int begin = c * LineChunkMaxima::kChunk, end = std::min(g.W, begin + LineChunkMaxima::kChunk);
+            m.max[std::size_t(v) * std::size_t(m.chunks) + std::size_t(c)] = highest_valid(row + begin, end - begin);
         }
     }
     return m;
@@ -26,10 +51,7 @@ LineChunkMaxima line_chunk_maxima(const CanonicalGrid& g) {
 
 float lowest_in_rect(const CanonicalGrid& g, int u0, int v0, int W, int N) {
     float lo = INFINITY;
-    for (int v = v0; v < v0 + N; ++v) {
-        const float* row = g.row(v);
-        for (int u = u0; u < u0 + W; ++u) lo = row[u] < lo ? row[u] : lo;  // NaN ignored
-    }
+    for (int v = v0; v < v0 + N; ++v) lo = std::min(lo, lowest_valid(g.row(v) + u0, W));  // neither is NaN
     return lo;
 }
 
