@@ -131,9 +131,15 @@ std::string extension(const SeriesOptions& o) {
 /// Creates the folder the outputs go to (as mkdir -p) and checks it can be written.
 void prepare_output_folder(const std::string& prefix, const std::string& first_output) {
     const std::filesystem::path folder = std::filesystem::path(prefix).parent_path();
-    std::error_code ec;
-    if (!folder.empty() && !std::filesystem::exists(folder, ec) && !std::filesystem::create_directories(folder, ec))
-        throw Error(folder.string() + ": cannot create the output folder: " + ec.message());
+    if (!folder.empty()) {
+        // No test of existence first: parallel jobs of one batch (`parallel`, tiles.mk) create
+        // the same folder at once, and between one job's test and its creation another's may
+        // have made it (create_directories then makes nothing, an error-free false).
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+        if (ec) throw Error(folder.string() + ": cannot create the output folder: " + ec.message());
+        if (!std::filesystem::is_directory(folder, ec)) throw Error(folder.string() + ": the output folder is not a folder");
+    }
     check_output_writable(first_output);
 }
 

@@ -18,11 +18,12 @@
 // Refraction with coefficient K bends the ray toward the ground with curvature K / R; over
 // the plane that is the same as an Earth of radius R / (1 - K), so drop scales by (1 - K).
 #include "core/earth_frame.hpp"
-#include "core/smap.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "core/smap.hpp"  // pass0_uses_avx2: the one choice of the vector kernels
 
 namespace hillshadow::core {
 

@@ -168,11 +168,6 @@ LineSteps line_steps(double Lu, int lines) {
     return t;
 }
 
-namespace {
-
-
-}  // namespace
-
 ShearedPyramid build_sheared_pyramid(const CanonicalGrid& g, const LineSteps& steps, ShearedPyramid* reuse) {
     std::vector<std::vector<float>> spare;  // the reused pyramid's levels, in order
     std::vector<float> beyond;

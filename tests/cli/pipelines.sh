@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The pipeline examples of scripts/ on small data: tiles.mk with make -j2 over four tiles of the
-# sample DEM (then gdalbuildvrt), and month-sunhours.sh over a short month-like range.
+# sample DEM (then gdalbuildvrt), month-sunhours.sh over a short month-like range, and 48
+# parallel jobs writing into one new folder.
 # usage: pipelines.sh HILLSHADOW SOURCE_DIR SAMPLE_DEM OUT_DIR
 set -euo pipefail
 hs=$1 src=$2 sample=$3 out=$4/pipelines
@@ -21,3 +22,17 @@ STEP=2h HILLSHADOW=$hs "$src/scripts/month-sunhours.sh" "$sample" 2026-02 "$out/
 n=$(ls "$out"/month/*_sunhours.tif | wc -l)
 [ "$n" -eq 28 ] || { echo "FAIL: $n daily rasters for February, expected 28"; exit 1; }
 echo "ok: month-sunhours.sh wrote 28 daily rasters"
+# Parallel jobs of one batch create their one output folder at once (as `parallel` and
+# slurm-tiles.sh run them): none may fail for finding it made by another between its test and
+# its creation (a race: the previous build failed here in some runs, not all, 4 to 9 of its jobs when it did).
+mkdir -p "$out/race"
+for i in $(seq 1 48); do ln -sf "$(realpath "$sample")" "$out/race/job$i.tif"; done
+fails=0 pids=()
+for i in $(seq 1 48); do
+  "$hs" series "$out/race/job$i.tif" --date 2026-06-21 --tz Europe/Vilnius --step 6h --products sunhours \
+    --outdir "$out/race/new/folder" -q --threads 1 & pids+=($!)
+done
+for p in "${pids[@]}"; do wait "$p" || fails=$((fails + 1)); done
+n=$(ls "$out"/race/new/folder/*_sunhours.tif | wc -l)
+[ "$fails" -eq 0 ] && [ "$n" -eq 48 ] || { echo "FAIL: $fails of 48 parallel jobs failed, $n products"; exit 1; }
+echo "ok: 48 parallel jobs made their one output folder together"
