@@ -24,7 +24,8 @@ n=$(ls "$out"/month/*_sunhours.tif | wc -l)
 echo "ok: month-sunhours.sh wrote 28 daily rasters"
 # Parallel jobs of one batch create their one output folder at once (as `parallel` and
 # slurm-tiles.sh run them): none may fail for finding it made by another between its test and
-# its creation (a race: the previous build failed here in some runs, not all, 4 to 9 of its jobs when it did).
+# its creation. A race: the previous build failed here in some runs, not all (4 to 9 of its
+# jobs when it did).
 mkdir -p "$out/race"
 for i in $(seq 1 48); do ln -sf "$(realpath "$sample")" "$out/race/job$i.tif"; done
 fails=0 pids=()
