@@ -16,17 +16,6 @@
 // comes from malloc, so nothing else changes (RSS grows by at most a page per buffer).
 // The library itself keeps the allocator of whatever program links it. Sanitizer builds keep
 // the sanitizer's operator new, which checks that new pairs with delete.
-//
-// One malloc arena for every thread (mallopt(M_ARENA_MAX, 1), set before main, before any
-// thread exists). The real Earth's frames run one per thread, and each thread's buffers (a
-// frame's canonical copy, SMap and geometry, a day's next frame taking them over) came from
-// glibc's arena of that thread, whose heaps give freed memory back to the kernel at once: the
-// next frame's buffers then touched fresh pages again. On the 3601^2 olympic tile at 5 deg, 9
-// frames: system time 0.18 -> 0.04 s, wall 0.31 -> 0.23 s for a mask, and a day's series at
-// 30 min steps 1.66 -> 0.3 s of system time (medians of interleaved runs on a 2-core VM whose
-// fresh pages cost 2.5 s a GB). The threads allocate only a few large buffers a frame, so one
-// arena's lock is never contended.
-#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -41,10 +30,6 @@
 #if defined(__SANITIZE_ADDRESS__)
 #define HILLSHADOW_SANITIZED 1
 #endif
-
-namespace {
-[[maybe_unused]] const bool kOneArena = mallopt(M_ARENA_MAX, 1) == 1;
-}  // namespace
 
 #ifndef HILLSHADOW_SANITIZED
 namespace {
