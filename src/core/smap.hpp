@@ -126,7 +126,9 @@ struct SMapGeometry {
     int max_beam() const { return stride - 1 - kColumnOffset; }
 };
 
-SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light);
+/// reuse: a geometry whose vectors the new one takes over (their memory kept: a day's frames
+/// make one per frame and sample, 0.8 MB of line plans each on 2048 lines).
+SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light, SMapGeometry&& reuse = {});
 
 /// What Pass0 knows of one element.
 struct ElementInfo {

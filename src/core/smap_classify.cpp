@@ -403,8 +403,8 @@ ElementInfo classify_element(const CanonicalGrid& g, const SMapGeometry& geo, in
     return info;
 }
 
-SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
-    SMapGeometry geo;
+SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light, SMapGeometry&& reuse) {
+    SMapGeometry geo = std::move(reuse);  // every field below is set anew
     geo.W = g.W;
     geo.N = g.N;
     geo.light = light;
@@ -432,6 +432,7 @@ SMapGeometry make_geometry(const CanonicalGrid& g, const RayLight& light) {
     // About 1e6 times the rounding error of any q value: see the argument in core/smap.hpp.
     geo.delta = 1e-9 * (1.0 + magnitude + light.s * double(g.N));
     geo.plans.resize(g.N);
+    if (g.N > 0) geo.plans.front() = geo.plans.back() = LinePlan{};  // lines 0 and N - 1 have none
     for (int v = 1; v + 1 < g.N; ++v) geo.plans[v] = make_line_plan(geo, v);
     // sample_position's expressions for a grid point k lines back (see smap_query.cpp).
     geo.grid_shift.resize(g.N);

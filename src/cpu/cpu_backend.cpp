@@ -180,7 +180,7 @@ core::SMap build_smap(const core::CanonicalGrid& g, const core::RayLight& light,
 
 void rebuild_smap(core::SMap& smap, const core::CanonicalGrid& g, const core::RayLight& light,
                   core::LinkKind kind, Pass1 pass1, int threads, const CanonicalRect* focus, int first_line) {
-    smap.geo = core::make_geometry(g, light);
+    smap.geo = core::make_geometry(g, light, std::move(smap.geo));
     smap.kind = kind;
     const core::SMapGeometry& geo = smap.geo;
     const int nthreads = resolve_threads(threads);
