@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -64,6 +65,38 @@ bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float 
     return true;
 }
 
+/// The search's answer without the search, where rounding cannot decide it. The angle A (in
+/// degrees, real numbers) whose rise is the slope t* lies between two float32 altitudes, down
+/// < A <= up. lit_at(up) holds when up's rise exceeds t* by more than every rounding of the
+/// comparison, and lit_at(down) fails when its rise is below t* by as much: then up is the
+/// smallest float32 altitude at which nothing blocks, the search's own answer (its lit_at is
+/// monotone in the altitude, as the search assumes). The rise changes by rise_per_tan (1 +
+/// tan^2 A) per radian, so the gaps are measured as rises. What rounding can move, in rise
+/// per v-step: the mask's test fl(w + fl(s k)) against h (2^-52 (|w| + |h|) / k, k >= 1), the
+/// slope's own (h - w) / k as much, and canonical_rise's tangent of the altitude in radians,
+/// a few ulps of s times 2x / sin 2x (at most 90 below 89 degrees): under 2e-15 (|w| + |h|)
+/// and 3e-14 s. The margins are 50 and 30 times these; an altitude closer to A than that, 1
+/// pixel in 10^4 or fewer on the bench fBm, takes the search. Two tangents and the search's
+/// loops were a third of a flat `horizon` run.
+std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w, double angle_deg,
+                                           const AngleRule& rule) {
+    // Neighbours of a positive float32 by its bits (std::nextafter's answer there, without a call).
+    const auto step = [](float x, int by) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) + std::uint32_t(by)); };
+    float up = float(angle_deg);
+    if (!(up > 0.0f) || !(up < 89.0f)) return std::nullopt;
+    if (double(up) < angle_deg) up = step(up, 1);
+    const float down = step(up, -1);
+    if (!(down > 0.0f)) return std::nullopt;
+    double heights = std::abs(w);
+    for (const core::HorizonCandidate& c : ray.candidates) heights = std::max(heights, std::abs(w) + std::abs(c.h));
+    const double t = ray.slope / rule.rise_per_tan;
+    const double rise_per_degree = rule.rise_per_tan * (1.0 + t * t) * kDeg;
+    const double uncertain = 1e-13 * heights + 1e-12 * std::abs(ray.slope);
+    if ((double(up) - angle_deg) * rise_per_degree > uncertain && (angle_deg - double(down)) * rise_per_degree > uncertain)
+        return up;
+    return std::nullopt;
+}
+
 /// The flat angle: the smallest float32 altitude in (0, 90] at which nothing blocks, found
 /// next to the slope's own angle (a step or two of float32 either way). Below 0 nothing
 /// blocks any positive altitude (a sample blocks only when it is above P), so the angle
@@ -71,8 +104,10 @@ bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float 
 float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) {
     if (ray.slope == -INFINITY) return kHorizonOpenSky;
     if (ray.slope == INFINITY) return kHorizonBuried;
-    float a = float(std::atan(ray.slope / rule.rise_per_tan) / kDeg);
+    const double angle_deg = std::atan(ray.slope / rule.rise_per_tan) / kDeg;
+    float a = float(angle_deg);
     if (!(a > 0.0f)) return a;
+    if (const std::optional<float> sure = angle_beyond_rounding(ray, w, angle_deg, rule)) return *sure;
     for (int i = 0; i < 64 && a < 90.0f && !lit_at(ray, w, rule, a); ++i) a = std::nextafter(a, 90.0f);
     for (int i = 0; i < 64; ++i) {
         const float below = std::nextafter(a, 0.0f);
