@@ -15,10 +15,11 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// Runs fn(i, col, row) over the pixels of frame f's block: i in the target, col and row in
-/// the grid.
+/// Runs fn(i, col, row) over the pixels of frame f's block, rows in parallel: i in the target,
+/// col and row in the grid (fn writes pixel i's own values only).
 template <typename Fn>
 void for_block_pixels(const EarthFrame& f, const PixelWindow& target, int grid_x0, int grid_y0, Fn&& fn) {
+#pragma omp parallel for schedule(static)
     for (int y = 0; y < f.block.height; ++y)
         for (int x = 0; x < f.block.width; ++x) {
             const int col = f.block.x0 - grid_x0 + x, row = f.block.y0 - grid_y0 + y;
@@ -60,7 +61,8 @@ void along(const std::vector<double>& normals, const PixelWindow& target, const 
     const auto component = [&](std::size_t i, const Direction& d) { return normals[3 * i] * d.east + normals[3 * i + 1] * d.north; };
     if (frames.empty()) {
         const Direction d(flat_psi_deg);
-        for (std::size_t i = 0; i < a.size(); ++i) a[i] = component(i, d);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(a.size()); ++i) a[std::size_t(i)] = component(std::size_t(i), d);
         return;
     }
     for (const EarthFrame& f : frames) {
