@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "core/canonical.hpp"
+#include "core/extremes.hpp"
 #include "core/ray.hpp"
 #include "core/smap.hpp"
 #include "cpu/cpu_backend.hpp"
@@ -61,10 +62,12 @@ RayBounds ray_bounds(const core::CanonicalGrid& g, const Octant& octant) {
         for (int v = bv * RayBounds::kLines; v < std::min(g.N, (bv + 1) * RayBounds::kLines); ++v) {
             const float* row = g.row(v);
             float highest = kNone;
-            for (int u = 0; u < g.W; ++u) {
-                raise(highest, row[u]);
-                raise(out[u / RayBounds::kColumns], row[u]);
-                if (u % RayBounds::kColumns == 0 && u > 0) raise(out[u / RayBounds::kColumns - 1], row[u]);
+            for (int c = 0; c < b.columns; ++c) {  // a block's columns at once, on vectors
+                const int first = c * RayBounds::kColumns;
+                const float m = core::highest_valid(row + first, std::min(RayBounds::kColumns, g.W - first));
+                raise(highest, m);
+                raise(out[c], m);
+                if (c > 0) raise(out[c - 1], row[first]);  // the column after the last block's
             }
             b.up_to[std::size_t(v)] = highest;
         }
