@@ -6,8 +6,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <bit>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -72,12 +72,13 @@ bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float 
 /// smallest float32 altitude at which nothing blocks, the search's own answer (its lit_at is
 /// monotone in the altitude, as the search assumes). The rise changes by rise_per_tan (1 +
 /// tan^2 A) per radian, so the gaps are measured as rises. What rounding can move, in rise
-/// per v-step: the mask's test fl(w + fl(s k)) against h (2^-52 (|w| + |h|) / k, k >= 1), the
-/// slope's own (h - w) / k as much, and canonical_rise's tangent of the altitude in radians,
-/// a few ulps of s times 2x / sin 2x (at most 90 below 89 degrees): under 2e-15 (|w| + |h|)
-/// and 3e-14 s. The margins are 50 and 30 times these; an altitude closer to A than that, 1
-/// pixel in 10^4 or fewer on the bench fBm, takes the search. Two tangents and the search's
-/// loops were a third of a flat `horizon` run.
+/// per v-step: the mask's test fl(w + fl(s k)) against h (2^-52 (|w| + |h|) / k), the slope's
+/// own (h - w) / k as much, and canonical_rise's tangent of the altitude in radians, a few ulps
+/// of s times 2x / sin 2x (at most 90 below 89 degrees): under 2e-15 (|w| + |h|) / k and
+/// 3e-14 s, k the candidates' least distance (or 1). The margins are 50 and 30 times these.
+/// An altitude closer to A than that takes the search: 0.08-0.09 % of the bench fBm's pixels,
+/// 0.12 % of 10 000 points in 48 directions. Two tangents per pixel and the search's loops
+/// were a third of a flat `horizon` run.
 std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w, double angle_deg,
                                            const AngleRule& rule) {
     // Neighbours of a positive float32 by its bits (std::nextafter's answer there, without a call).
@@ -87,11 +88,15 @@ std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w
     if (double(up) < angle_deg) up = step(up, 1);
     const float down = step(up, -1);
     if (!(down > 0.0f)) return std::nullopt;
-    double heights = std::abs(w);
-    for (const core::HorizonCandidate& c : ray.candidates) heights = std::max(heights, std::abs(w) + std::abs(c.h));
+    double heights = std::abs(w), k_min = 1.0;  // a point off the pixel centres may have a candidate nearer than a step
+    for (const core::HorizonCandidate& c : ray.candidates) {
+        heights = std::max(heights, std::abs(w) + std::abs(c.h));
+        k_min = std::min(k_min, c.k);
+    }
+    if (!(k_min > 0)) return std::nullopt;
     const double t = ray.slope / rule.rise_per_tan;
     const double rise_per_degree = rule.rise_per_tan * (1.0 + t * t) * kDeg;
-    const double uncertain = 1e-13 * heights + 1e-12 * std::abs(ray.slope);
+    const double uncertain = 1e-13 * heights / k_min + 1e-12 * std::abs(ray.slope);
     if ((double(up) - angle_deg) * rise_per_degree > uncertain && (angle_deg - double(down)) * rise_per_degree > uncertain)
         return up;
     return std::nullopt;
