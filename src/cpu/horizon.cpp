@@ -164,6 +164,16 @@ std::shared_ptr<HorizonWorkspace> make_horizon_workspace() { return std::make_sh
 
 namespace {
 
+/// A real-Earth frame's terrain for its grid rows: the heights' region lowered by the frame's
+/// drop from its anchor (region coordinates in the width-wide grid).
+struct FrameLowering {
+    const std::vector<float>& heights;
+    int width;
+    PixelWindow region;
+    std::int64_t anchor_col, anchor_row;
+    core::DropForm drop;
+};
+
 /// One frame's grid: the canonical copy of a grid for a direction, and for the sweep the
 /// pyramid of its kind of queries (grid rows: the sheared one; points: square blocks). With a
 /// workspace, its buffers come from there and go back when it is done.
@@ -198,6 +208,26 @@ struct FrameGrid {
             pyramid = core::build_max_pyramid(canonical, nullptr);
         }
     }
+    /// Grid rows of a real-Earth frame: the canonical copy made from the heights with the
+    /// lowering computed where it is copied (core::lowered_canonical, as LoweredFrameMask does
+    /// for masks), so that no lowered grid in the original layout is written and read again.
+    /// The same cells bit for bit as the copy of a lowered region.
+    FrameGrid(const FrameLowering& l, const CanonicalLight& light, HorizonEngine e, HorizonWorkspace* ws)
+        : workspace(ws) {
+        const core::CanonicalSize size = core::canonical_size(l.region.width, l.region.height, light.octant);
+        canonical.W = size.W;
+        canonical.N = size.N;
+        if (ws) canonical.h = std::move(ws->canonical);
+        canonical.h.resize(l.region.pixel_count());  // uninitialised: the copy writes every cell
+        const core::CellRange range = core::lowered_canonical(l.heights, l.width, l.region, l.anchor_col, l.anchor_row,
+                                                              l.drop, light.octant, canonical.h.data());
+        canonical.min_height = range.lo;
+        canonical.max_height = range.hi;
+        canonical.may_have_nodata = range.nodata > 0;
+        if (e != HorizonEngine::Sweep) return;
+        steps = core::line_steps(light.Lu, canonical.N);
+        sheared = core::build_sheared_pyramid(canonical, steps, ws ? &ws->sheared : nullptr);
+    }
     ~FrameGrid() {
         if (!workspace) return;
         if (points_key) {
@@ -226,13 +256,15 @@ struct Tilt {
     }
 };
 
-/// The horizons of `block` (a window of the width x height grid) into out, row r of the block
-/// at out + r * stride: canonical rows in parallel, each a row at once (core::horizon_row) or,
-/// for the brute force, point by point; progress from the calling thread.
-void block_horizons(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
+/// The horizons of `block` (a window of the width x height grid whose canonical copy fg
+/// holds) into out, row r of the block at out + r * stride: canonical rows in parallel, each a
+/// row at once (core::horizon_row) or, for the brute force, point by point; progress from the
+/// calling thread. heights: the grid in its own layout, for the flat angle's query heights
+/// (a real-Earth frame, whose angle is tilted_angle, needs none).
+void block_horizons(const FrameGrid& fg, const float* heights, int width, int height, const CanonicalLight& light,
                     const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
                     float* out, std::size_t stride, const std::function<void(double)>& progress) {
-    const FrameGrid fg(heights, width, height, light, options.engine, true, options.workspace.get());
+    if (!tilt.earth && !heights) throw Error("horizon: a flat frame's angles need its heights");
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(block.x0, block.y0, block.width, block.height, width, height, light.octant);
     std::atomic<int> done{0};
@@ -257,9 +289,15 @@ void block_horizons(const std::vector<float>& heights, int width, int height, co
                 int x = 0, y = 0;
                 core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
                 const core::HorizonRay& ray = rays[std::size_t(i)];
-                const double w = double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) + options.above_ground;
-                out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)] =
-                    std::isnan(ray.slope) ? kNaNf : tilt.earth ? tilted_angle(ray, tilt.at(x, y), rule) : exact_angle(ray, w, rule);
+                float& angle = out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)];
+                if (std::isnan(ray.slope)) {
+                    angle = kNaNf;
+                } else if (tilt.earth) {
+                    angle = tilted_angle(ray, tilt.at(x, y), rule);
+                } else {
+                    const double w = double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) + options.above_ground;
+                    angle = exact_angle(ray, w, rule);
+                }
             }
             const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
             if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
@@ -345,7 +383,8 @@ void horizon_angles(const std::vector<float>& heights, int width, int height, co
         throw Error("horizon: the target is not inside the height grid");
     const FlatDirection d(direction);
     out.assign(target.pixel_count(), kNaNf);
-    block_horizons(heights, width, height, d.light, d.rule, Tilt{}, target, options, out.data(),
+    const FrameGrid fg(heights, width, height, d.light, options.engine, true, options.workspace.get());
+    block_horizons(fg, heights.data(), width, height, d.light, d.rule, Tilt{}, target, options, out.data(),
                    std::size_t(target.width), options.progress);
     if (options.progress) options.progress(1.0);
 }
@@ -375,17 +414,19 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
     for (const EarthFrame& f : frames) {
         const PixelWindow block = moved(f.block, -grid_x0, -grid_y0);
         if (!target.contains(block)) throw Error("horizon: a frame's block is not inside the target");
-        LoweredRegion l = lowered_shared(heights, width, height, grid_x0, grid_y0, f, 0, options.workspace.get());
+        const PixelWindow region = frame_window(f, width, height, grid_x0, grid_y0, 0);
+        const FrameLowering lowering{heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
+                                     std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr}};
+        const FrameGrid fg(lowering, f.canonical, options.engine, options.workspace.get());
         const std::size_t n = f.block.pixel_count();
         std::function<void(double)> progress;
         if (options.progress)
             progress = [&](double x) { options.progress((double(done) + x * double(n)) / double(total)); };
         float* first = out.data() + std::size_t(block.y0 - target.y0) * std::size_t(target.width) +
                        std::size_t(block.x0 - target.x0);
-        block_horizons(l.heights, l.region.width, l.region.height, f.canonical, angle_rule(f.light, f.canonical),
-                       l.tilt, moved(block, -l.region.x0, -l.region.y0), options, first, std::size_t(target.width),
-                       progress);
-        keep_lowered(l, options.workspace.get());
+        block_horizons(fg, nullptr, region.width, region.height, f.canonical, angle_rule(f.light, f.canonical),
+                       frame_tilt(f, grid_x0, grid_y0, region), moved(block, -region.x0, -region.y0), options, first,
+                       std::size_t(target.width), progress);
         done += n;
     }
     if (options.progress) options.progress(1.0);
