@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/extremes.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/geodesy.hpp"
 
@@ -44,34 +45,9 @@ PixelWindow reach_window(const PixelWindow& target, const std::vector<LightParam
     return w;
 }
 
-namespace {
+double lowest_valid(const std::vector<float>& h) { return double(core::lowest_valid(h.data(), h.size())); }
 
-/// The extreme of the valid (non-NaN) heights under `further` (which of two is further out),
-/// in eight independent lanes so that the loop runs on vectors (one accumulator made each
-/// step wait for the last: 1 ms per Mpx). NaN never compares true, so it is skipped.
-template <class Further>
-double extreme_valid(const std::vector<float>& h, float none, Further further) {
-    constexpr std::size_t kLanes = 8;
-    float lane[kLanes];
-    std::fill_n(lane, kLanes, none);
-    const std::size_t whole = h.size() - h.size() % kLanes;
-    for (std::size_t i = 0; i < whole; i += kLanes)
-        for (std::size_t k = 0; k < kLanes; ++k) lane[k] = further(h[i + k], lane[k]) ? h[i + k] : lane[k];
-    float out = none;
-    for (std::size_t i = whole; i < h.size(); ++i) out = further(h[i], out) ? h[i] : out;
-    for (float v : lane) out = further(v, out) ? v : out;
-    return double(out);
-}
-
-}  // namespace
-
-double lowest_valid(const std::vector<float>& h) {
-    return extreme_valid(h, std::numeric_limits<float>::infinity(), [](float a, float b) { return a < b; });
-}
-
-double highest_valid(const std::vector<float>& h) {
-    return extreme_valid(h, -std::numeric_limits<float>::infinity(), [](float a, float b) { return a > b; });
-}
+double highest_valid(const std::vector<float>& h) { return double(core::highest_valid(h.data(), h.size())); }
 
 void add_tile_options(CLI::App* app, TileOptions& t) {
     app->add_option("--context", t.context,

@@ -18,7 +18,7 @@ LineChunkMaxima line_chunk_maxima(const CanonicalGrid& g) {
         const float* row = g.row(v);
         for (int c = 0; c < m.chunks; ++c) {
             const int begin = c * LineChunkMaxima::kChunk, end = std::min(g.W, begin + LineChunkMaxima::kChunk);
-            m.max[std::size_t(v) * std::size_t(m.chunks) + std::size_t(c)] = highest_valid(row + begin, end - begin);
+            m.max[std::size_t(v) * std::size_t(m.chunks) + std::size_t(c)] = highest_valid(row + begin, std::size_t(end - begin));
         }
     }
     return m;
@@ -26,7 +26,7 @@ LineChunkMaxima line_chunk_maxima(const CanonicalGrid& g) {
 
 float lowest_in_rect(const CanonicalGrid& g, int u0, int v0, int W, int N) {
     float lo = INFINITY;
-    for (int v = v0; v < v0 + N; ++v) lo = std::min(lo, lowest_valid(g.row(v) + u0, W));  // neither is NaN
+    for (int v = v0; v < v0 + N; ++v) lo = std::min(lo, lowest_valid(g.row(v) + u0, std::size_t(W)));  // neither is NaN
     return lo;
 }
 

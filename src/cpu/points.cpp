@@ -64,7 +64,7 @@ RayBounds ray_bounds(const core::CanonicalGrid& g, const Octant& octant) {
             float highest = kNone;
             for (int c = 0; c < b.columns; ++c) {  // a block's columns at once, on vectors
                 const int first = c * RayBounds::kColumns;
-                const float m = core::highest_valid(row + first, std::min(RayBounds::kColumns, g.W - first));
+                const float m = core::highest_valid(row + first, std::size_t(std::min(RayBounds::kColumns, g.W - first)));
                 raise(highest, m);
                 raise(out[c], m);
                 if (c > 0) raise(out[c - 1], row[first]);  // the column after the last block's
