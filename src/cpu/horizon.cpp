@@ -132,8 +132,9 @@ float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& ru
 
 }  // namespace
 
-/// The buffers a workspace keeps: the last lowered region (with what it was lowered from) and
-/// the memory of the last canonical copy, sheared pyramid and point queries' pyramid.
+/// The buffers a workspace keeps: the point queries' last lowered region (with what it was
+/// lowered from; grid rows lower where they copy, FrameLowering) and the memory of the last
+/// canonical copy, sheared pyramid and point queries' pyramid.
 struct HorizonWorkspace {
     struct Lowered {
         const float* grid = nullptr;
@@ -328,9 +329,11 @@ PixelWindow frame_window(const EarthFrame& f, int width, int height, int grid_x0
     return region;
 }
 
+core::DropForm drop_of(const EarthFrame& f) { return {f.drop_cc, f.drop_cr, f.drop_rr}; }
+
 /// A frame's tilt over its region (the anchor in the region's coordinates).
 Tilt frame_tilt(const EarthFrame& f, int grid_x0, int grid_y0, const PixelWindow& region) {
-    return {true, {f.drop_cc, f.drop_cr, f.drop_rr}, core::light_step(f.canonical),
+    return {true, drop_of(f), core::light_step(f.canonical),
             double(f.anchor_col - grid_x0 - region.x0), double(f.anchor_row - grid_y0 - region.y0)};
 }
 
@@ -339,7 +342,7 @@ LoweredRegion lowered(const std::vector<float>& heights, int width, int height, 
     LoweredRegion l;
     l.region = frame_window(f, width, height, grid_x0, grid_y0, margin);
     l.heights = core::lowered_region(heights, width, l.region, std::int64_t(f.anchor_col) - grid_x0,
-                                     std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr});
+                                     std::int64_t(f.anchor_row) - grid_y0, drop_of(f));
     l.tilt = frame_tilt(f, grid_x0, grid_y0, l.region);
     return l;
 }
@@ -416,7 +419,7 @@ void earth_horizon_angles(const std::vector<float>& heights, int width, int heig
         if (!target.contains(block)) throw Error("horizon: a frame's block is not inside the target");
         const PixelWindow region = frame_window(f, width, height, grid_x0, grid_y0, 0);
         const FrameLowering lowering{heights, width, region, std::int64_t(f.anchor_col) - grid_x0,
-                                     std::int64_t(f.anchor_row) - grid_y0, {f.drop_cc, f.drop_cr, f.drop_rr}};
+                                     std::int64_t(f.anchor_row) - grid_y0, drop_of(f)};
         const FrameGrid fg(lowering, f.canonical, options.engine, options.workspace.get());
         const std::size_t n = f.block.pixel_count();
         std::function<void(double)> progress;
@@ -437,7 +440,7 @@ std::vector<double> earth_local_altitudes(const std::vector<EarthFrame>& frames,
     for (const EarthFrame& f : frames) {
         const AngleRule rule = angle_rule(f.light, f.canonical);
         const core::PixelStep st = core::light_step(f.canonical);
-        const core::DropForm drop{f.drop_cc, f.drop_cr, f.drop_rr};
+        const core::DropForm drop = drop_of(f);
         for (int r = 0; r < f.block.height; ++r)
             for (int c = 0; c < f.block.width; ++c) {
                 const int x = f.block.x0 + c, y = f.block.y0 + r;
