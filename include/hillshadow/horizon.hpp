@@ -26,7 +26,12 @@
 //
 // Engines: Sweep (default) skips runs of lines that cannot reach the horizon, by a pyramid of
 // block maxima; Brute visits every sample up to the early exit above the highest cell. They
-// give the same result bit for bit (core/horizon.hpp derives why).
+// give the same result bit for bit (core/horizon.hpp derives why). Vulkan walks the sweep's
+// samples on a Vulkan device (one invocation per pixel) and gives the same bits again: the
+// device orders samples by products, never by its own division, and every ray it cannot
+// order with certainty is cast again on the CPU (vulkan/horizon_device.hpp); points
+// (horizon_at_points) always take the CPU's sweep. Without a usable device or a Vulkan build,
+// Vulkan is an Error.
 //
 // Sky view (from the horizons of n directions phi_i, equally spaced from true north):
 //  * svf = 1 - (1/n) sum sin(max(H_i, 0)), the sky-view factor of Zaksek et al. 2011 (RVT);
@@ -73,7 +78,7 @@ inline constexpr double kEarthHorizonRounding = 1e-5;
 /// Degrees: the height of Perez's horizon band (Perez et al. 1987, the band 0 to 6.5 degrees).
 inline constexpr double kHorizonBandDeg = 6.5;
 
-enum class HorizonEngine { Sweep, Brute };
+enum class HorizonEngine { Sweep, Brute, Vulkan };
 
 /// Memory that a run of horizon calls over one height grid may share (sky_view's directions
 /// do): a frame's lowered terrain, kept while the next frame lowers the same region from the
@@ -85,6 +90,7 @@ std::shared_ptr<HorizonWorkspace> make_horizon_workspace();
 
 struct HorizonOptions {
     HorizonEngine engine = HorizonEngine::Sweep;
+    int device = -1;            ///< Vulkan: a VulkanDeviceInfo::index, or -1 for the best device
     int threads = 0;            ///< as ShadowOptions
     double above_ground = 0.0;  ///< as ShadowOptions (grid queries)
     std::function<void(double)> progress;  ///< optional, a fraction in [0, 1], calling thread

@@ -33,9 +33,13 @@ void add_terrain_command_options(CLI::App* app, TerrainCommandOptions& o) {
     add_light_options(app, o.light);
     add_threads_option(app, o.engine.threads);
     app->add_flag("-q,--quiet", o.engine.quiet, "No progress and no warnings on stderr");
-    app->add_option("--backend", o.backend, "Horizon engine: sweep (skips what cannot reach the horizon) or brute")
-        ->check(CLI::IsMember({"sweep", "brute"}))
+    app->add_option("--backend", o.backend,
+                    "Horizon engine: sweep (skips what cannot reach the horizon), brute (reference) or vulkan "
+                    "(the sweep's walk on a GPU; --points stay on the CPU)")
+        ->check(CLI::IsMember({"sweep", "brute", "vulkan"}))
         ->capture_default_str();
+    app->add_option("--device", o.engine.device, "Vulkan device index (see hillshadow devices; default: the best)")
+        ->check(CLI::NonNegativeNumber);
     add_tile_options(app, o.tiles);
     add_earth_model_options(app, o.sun);
     app->add_option("--convergence", o.sun.convergence,
@@ -125,9 +129,12 @@ void HorizonRun::read_for(const std::vector<Direction>& directions) {
 
 HorizonOptions HorizonRun::options(std::size_t directions) const {
     HorizonOptions h;
-    h.engine = o_.backend == "brute" ? HorizonEngine::Brute : HorizonEngine::Sweep;
+    h.engine = o_.backend == "brute" ? HorizonEngine::Brute
+               : o_.backend == "vulkan" ? HorizonEngine::Vulkan
+                                        : HorizonEngine::Sweep;
+    h.device = o_.engine.device;
     h.threads = o_.engine.threads;
-    if (directions > 1) h.workspace = make_horizon_workspace();
+    if (directions > 1 || h.engine == HorizonEngine::Vulkan) h.workspace = make_horizon_workspace();
     return h;
 }
 

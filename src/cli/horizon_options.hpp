@@ -26,7 +26,7 @@ struct TerrainCommandOptions {
     std::string backend = "sweep";
 };
 
-/// INPUT, --of/--co, -z/-s, --threads, -q, --backend sweep|brute, the tile options, the Earth
+/// INPUT, --of/--co, -z/-s, --threads, -q, --backend sweep|brute|vulkan, --device, the tile options, the Earth
 /// model's options and --convergence. OUTPUT is each command's own.
 void add_terrain_command_options(CLI::App* app, TerrainCommandOptions& o);
 

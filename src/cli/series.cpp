@@ -30,6 +30,7 @@
 #include "hillshadow/irradiance.hpp"
 #include "hillshadow/raster.hpp"
 #include "hillshadow/series.hpp"
+#include "hillshadow/vulkan.hpp"
 #include "io/raster_budget.hpp"
 
 namespace hillshadow::cli {
@@ -362,6 +363,17 @@ void set_up_light(Wanted& w, std::vector<DayPlan>& days, const SeriesOptions& o,
 
 /// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground
 /// height) and albedo: computed once, shared by every sample.
+/// The sky view's horizons where the masks go: on the Vulkan device for --backend vulkan, and
+/// for auto where there is a GPU (the same bits as the CPU's sweep either way).
+HorizonEngine sky_engine(const EngineOptions& engine) {
+    const Backend b = backend_from_name(engine.backend);
+    if (b == Backend::Vulkan) return HorizonEngine::Vulkan;
+    if (b == Backend::Auto)
+        for (const VulkanDeviceInfo& d : vulkan_devices())
+            if (d.type == "discrete" || d.type == "integrated") return HorizonEngine::Vulkan;
+    return HorizonEngine::Sweep;
+}
+
 SkySurface sky_surface(const Target& target, const ContextGrid& grid, const SeriesOptions& o, const SunContext& sun,
                        const Georef* earth, SeriesProgress& progress) {
     SkyViewRequest r;
@@ -373,6 +385,8 @@ SkySurface sky_surface(const Target& target, const ContextGrid& grid, const Seri
     r.convergence_deg = sun.convergence_deg;
     r.sums = {false, false, true, true};  // what SkySurface holds
     HorizonOptions h;
+    h.engine = sky_engine(o.engine);
+    h.device = o.engine.device;
     h.threads = o.engine.threads;
     h.above_ground = o.above_ground;
     h.progress = [&](double f) { progress.step(int(f * o.sky.directions)); };

@@ -21,6 +21,8 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/tiles.hpp"
+#include "hillshadow/vulkan.hpp"
+#include "vulkan/horizon_device.hpp"
 
 namespace hillshadow {
 
@@ -65,6 +67,12 @@ bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float 
     return true;
 }
 
+/// What the angle's shortcut needs of a ray's candidates: their nearest line and highest |h|
+/// (a superset of the candidates gives bounds no tighter, so the shortcut is never surer).
+struct CandidateBounds {
+    double nearest = INFINITY, tallest = 0;
+};
+
 /// The search's answer without the search, where rounding cannot decide it. The angle A (in
 /// degrees, real numbers) whose rise is the slope t* lies between two float32 altitudes, down
 /// < A <= up. lit_at(up) holds when up's rise exceeds t* by more than every rounding of the
@@ -79,7 +87,7 @@ bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float 
 /// An altitude closer to A than that takes the search: 0.08-0.09 % of the bench fBm's pixels,
 /// 0.12 % of 10 000 points in 48 directions. Two tangents per pixel and the search's loops
 /// were a third of a flat `horizon` run.
-std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w, double angle_deg,
+std::optional<float> angle_beyond_rounding(const CandidateBounds& c, double slope, double w, double angle_deg,
                                            const AngleRule& rule) {
     // Neighbours of a positive float32 by its bits (std::nextafter's answer there, without a call).
     const auto step = [](float x, int by) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) + std::uint32_t(by)); };
@@ -88,18 +96,35 @@ std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w
     if (double(up) < angle_deg) up = step(up, 1);
     const float down = step(up, -1);
     if (!(down > 0.0f)) return std::nullopt;
-    double heights = std::abs(w), k_min = 1.0;  // a point off the pixel centres may have a candidate nearer than a step
-    for (const core::HorizonCandidate& c : ray.candidates) {
-        heights = std::max(heights, std::abs(w) + std::abs(c.h));
-        k_min = std::min(k_min, c.k);
-    }
+    const double heights = std::max(std::abs(w), std::abs(w) + c.tallest);
+    const double k_min = std::min(1.0, c.nearest);  // a point off the pixel centres may have a candidate nearer than a step
     if (!(k_min > 0)) return std::nullopt;
-    const double t = ray.slope / rule.rise_per_tan;
+    const double t = slope / rule.rise_per_tan;
     const double rise_per_degree = rule.rise_per_tan * (1.0 + t * t) * kDeg;
-    const double uncertain = 1e-13 * heights / k_min + 1e-12 * std::abs(ray.slope);
+    const double uncertain = 1e-13 * heights / k_min + 1e-12 * std::abs(slope);
     if ((double(up) - angle_deg) * rise_per_degree > uncertain && (angle_deg - double(down)) * rise_per_degree > uncertain)
         return up;
     return std::nullopt;
+}
+
+CandidateBounds bounds_of(const core::HorizonRay& ray) {
+    CandidateBounds b;
+    for (const core::HorizonCandidate& c : ray.candidates) {
+        b.tallest = std::max(b.tallest, std::abs(c.h));
+        b.nearest = std::min(b.nearest, c.k);
+    }
+    return b;
+}
+
+/// The flat angle where no search is needed (exact_angle's answer, or none): the open sky, a
+/// buried point, an angle at or below 0, or one beyond rounding.
+std::optional<float> quick_angle(double slope, const CandidateBounds& c, double w, const AngleRule& rule) {
+    if (slope == -INFINITY) return kHorizonOpenSky;
+    if (slope == INFINITY) return kHorizonBuried;
+    const double angle_deg = std::atan(slope / rule.rise_per_tan) / kDeg;
+    const float a = float(angle_deg);
+    if (!(a > 0.0f)) return a;
+    return angle_beyond_rounding(c, slope, w, angle_deg, rule);
 }
 
 /// The flat angle: the smallest float32 altitude in (0, 90] at which nothing blocks, found
@@ -107,12 +132,8 @@ std::optional<float> angle_beyond_rounding(const core::HorizonRay& ray, double w
 /// blocks any positive altitude (a sample blocks only when it is above P), so the angle
 /// itself is written.
 float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) {
-    if (ray.slope == -INFINITY) return kHorizonOpenSky;
-    if (ray.slope == INFINITY) return kHorizonBuried;
-    const double angle_deg = std::atan(ray.slope / rule.rise_per_tan) / kDeg;
-    float a = float(angle_deg);
-    if (!(a > 0.0f)) return a;
-    if (const std::optional<float> sure = angle_beyond_rounding(ray, w, angle_deg, rule)) return *sure;
+    if (const std::optional<float> quick = quick_angle(ray.slope, bounds_of(ray), w, rule)) return *quick;
+    float a = float(std::atan(ray.slope / rule.rise_per_tan) / kDeg);
     for (int i = 0; i < 64 && a < 90.0f && !lit_at(ray, w, rule, a); ++i) a = std::nextafter(a, 90.0f);
     for (int i = 0; i < 64; ++i) {
         const float below = std::nextafter(a, 0.0f);
@@ -124,17 +145,17 @@ float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) 
 
 /// The angle above a tilted horizontal: the ray's slope plus the tilt (rise per v-step of the
 /// pixel's own horizontal below the frame's plane), as a real-Earth angle.
-float tilted_angle(const core::HorizonRay& ray, double tilt, const AngleRule& rule) {
-    if (ray.slope == -INFINITY) return kHorizonOpenSky;
-    if (ray.slope == INFINITY) return kHorizonBuried;
-    return float(std::atan((ray.slope + tilt) / rule.rise_per_tan) / kDeg);
+float tilted_angle(double slope, double tilt, const AngleRule& rule) {
+    if (slope == -INFINITY) return kHorizonOpenSky;
+    if (slope == INFINITY) return kHorizonBuried;
+    return float(std::atan((slope + tilt) / rule.rise_per_tan) / kDeg);
 }
 
 }  // namespace
 
 /// The buffers a workspace keeps: the point queries' last lowered region (with what it was
 /// lowered from; grid rows lower where they copy, FrameLowering) and the memory of the last
-/// canonical copy, sheared pyramid and point queries' pyramid.
+/// canonical copy, sheared pyramid and point queries' pyramid; and a Vulkan device.
 struct HorizonWorkspace {
     struct Lowered {
         const float* grid = nullptr;
@@ -146,6 +167,8 @@ struct HorizonWorkspace {
     } lowered;
     core::Buffer<float> canonical;
     core::ShearedPyramid sheared;
+    /// HorizonEngine::Vulkan's device, made at the first frame that needs it.
+    std::unique_ptr<vulkan::HorizonDevice> device;
     /// The point queries' canonical grid and square blocks. They depend on the grid and the
     /// octant alone, not on the direction within it, so the next direction of the same octant
     /// takes them as they are (16 directions: 8 copies and pyramids instead of 16).
@@ -188,7 +211,7 @@ struct FrameGrid {
     FrameGrid(const std::vector<float>& heights, int width, int height, const CanonicalLight& light, HorizonEngine e,
               bool grid_rows, HorizonWorkspace* ws = nullptr)
         : workspace(ws) {
-        const bool sweep = e == HorizonEngine::Sweep;
+        const bool sweep = e != HorizonEngine::Brute;  // the device walks the sweep's pyramid
         if (ws && sweep && !grid_rows) {
             points_key = HorizonWorkspace::PointsKey{heights.data(), width, height, light.octant, ws->lowered.generation};
             if (ws->points_key == points_key) {  // the last direction's octant, on the same grid
@@ -225,7 +248,7 @@ struct FrameGrid {
         canonical.min_height = range.lo;
         canonical.max_height = range.hi;
         canonical.may_have_nodata = range.nodata > 0;
-        if (e != HorizonEngine::Sweep) return;
+        if (e == HorizonEngine::Brute) return;
         steps = core::line_steps(light.Lu, canonical.N);
         sheared = core::build_sheared_pyramid(canonical, steps, ws ? &ws->sheared : nullptr);
     }
@@ -242,7 +265,8 @@ struct FrameGrid {
     }
     FrameGrid(const FrameGrid&) = delete;
     FrameGrid& operator=(const FrameGrid&) = delete;
-    const core::MaxPyramid* sweep(HorizonEngine e) const { return e == HorizonEngine::Sweep ? &pyramid : nullptr; }
+    /// The points' pyramid, null for the brute force (points take the CPU's sweep on Vulkan).
+    const core::MaxPyramid* sweep(HorizonEngine e) const { return e != HorizonEngine::Brute ? &pyramid : nullptr; }
 };
 
 /// The tilt of a pixel's horizontal in a real-Earth frame (0 in a flat one): what the drop's
@@ -257,17 +281,47 @@ struct Tilt {
     }
 };
 
+/// The device of HorizonEngine::Vulkan, the workspace's (made there at first use).
+vulkan::HorizonDevice& horizon_device(const HorizonOptions& options) {
+    HorizonWorkspace* ws = options.workspace.get();
+    if (!ws) throw Error("horizon: the Vulkan engine needs a workspace");  // horizon_angles gives one
+    if (!ws->device) {
+        if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
+        ws->device = std::make_unique<vulkan::HorizonDevice>(options.device);
+    }
+    return *ws->device;
+}
+
+/// options with a workspace where the Vulkan engine needs one to keep its device.
+HorizonOptions with_device_workspace(const HorizonOptions& options) {
+    HorizonOptions o = options;
+    if (o.engine == HorizonEngine::Vulkan && !o.workspace) o.workspace = make_horizon_workspace();
+    return o;
+}
+
+/// Grid point (u, v)'s ray cast on the CPU, as the sweep casts it (a row of one point).
+core::HorizonRay host_ray(const FrameGrid& fg, int u, int v, double above_ground) {
+    thread_local std::vector<core::HorizonRay> one;
+    core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, u, u + 1, above_ground, one);
+    return one.front();
+}
+
 /// The horizons of `block` (a window of the width x height grid whose canonical copy fg
 /// holds) into out, row r of the block at out + r * stride: canonical rows in parallel, each a
-/// row at once (core::horizon_row) or, for the brute force, point by point; progress from the
-/// calling thread. heights: the grid in its own layout, for the flat angle's query heights
-/// (a real-Earth frame, whose angle is tilted_angle, needs none).
+/// row at once (core::horizon_row) or, for the brute force, point by point, or all on the
+/// Vulkan device first; progress from the calling thread. heights: the grid in its own layout,
+/// for the flat angle's query heights (a real-Earth frame, whose angle is tilted_angle, needs
+/// none).
 void block_horizons(const FrameGrid& fg, const float* heights, int width, int height, const CanonicalLight& light,
                     const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
                     float* out, std::size_t stride, const std::function<void(double)>& progress) {
     if (!tilt.earth && !heights) throw Error("horizon: a flat frame's angles need its heights");
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(block.x0, block.y0, block.width, block.height, width, height, light.octant);
+    std::vector<vulkan::DeviceRay> device;
+    if (options.engine == HorizonEngine::Vulkan)
+        horizon_device(options).rays(fg.canonical, fg.steps, fg.sheared, {rect.u0, rect.v0, rect.W, rect.N},
+                                     options.above_ground, device);
     std::atomic<int> done{0};
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
     {
@@ -278,7 +332,7 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
             if (options.engine == HorizonEngine::Sweep) {
                 core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W, options.above_ground,
                                   rays);
-            } else {
+            } else if (options.engine == HorizonEngine::Brute) {
                 for (int i = 0; i < rect.W; ++i) {
                     const float h = fg.canonical.row(v)[rect.u0 + i];
                     const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + options.above_ground};
@@ -289,14 +343,36 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
             for (int i = 0; i < rect.W; ++i) {
                 int x = 0, y = 0;
                 core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
-                const core::HorizonRay& ray = rays[std::size_t(i)];
                 float& angle = out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)];
+                const double w = tilt.earth ? 0.0
+                                            : double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) +
+                                                  options.above_ground;
+                if (!device.empty()) {  // the device's ray, where it settles the angle
+                    const vulkan::DeviceRay& d = device[std::size_t(r) * std::size_t(rect.W) + std::size_t(i)];
+                    if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) {
+                        angle = kNaNf;
+                        continue;
+                    }
+                    if (!d.tie) {
+                        const double slope = d.k > 0 ? d.rise / d.k : -INFINITY;
+                        if (tilt.earth) {
+                            angle = tilted_angle(slope, tilt.at(x, y), rule);
+                            continue;
+                        }
+                        const CandidateBounds c = d.k > 0 ? CandidateBounds{d.nearest, d.tallest} : CandidateBounds{};
+                        if (const std::optional<float> quick = quick_angle(slope, c, w, rule)) {
+                            angle = *quick;
+                            continue;
+                        }
+                    }
+                    rays[std::size_t(i)] = host_ray(fg, rect.u0 + i, v, options.above_ground);
+                }
+                const core::HorizonRay& ray = rays[std::size_t(i)];
                 if (std::isnan(ray.slope)) {
                     angle = kNaNf;
                 } else if (tilt.earth) {
-                    angle = tilted_angle(ray, tilt.at(x, y), rule);
+                    angle = tilted_angle(ray.slope, tilt.at(x, y), rule);
                 } else {
-                    const double w = double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) + options.above_ground;
                     angle = exact_angle(ray, w, rule);
                 }
             }
@@ -380,7 +456,8 @@ void keep_lowered(LoweredRegion& l, HorizonWorkspace* ws) {
 }  // namespace
 
 void horizon_angles(const std::vector<float>& heights, int width, int height, const LightParams& direction,
-                    const PixelWindow& target, const HorizonOptions& options, std::vector<float>& out) {
+                    const PixelWindow& target, const HorizonOptions& given, std::vector<float>& out) {
+    const HorizonOptions options = with_device_workspace(given);
     check_grid(heights, width, height, options.above_ground);
     if (target.empty() || !PixelWindow{0, 0, width, height}.contains(target))
         throw Error("horizon: the target is not inside the height grid");
@@ -409,7 +486,8 @@ std::vector<EarthFrame> earth_horizon_frames(const Georef& georef, const PixelWi
 
 void earth_horizon_angles(const std::vector<float>& heights, int width, int height, int grid_x0, int grid_y0,
                           const PixelWindow& target, const std::vector<EarthFrame>& frames,
-                          const HorizonOptions& options, std::vector<float>& out) {
+                          const HorizonOptions& given, std::vector<float>& out) {
+    const HorizonOptions options = with_device_workspace(given);
     check_grid(heights, width, height, options.above_ground);
     out.assign(target.pixel_count(), kNaNf);
     std::size_t total = 0, done = 0;
@@ -488,7 +566,7 @@ void point_horizons(const std::vector<float>& heights, int width, int height, co
             const GroundPoint& p = placed.points[i];
             const core::QueryPoint P = canonical(i);
             core::horizon_slope(fg.canonical, fg.sweep(options.engine), light.Lu, P, ray);
-            sorted[std::size_t(k)] = tilt.earth ? tilted_angle(ray, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
+            sorted[std::size_t(k)] = tilt.earth ? tilted_angle(ray.slope, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
         }
     }
     for (std::size_t k = 0; k < order.size(); ++k) out[order[k].second] = sorted[k];

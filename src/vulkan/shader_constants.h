@@ -50,6 +50,10 @@ HS_CONST int kTransformGroupSize = 256;
 HS_CONST int kSweepGroupSize = 64;  // one invocation per beam
 HS_CONST int kQueryGroupSize = 128;  // one invocation per 4 mask bytes
 HS_CONST int kPixelsPerQueryInvocation = 4;
+HS_CONST int kHorizonGroupSize = 64;  // one invocation per grid point
+
+// --- The horizon walk (core/horizon.hpp) -------------------------------------------------
+HS_CONST int kHorizonPad = 2;  // core::ShearedPyramid::kPad: readable columns either side
 
 // --- Per-line geometry of one light (from core::make_geometry), one record per canonical row.
 // interior_lo <= beam < interior_hi: the element is classified by the fast path of

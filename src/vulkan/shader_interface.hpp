@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/horizon.hpp"
 #include "core/smap.hpp"
 #include "vulkan/shader_constants.h"
 
@@ -21,6 +22,7 @@ static_assert(sc::kColumnOffset == core::kColumnOffset, "shader_constants.h is o
 static_assert(sc::kExtraColumns == core::kExtraColumns, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kNoLink == core::kNoLine, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kMaxCuts == core::LinePlan::kMaxCuts, "shader_constants.h is out of sync with core/smap.hpp");
+static_assert(sc::kHorizonPad == core::ShearedPyramid::kPad, "shader_constants.h is out of sync with core/horizon.hpp");
 static_assert(sizeof(int) == 4, "GLSL int is 32 bits");
 // std430: the record's members at their natural alignment, the array stride its size.
 static_assert(offsetof(sc::LineRecord, t) == 8 && offsetof(sc::LineRecord, floor_luv) == 8 * (1 + 4 * sc::kMaxCuts) &&
@@ -53,6 +55,16 @@ struct QueryPush {
     std::uint32_t words;
 };
 
+/// shaders/horizon.comp
+struct HorizonPush {
+    VkDeviceAddress grid, shift, frac, up_to, levels, offsets, rays, status;
+    double above_ground, highest;
+    std::int32_t W, N, u0, v0, rect_W, rect_N;
+    std::int32_t F, columns, stride, first_level_and_top;
+};
+
+static_assert(offsetof(HorizonPush, W) == 80 && sizeof(HorizonPush) == 120,
+              "HorizonPush must match its GLSL declaration");
 static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 80 && offsetof(QueryPush, width) == 64,
               "push-constant blocks must match their GLSL declarations");
 

@@ -14,5 +14,6 @@ struct Spirv {
 Spirv canonical_spirv();   ///< shaders/canonical.comp
 Spirv smap_links_spirv();  ///< shaders/smap_links.comp
 Spirv query_spirv();       ///< shaders/query.comp
+Spirv horizon_spirv();     ///< shaders/horizon.comp
 
 }  // namespace hillshadow::vulkan

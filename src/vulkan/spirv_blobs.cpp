@@ -15,6 +15,9 @@ constexpr std::uint32_t kSmapLinks[] =
 constexpr std::uint32_t kQuery[] =
 #include "query.spv.inc"
     ;
+constexpr std::uint32_t kHorizon[] =
+#include "horizon.spv.inc"
+    ;
 
 template <std::size_t N>
 Spirv blob(const std::uint32_t (&words)[N]) {
@@ -26,5 +29,6 @@ Spirv blob(const std::uint32_t (&words)[N]) {
 Spirv canonical_spirv() { return blob(kCanonical); }
 Spirv smap_links_spirv() { return blob(kSmapLinks); }
 Spirv query_spirv() { return blob(kQuery); }
+Spirv horizon_spirv() { return blob(kHorizon); }
 
 }  // namespace hillshadow::vulkan

@@ -2,11 +2,21 @@
 // engine that cannot be created, so callers need no #ifdef.
 #include "hillshadow/error.hpp"
 #include "hillshadow/vulkan.hpp"
+#include "vulkan/horizon_device.hpp"
 
 namespace hillshadow {
 
 namespace vulkan {
 class Engine {};
+
+struct HorizonDevice::Impl {};
+HorizonDevice::HorizonDevice(int) { throw Error("this hillshadow was built without Vulkan"); }
+HorizonDevice::~HorizonDevice() = default;
+std::string HorizonDevice::device_name() const { return {}; }
+void HorizonDevice::rays(const core::CanonicalGrid&, const core::LineSteps&, const core::ShearedPyramid&, const PointRect&,
+                         double, std::vector<DeviceRay>&) {
+    throw Error("this hillshadow was built without Vulkan");
+}
 }  // namespace vulkan
 
 std::vector<VulkanDeviceInfo> vulkan_devices() { return {}; }

@@ -133,6 +133,9 @@ hillshadow_cli_test(relief_strength_range 2 "error: --shadow-strength" relief ${
 # horizon and skyview end to end: horizon > altitude == mask, the analytic terrains, points.
 add_test(NAME cli.horizon_skyview COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/horizon.py ${HS} ${OUT} ${SAMPLE}
          ${HILLSHADOW_SHARED_DEM_DIR})
+# --backend sweep, brute and vulkan give the same horizons and sky views, and series global the
+# same sky with smap and vulkan, bit for bit (raw bytes through GDAL).
+add_test(NAME cli.horizon_backends COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/horizon_backends.sh ${HS} ${SAMPLE} ${OUT})
 add_test(NAME cli.plateau_sunrise COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/plateau_sunrise.py ${HS} ${OUT})
 add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
 # series --time: one instant's irradiances (W/m2) equal the day series' one-hour sample at
