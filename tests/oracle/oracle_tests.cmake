@@ -19,9 +19,11 @@ endforeach()
 # The real Earth (the default model) against the oracle's real Earth: the ray a straight line in
 # Earth-centred coordinates, every sample taken back to the grid through PROJ, 10 000 random
 # pixels, suns of 3, 5, 10 and 20 degrees. Disagreements whose |clearance| exceeds the 0.5 m tie
-# tolerance are bounded: 2 (0.02 %) on the UTM grid; 15 (0.15 %) on the geographic ones, where a
-# ray's ground track (a great circle) curves away from the grid line by about
-# L^2 tan(latitude) / 2R over a reach L, which no straight-line engine follows (man, EXACTNESS).
+# tolerance are bounded: 2 (0.02 %) on the UTM grid; 15 (0.15 %) on the geographic ones, where
+# the sun's azimuth turns across a block with the meridians' convergence (x_E tan(latitude) / R
+# for a pixel x_E east of its anchor: a ray off by L times that) and its ground track (a great
+# circle) curves away from the grid line by about L^2 tan(latitude) / 2R over a reach L, which
+# no frame of parallel straight rays follows (man, EXACTNESS).
 # The old flat model (--flat-earth) must fail the same oracle: at least 20 beyond the tie at 3 deg.
 foreach(dem ventoux_srtm3_utm31n_90m srtm3_N42E001_pyrenees_voids srtm1_N48W125_olympic_halfvoid)
   if(dem MATCHES "utm")
