@@ -5,7 +5,8 @@
 #  2. wall time and peak RSS of `hillshadow mask` against `gdaldem hillshade` on the same file;
 #  3. `hillshadow relief` (with and without cast shadows, multidirectional) against gdaldem;
 #  4. a day series at 10-minute steps: per-step cost against a standalone `mask` run;
-#  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU;
+#  5. Vulkan (when built with it and a device exists, e.g. lavapipe) against the CPU: the SMap,
+#     and the horizon's walk (bit for bit on a crop);
 #  7. sun on the ground: beam on top of a day series, and 10 000 points over that day
 #     against the series (both engines of `points`);
 #  6. seamless tiles: per-tile cost of `mask --context` against the same tile alone, over a 3x3
@@ -203,6 +204,15 @@ if [ -x build/tests/hillshadow_bench_vulkan ]; then
   echo
   echo "== 5. Vulkan vs CPU (device: $($hs devices | head -1))"
   build/tests/hillshadow_bench_vulkan fbm:2048 || echo "   (no usable Vulkan device)"
+  # The horizon's walk on the device: its rasters against the CPU sweep's, raw bytes (a 512^2
+  # crop: a CPU device such as lavapipe is slow; scripts/gpu-bench.sh times a real GPU).
+  gdal_translate -q -srcwin 768 768 512 512 "$fbm" "$work/crop5.tif"
+  for earth in "" --flat-earth; do
+    $hs horizon "$work/crop5.tif" "$work/hv5.tif" --directions 4 $earth --backend vulkan -q
+    $hs horizon "$work/crop5.tif" "$work/hc5.tif" --directions 4 $earth -q
+    gdal_translate -q -of ENVI "$work/hv5.tif" "$work/hv5.raw" && gdal_translate -q -of ENVI "$work/hc5.tif" "$work/hc5.raw"
+    echo "   horizon --backend vulkan, 512^2 crop, 4 directions${earth:+ $earth}: $(cmp -s "$work/hv5.raw" "$work/hc5.raw" && echo "the CPU's bits" || echo "DIFFERS from the CPU")"
+  done
 fi
 
 echo
