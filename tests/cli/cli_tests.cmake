@@ -136,6 +136,10 @@ add_test(NAME cli.horizon_skyview COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/
 # --backend sweep, brute and vulkan give the same horizons and sky views, and series global the
 # same sky with smap and vulkan, bit for bit (raw bytes through GDAL).
 add_test(NAME cli.horizon_backends COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/horizon_backends.sh ${HS} ${SAMPLE} ${OUT})
+# ... and without a device, --backend vulkan is one line and exit 1, nothing written.
+hillshadow_cli_test(horizon_without_vulkan 1 "error: --backend vulkan: no Vulkan device is available" horizon ${SAMPLE}
+                    ${OUT}/horizon_without_vulkan.tif --azimuth 30 --backend vulkan)
+set_tests_properties(cli.horizon_without_vulkan PROPERTIES ENVIRONMENT HILLSHADOW_NO_VULKAN=1)
 add_test(NAME cli.plateau_sunrise COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/cli/plateau_sunrise.py ${HS} ${OUT})
 add_test(NAME cli.series_matches_mask COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/series_matches_mask.sh ${HS} ${SAMPLE} ${OUT} ${HILLSHADOW_SHARED_DEM_DIR})
 # series --time: one instant's irradiances (W/m2) equal the day series' one-hour sample at
