@@ -1,6 +1,7 @@
 // Synthetic adversarial terrains for the exactness tests, generated deterministically.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -93,6 +94,16 @@ inline Terrain steps(int n) {
     Terrain t = blank("steps", n, n);
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) t.at(x, y) = float(7 * (x / 9) + 4 * ((n - y) / 13));
+    return t;
+}
+
+/// The n x n cells in the middle of a width x height grid (n at most its sides), as a terrain.
+inline Terrain centre_crop(const std::string& name, const std::vector<float>& heights, int width, int height, int n) {
+    n = std::min({n, width, height});
+    Terrain t = blank(name, n, n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            t.at(x, y) = heights[std::size_t(height / 2 - n / 2 + y) * std::size_t(width) + std::size_t(width / 2 - n / 2 + x)];
     return t;
 }
 

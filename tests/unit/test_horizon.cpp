@@ -328,11 +328,7 @@ TEST(Horizon, TheSweepEqualsTheBruteForceOnTheSharedDems) {
     for (const std::string& name : shared_dems()) {
         const Dem dem = read_dem((shared_dem_dir() / name).string());
         // A 300 x 300 crop from the middle: the brute force visits every sample of it.
-        const int n = std::min({300, dem.width, dem.height});
-        Terrain t = blank(name, n, n);
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x)
-                t.at(x, y) = dem.heights[std::size_t(dem.height / 2 - n / 2 + y) * dem.width + dem.width / 2 - n / 2 + x];
+        const Terrain t = centre_crop(name, dem.heights, dem.width, dem.height, 300);
         for (double az : {30.0, 135.0, 260.0}) {
             const LightParams d = direction(az, 30.0, 30.0);
             EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep), horizons(t, d, HorizonEngine::Brute)), 0u)

@@ -141,11 +141,7 @@ TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnTheSharedDems) {
     for (const std::string& name : shared_dems()) {
         const Dem dem = read_dem((shared_dem_dir() / name).string());
         // A 200 x 200 crop from the middle (llvmpipe runs the tests: small grids).
-        const int n = std::min({200, dem.width, dem.height});
-        Terrain t = blank(name, n, n);
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x)
-                t.at(x, y) = dem.heights[std::size_t(dem.height / 2 - n / 2 + y) * dem.width + dem.width / 2 - n / 2 + x];
+        const Terrain t = centre_crop(name, dem.heights, dem.width, dem.height, 200);
         for (double az : {30.0, 135.0, 260.0}) {
             const LightParams d = direction(az, 30.0, 30.0);
             EXPECT_EQ(bitwise_differences(flat_horizons(t, d, gpu), flat_horizons(t, d, cpu)), 0u)
