@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,6 +17,7 @@
 #include "core/earth_frame.hpp"
 #include "core/horizon.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "cpu/horizon_angle.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/tiles.hpp"
@@ -28,23 +28,16 @@ namespace hillshadow {
 
 namespace {
 
+using cpu::AngleRule;
+using cpu::angle_rule;
+using cpu::exact_angle;
+using cpu::settled_angle;
+using cpu::tilted_angle;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 PixelWindow moved(const PixelWindow& w, int dx, int dy) { return {w.x0 + dx, w.y0 + dy, w.width, w.height}; }
-
-/// How a ray's slope becomes the angle written.
-struct AngleRule {
-    LightParams light;         ///< the direction (its altitude is replaced in the search)
-    double ground_step = 1;    ///< of one v-step (canonical_ground_step)
-    double rise_per_tan = 1;   ///< the rise per v-step of a light whose altitude has tangent 1
-};
-
-AngleRule angle_rule(const LightParams& light, const CanonicalLight& canonical) {
-    AngleRule r{light, canonical_ground_step(light, canonical), 1};
-    r.rise_per_tan = r.ground_step * light.scale / light.z_factor;
-    return r;
-}
 
 /// A flat frame's direction: its canonical light (any altitude above the horizon gives the
 /// same octant and Lu; the search replaces it) and the rule of its angles.
@@ -57,99 +50,6 @@ struct FlatDirection {
         rule = angle_rule(direction, light);
     }
 };
-
-/// Whether no candidate blocks the light of altitude alt (the mask's test, core/ray.hpp's
-/// ray_height: P.w + s * k, so the same rounding).
-bool lit_at(const core::HorizonRay& ray, double w, const AngleRule& rule, float alt) {
-    const double s = canonical_rise(rule.light, rule.ground_step, alt);
-    for (const core::HorizonCandidate& c : ray.candidates)
-        if (c.h > w + s * c.k) return false;
-    return true;
-}
-
-/// What the angle's shortcut needs of a ray's candidates: their nearest line and highest |h|
-/// (a superset of the candidates gives bounds no tighter, so the shortcut is never surer).
-struct CandidateBounds {
-    double nearest = INFINITY, tallest = 0;
-};
-
-/// The search's answer without the search, where rounding cannot decide it. The angle A (in
-/// degrees, real numbers) whose rise is the slope t* lies between two float32 altitudes, down
-/// < A <= up. lit_at(up) holds when up's rise exceeds t* by more than every rounding of the
-/// comparison, and lit_at(down) fails when its rise is below t* by as much: then up is the
-/// smallest float32 altitude at which nothing blocks, the search's own answer (its lit_at is
-/// monotone in the altitude, as the search assumes). The rise changes by rise_per_tan (1 +
-/// tan^2 A) per radian, so the gaps are measured as rises. What rounding can move, in rise
-/// per v-step: the mask's test fl(w + fl(s k)) against h (2^-52 (|w| + |h|) / k), the slope's
-/// own (h - w) / k as much, and canonical_rise's tangent of the altitude in radians, a few ulps
-/// of s times 2x / sin 2x (at most 90 below 89 degrees): under 2e-15 (|w| + |h|) / k and
-/// 3e-14 s, k the candidates' least distance (or 1). The margins are 50 and 30 times these.
-/// An altitude closer to A than that takes the search: 0.08-0.09 % of the bench fBm's pixels,
-/// 0.12 % of 10 000 points in 48 directions. Two tangents per pixel and the search's loops
-/// were a third of a flat `horizon` run.
-std::optional<float> angle_beyond_rounding(const CandidateBounds& c, double slope, double w, double angle_deg,
-                                           const AngleRule& rule) {
-    // Neighbours of a positive float32 by its bits (std::nextafter's answer there, without a call).
-    const auto step = [](float x, int by) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) + std::uint32_t(by)); };
-    float up = float(angle_deg);
-    if (!(up > 0.0f) || !(up < 89.0f)) return std::nullopt;
-    if (double(up) < angle_deg) up = step(up, 1);
-    const float down = step(up, -1);
-    if (!(down > 0.0f)) return std::nullopt;
-    const double heights = std::max(std::abs(w), std::abs(w) + c.tallest);
-    const double k_min = std::min(1.0, c.nearest);  // a point off the pixel centres may have a candidate nearer than a step
-    if (!(k_min > 0)) return std::nullopt;
-    const double t = slope / rule.rise_per_tan;
-    const double rise_per_degree = rule.rise_per_tan * (1.0 + t * t) * kDeg;
-    const double uncertain = 1e-13 * heights / k_min + 1e-12 * std::abs(slope);
-    if ((double(up) - angle_deg) * rise_per_degree > uncertain && (angle_deg - double(down)) * rise_per_degree > uncertain)
-        return up;
-    return std::nullopt;
-}
-
-CandidateBounds bounds_of(const core::HorizonRay& ray) {
-    CandidateBounds b;
-    for (const core::HorizonCandidate& c : ray.candidates) {
-        b.tallest = std::max(b.tallest, std::abs(c.h));
-        b.nearest = std::min(b.nearest, c.k);
-    }
-    return b;
-}
-
-/// The flat angle where no search is needed (exact_angle's answer, or none): the open sky, a
-/// buried point, an angle at or below 0, or one beyond rounding.
-std::optional<float> quick_angle(double slope, const CandidateBounds& c, double w, const AngleRule& rule) {
-    if (slope == -INFINITY) return kHorizonOpenSky;
-    if (slope == INFINITY) return kHorizonBuried;
-    const double angle_deg = std::atan(slope / rule.rise_per_tan) / kDeg;
-    const float a = float(angle_deg);
-    if (!(a > 0.0f)) return a;
-    return angle_beyond_rounding(c, slope, w, angle_deg, rule);
-}
-
-/// The flat angle: the smallest float32 altitude in (0, 90] at which nothing blocks, found
-/// next to the slope's own angle (a step or two of float32 either way). Below 0 nothing
-/// blocks any positive altitude (a sample blocks only when it is above P), so the angle
-/// itself is written.
-float exact_angle(const core::HorizonRay& ray, double w, const AngleRule& rule) {
-    if (const std::optional<float> quick = quick_angle(ray.slope, bounds_of(ray), w, rule)) return *quick;
-    float a = float(std::atan(ray.slope / rule.rise_per_tan) / kDeg);
-    for (int i = 0; i < 64 && a < 90.0f && !lit_at(ray, w, rule, a); ++i) a = std::nextafter(a, 90.0f);
-    for (int i = 0; i < 64; ++i) {
-        const float below = std::nextafter(a, 0.0f);
-        if (!(below > 0.0f) || !lit_at(ray, w, rule, below)) break;
-        a = below;
-    }
-    return a;
-}
-
-/// The angle above a tilted horizontal: the ray's slope plus the tilt (rise per v-step of the
-/// pixel's own horizontal below the frame's plane), as a real-Earth angle.
-float tilted_angle(double slope, double tilt, const AngleRule& rule) {
-    if (slope == -INFINITY) return kHorizonOpenSky;
-    if (slope == INFINITY) return kHorizonBuried;
-    return float(std::atan((slope + tilt) / rule.rise_per_tan) / kDeg);
-}
 
 }  // namespace
 
@@ -348,33 +248,21 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
                                             : double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) +
                                                   options.above_ground;
                 if (!device.empty()) {  // the device's ray, where it settles the angle
-                    const vulkan::DeviceRay& d = device[std::size_t(r) * std::size_t(rect.W) + std::size_t(i)];
                     if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) {
                         angle = kNaNf;
                         continue;
                     }
-                    if (!d.tie) {
-                        const double slope = d.k > 0 ? d.rise / d.k : -INFINITY;
-                        if (tilt.earth) {
-                            angle = tilted_angle(slope, tilt.at(x, y), rule);
-                            continue;
-                        }
-                        const CandidateBounds c = d.k > 0 ? CandidateBounds{d.nearest, d.tallest} : CandidateBounds{};
-                        if (const std::optional<float> quick = quick_angle(slope, c, w, rule)) {
-                            angle = *quick;
-                            continue;
-                        }
+                    const vulkan::DeviceRay& d = device[std::size_t(r) * std::size_t(rect.W) + std::size_t(i)];
+                    if (const std::optional<float> settled = settled_angle(d, tilt.at(x, y), w, tilt.earth, rule)) {
+                        angle = *settled;
+                        continue;
                     }
                     rays[std::size_t(i)] = host_ray(fg, rect.u0 + i, v, options.above_ground);
                 }
                 const core::HorizonRay& ray = rays[std::size_t(i)];
-                if (std::isnan(ray.slope)) {
-                    angle = kNaNf;
-                } else if (tilt.earth) {
-                    angle = tilted_angle(ray.slope, tilt.at(x, y), rule);
-                } else {
-                    angle = exact_angle(ray, w, rule);
-                }
+                angle = std::isnan(ray.slope) ? kNaNf
+                        : tilt.earth          ? tilted_angle(ray.slope, tilt.at(x, y), rule)
+                                              : exact_angle(ray, w, rule);
             }
             const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
             if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);

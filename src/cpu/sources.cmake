@@ -8,6 +8,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/cpu/series.cpp
   src/cpu/points.cpp
   src/cpu/horizon.cpp
+  src/cpu/horizon_angle.cpp
   src/cpu/skyview.cpp
 )
 # The beam sums select between computed values (c > 0 ? c : 0): under -ftrapping-math (the
