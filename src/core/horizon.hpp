@@ -76,8 +76,9 @@ struct HorizonRay {
 /// The band of slopes below t* whose samples are kept: far wider than the rounding of any t
 /// (a relative 1e-6 of t*, and 1e-12 of the heights for a t* near 0), far narrower than what
 /// a float32 angle can tell apart in the search that uses them.
+inline constexpr double kBandOfSlope = 1e-6, kBandOfHeights = 1e-12;  // vulkan/shader_constants.h too
 inline double horizon_band(double slope, double w, double highest) {
-    return 1e-6 * std::abs(slope) + 1e-12 * (std::abs(w) + std::abs(highest)) + 1e-300;
+    return kBandOfSlope * std::abs(slope) + kBandOfHeights * (std::abs(w) + std::abs(highest)) + 1e-300;
 }
 
 /// The horizon of P's ray in direction Lu over grid g: the brute force (pyramid null, with

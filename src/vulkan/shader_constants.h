@@ -54,6 +54,9 @@ HS_CONST int kHorizonGroupSize = 64;  // one invocation per grid point
 
 // --- The horizon walk (core/horizon.hpp) -------------------------------------------------
 HS_CONST int kHorizonPad = 2;  // core::ShearedPyramid::kPad: readable columns either side
+// core::horizon_band's terms: 1e-6 of the slope, 1e-12 of the heights.
+HS_CONST double kBandOfSlope = double(1) / double(1000000);
+HS_CONST double kBandOfHeights = double(1) / double(1000000) / double(1000000);
 
 // --- Per-line geometry of one light (from core::make_geometry), one record per canonical row.
 // interior_lo <= beam < interior_hi: the element is classified by the fast path of

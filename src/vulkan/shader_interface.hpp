@@ -23,6 +23,8 @@ static_assert(sc::kExtraColumns == core::kExtraColumns, "shader_constants.h is o
 static_assert(sc::kNoLink == core::kNoLine, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kMaxCuts == core::LinePlan::kMaxCuts, "shader_constants.h is out of sync with core/smap.hpp");
 static_assert(sc::kHorizonPad == core::ShearedPyramid::kPad, "shader_constants.h is out of sync with core/horizon.hpp");
+static_assert(sc::kBandOfSlope == core::kBandOfSlope && sc::kBandOfHeights == core::kBandOfHeights,
+              "shader_constants.h is out of sync with core/horizon.hpp");
 static_assert(sizeof(int) == 4, "GLSL int is 32 bits");
 // std430: the record's members at their natural alignment, the array stride its size.
 static_assert(offsetof(sc::LineRecord, t) == 8 && offsetof(sc::LineRecord, floor_luv) == 8 * (1 + 4 * sc::kMaxCuts) &&

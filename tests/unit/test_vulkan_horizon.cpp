@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,26 @@ TEST_F(VulkanHorizon, EachRayIsTheCpusOrMarkedForTheHost) {
             }
         }
     EXPECT_GT(ties, 0u) << "no ray of " << rays << " tied: the host's casts went untested";
+}
+
+/// Random small terrains, directions (near the axes and diagonals too), pixel shapes and heights
+/// above ground: the device's horizons are the CPU sweep's, bit for bit, every time.
+TEST_F(VulkanHorizon, RandomTerrainsAndDirectionsGiveTheSweepsBits) {
+    std::mt19937 rng(20261225);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const HorizonOptions gpu = engine(HorizonEngine::Vulkan), cpu = engine(HorizonEngine::Sweep);
+    for (int trial = 0; trial < 24; ++trial) {
+        const int w = 20 + int(unit(rng) * 90), h = 20 + int(unit(rng) * 90);
+        Terrain t = fbm(w, h, std::uint32_t(trial + 100), 50.0 + 900.0 * unit(rng));
+        if (trial % 3 == 0) t = with_voids(t, std::uint32_t(trial));
+        // A quarter of the directions within a hundredth of a degree of an axis or a diagonal.
+        const double az = trial % 4 == 0 ? 45.0 * std::floor(unit(rng) * 8) + 0.01 * (unit(rng) - 0.5) : 360.0 * unit(rng);
+        LightParams d = direction(az, 5.0 + 50.0 * unit(rng), 5.0 + 50.0 * unit(rng));
+        HorizonOptions g = gpu, c = cpu;
+        g.above_ground = c.above_ground = trial % 2 ? 0.0 : 20.0 * unit(rng);
+        EXPECT_EQ(bitwise_differences(flat_horizons(t, d, g), flat_horizons(t, d, c)), 0u)
+            << "trial " << trial << ": " << t.name << " " << w << "x" << h << " azimuth " << az;
+    }
 }
 
 TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnTheRealEarth) {

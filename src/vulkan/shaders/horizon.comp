@@ -64,8 +64,7 @@ bool certainly_below(double M, double w, double k_near, double k_far, double f) 
 // device's division and constants: a quotient within 2^-22 of the CPU's, a band within 2^-10.
 double floor_of(double A, double K, double w) {
     precise double t = A / K;
-    precise double band = abs(t) * (double(1) / double(1000000)) +
-                          (abs(w) + abs(pc.highest)) * (double(1) / double(1000000) / double(1000000)) + 1e-300lf;
+    precise double band = abs(t) * kBandOfSlope + (abs(w) + abs(pc.highest)) * kBandOfHeights + 1e-300lf;
     precise double lowered = t - band * (1.0 + double(1) / double(1024)) - abs(t) * kFloorSlack;
     return lowered;
 }
