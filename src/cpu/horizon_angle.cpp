@@ -101,10 +101,10 @@ float tilted_angle(double slope, double tilt, const AngleRule& rule) {
 }
 
 std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth, const AngleRule& rule) {
-    if (d.tie) return std::nullopt;
-    const double slope = d.k > 0 ? d.rise / d.k : -INFINITY;  // the CPU's division of the CPU's rise
+    if (d.tie()) return std::nullopt;
+    const double k = d.k(), slope = k > 0 ? d.rise / k : -INFINITY;  // the CPU's division of the CPU's rise
     if (earth) return tilted_angle(slope, tilt, rule);
-    return quick_angle(slope, d.k > 0 ? CandidateBounds{d.nearest, d.tallest} : CandidateBounds{}, w, rule);
+    return quick_angle(slope, k > 0 ? CandidateBounds{d.nearest, d.tallest} : CandidateBounds{}, w, rule);
 }
 
 

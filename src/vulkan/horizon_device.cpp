@@ -56,7 +56,7 @@ void HorizonDevice::rays(const core::CanonicalGrid& g, const core::LineSteps& st
                          std::vector<DeviceRay>& out) {
     Impl& m = *impl_;
     const std::size_t points = std::size_t(rect.W) * std::size_t(rect.N);
-    out.assign(points, DeviceRay{});
+    out.resize(points);  // every element downloaded below
     if (points == 0) return;
     if (std::uint64_t(g.W) * std::uint64_t(g.N) >= std::numeric_limits<std::uint32_t>::max() ||
         4 * std::uint64_t(points) >= std::numeric_limits<std::uint32_t>::max())
@@ -64,11 +64,20 @@ void HorizonDevice::rays(const core::CanonicalGrid& g, const core::LineSteps& st
     if (steps.shift.size() < std::size_t(g.N) || pyramid.up_to.size() != std::size_t(g.N))
         throw Error("Vulkan horizon: the line steps or the pyramid do not match the grid");
 
-    // The grid in one block, rows in canonical order (a viewed grid's rows may run backwards).
-    std::vector<float> cells(std::size_t(g.W) * std::size_t(g.N));
+    // The grid in one block, rows in canonical order: as it is when its rows follow one another
+    // (a copy, or a view that keeps the original's order), else copied (a view's rows may run
+    // backwards).
+    if (!g.view || g.view_step == g.W) {
+        const std::size_t bytes = std::size_t(g.W) * std::size_t(g.N) * sizeof(float);
+        reserve(m.ctx, m.grid, bytes, Memory::Device);
+        upload(m.ctx, m.upload_staging, m.grid, 0, g.row(0), bytes);
+    } else {
+        std::vector<float> cells(std::size_t(g.W) * std::size_t(g.N));
 #pragma omp parallel for schedule(static)
-    for (int v = 0; v < g.N; ++v) std::memcpy(cells.data() + std::size_t(v) * std::size_t(g.W), g.row(v), sizeof(float) * std::size_t(g.W));
-    m.put(m.grid, cells);
+        for (int v = 0; v < g.N; ++v)
+            std::memcpy(cells.data() + std::size_t(v) * std::size_t(g.W), g.row(v), sizeof(float) * std::size_t(g.W));
+        m.put(m.grid, cells);
+    }
     std::vector<std::int32_t> shift(steps.shift.begin(), steps.shift.begin() + g.N);
     m.put(m.shift, shift);
     m.put(m.frac, std::vector<double>(steps.frac.begin(), steps.frac.begin() + g.N));
@@ -121,13 +130,7 @@ void HorizonDevice::rays(const core::CanonicalGrid& g, const core::LineSteps& st
     if (status[sc::kStatusLoopCut] != 0)
         throw Error("Vulkan: " + m.ctx.physical().name +
                     " ended a shader loop before its bound (a driver limit); no exact horizon");
-    std::vector<double> raw(4 * points);
-    download(m.ctx, m.readback_staging, m.rays, 0, raw.data(), bytes_of(raw));
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(points); ++i) {
-        const double* r = raw.data() + 4 * std::size_t(i);
-        out[std::size_t(i)] = {r[0], std::abs(r[1]), r[1] < 0, r[2], r[3]};
-    }
+    download(m.ctx, m.readback_staging, m.rays, 0, out.data(), points * sizeof(DeviceRay));
 }
 
 }  // namespace hillshadow::vulkan

@@ -19,14 +19,18 @@
 
 namespace hillshadow::vulkan {
 
-/// One grid point's ray as the device found it.
+/// One grid point's ray as the device found it, in the device's own layout (four doubles, so
+/// that the host reads the rays straight into a vector of them).
 struct DeviceRay {
     double rise = 0;     ///< h - w of the highest sample (its slope is rise / k)
-    double k = 0;        ///< its line distance; 0: no valid sample (or a nodata point)
-    bool tie = false;    ///< another sample's slope is within rounding of it: cast on the host
+    double signed_k = 0; ///< its line distance k; negative: a tie; 0: no valid sample (or nodata)
     double nearest = 0;  ///< the least k of the samples kept above the band's (lowered) floor
     double tallest = 0;  ///< their highest |h|
+    /// Another sample's slope is within rounding of this one's: the host casts the ray.
+    bool tie() const { return signed_k < 0; }
+    double k() const { return signed_k < 0 ? -signed_k : signed_k; }
 };
+static_assert(sizeof(DeviceRay) == 4 * sizeof(double), "DeviceRay is the device's four doubles per point");
 
 /// The canonical rectangle [u0, u0 + W) x [v0, v0 + N) of a frame's grid.
 struct PointRect {

@@ -101,11 +101,11 @@ TEST_F(VulkanHorizon, EachRayIsTheCpusOrMarkedForTheHost) {
                         const vulkan::DeviceRay& d = on_device[std::size_t(v) * std::size_t(g.W) + std::size_t(u)];
                         if (std::isnan(cpu.slope)) continue;
                         ++rays;
-                        if (d.tie) {
+                        if (d.tie()) {
                             ++ties;
                             continue;
                         }
-                        const double slope = d.k > 0 ? d.rise / d.k : -INFINITY;
+                        const double slope = d.k() > 0 ? d.rise / d.k() : -INFINITY;
                         wrong += std::memcmp(&slope, &cpu.slope, sizeof slope) != 0;
                         for (const core::HorizonCandidate& c : cpu.candidates)
                             loose += !(d.nearest <= c.k && d.tallest >= std::abs(c.h));

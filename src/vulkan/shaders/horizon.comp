@@ -30,7 +30,7 @@ layout(push_constant, std430) uniform Push {
     Floats up_to;    // ShearedPyramid::up_to, per line (-FLT_MAX for no valid cell)
     Floats levels;   // ShearedPyramid::levels, one after another (-FLT_MAX for none)
     Ints offsets;    // per level from first_level: its first float in `levels`
-    Doubles rays;    // 4 per point: a, k, nearest candidate k, highest candidate |h|
+    Doubles rays;    // 4 per point (vulkan::DeviceRay): a, k (negative: a tie), nearest candidate k, highest |h|
     Ints status;     // kStatusLoopCut
     double above_ground, highest;  // highest: the grid's highest valid cell (the band's)
     int W, N, u0, v0, rect_W, rect_N;
@@ -89,8 +89,7 @@ void main() {
     const float own = pc.grid.h[uint(v) * uint(pc.W) + uint(u)];
     const uint slot = 4u * id;
     if (is_nodata(own)) {  // the host writes nodata
-        pc.rays.d[slot] = 0.0;
-        pc.rays.d[slot + 1u] = 0.0;
+        for (uint i = 0u; i < 4u; ++i) pc.rays.d[slot + i] = 0.0;
         return;
     }
     precise double w = double(own) + pc.above_ground;
