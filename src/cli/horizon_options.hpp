@@ -26,8 +26,8 @@ struct TerrainCommandOptions {
     std::string backend = "sweep";
 };
 
-/// INPUT, --of/--co, -z/-s, --threads, -q, --backend sweep|brute|vulkan, --device, the tile options, the Earth
-/// model's options and --convergence. OUTPUT is each command's own.
+/// INPUT, --of/--co, -z/-s, --threads, -q, --backend sweep|brute|vulkan, --device, the tile
+/// options, the Earth model's options and --convergence. OUTPUT is each command's own.
 void add_terrain_command_options(CLI::App* app, TerrainCommandOptions& o);
 
 /// One direction of a run: its true azimuth (grid for a DEM without CRS) and its grid azimuth

@@ -361,8 +361,6 @@ void set_up_light(Wanted& w, std::vector<DayPlan>& days, const SeriesOptions& o,
     report_closure(*source, sun, o.engine);
 }
 
-/// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground
-/// height) and albedo: computed once, shared by every sample.
 /// The sky view's horizons where the masks go: on the Vulkan device for --backend vulkan, and
 /// for auto where there is a GPU (the same bits as the CPU's sweep either way).
 HorizonEngine sky_engine(const EngineOptions& engine) {
@@ -374,6 +372,8 @@ HorizonEngine sky_engine(const EngineOptions& engine) {
     return HorizonEngine::Sweep;
 }
 
+/// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground
+/// height) and albedo: computed once, shared by every sample.
 SkySurface sky_surface(const Target& target, const ContextGrid& grid, const SeriesOptions& o, const SunContext& sun,
                        const Georef* earth, SeriesProgress& progress) {
     SkyViewRequest r;

@@ -100,7 +100,8 @@ float tilted_angle(double slope, double tilt, const AngleRule& rule) {
     return float(std::atan((slope + tilt) / rule.rise_per_tan) / kDeg);
 }
 
-std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth, const AngleRule& rule) {
+std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth,
+                                   const AngleRule& rule) {
     if (d.tie()) return std::nullopt;
     const double k = d.k(), slope = k > 0 ? d.rise / k : -INFINITY;  // the CPU's division of the CPU's rise
     if (earth) return tilted_angle(slope, tilt, rule);

@@ -40,6 +40,7 @@ float tilted_angle(double slope, double tilt, const AngleRule& rule);
 
 /// The angle that the device's ray settles without the host: none for a tie, or for a flat
 /// angle whose float32 rounding its candidates' bounds leave open (vulkan/horizon_device.hpp).
-std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth, const AngleRule& rule);
+std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth,
+                                   const AngleRule& rule);
 
 }  // namespace hillshadow::cpu

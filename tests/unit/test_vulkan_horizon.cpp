@@ -129,7 +129,8 @@ TEST_F(VulkanHorizon, RandomTerrainsAndDirectionsGiveTheSweepsBits) {
         Terrain t = fbm(w, h, std::uint32_t(trial + 100), 50.0 + 900.0 * unit(rng));
         if (trial % 3 == 0) t = with_voids(t, std::uint32_t(trial));
         // A quarter of the directions within a hundredth of a degree of an axis or a diagonal.
-        const double az = trial % 4 == 0 ? 45.0 * std::floor(unit(rng) * 8) + 0.01 * (unit(rng) - 0.5) : 360.0 * unit(rng);
+        const double az =
+            trial % 4 == 0 ? 45.0 * std::floor(unit(rng) * 8) + 0.01 * (unit(rng) - 0.5) : 360.0 * unit(rng);
         LightParams d = direction(az, 5.0 + 50.0 * unit(rng), 5.0 + 50.0 * unit(rng));
         HorizonOptions g = gpu, c = cpu;
         g.above_ground = c.above_ground = trial % 2 ? 0.0 : 20.0 * unit(rng);

@@ -109,7 +109,10 @@ void main() {
         const int vs = v - d;
         const int cell = u - pc.shift.i[d];
         const double fr = pc.frac.d[d];
-        if (!(cell >= 0 && (cell < pc.W - 1 || (cell == pc.W - 1 && fr == 0.0)))) { ended = true; break; }  // off the map
+        if (!(cell >= 0 && (cell < pc.W - 1 || (cell == pc.W - 1 && fr == 0.0)))) {  // off the map (inside_row)
+            ended = true;
+            break;
+        }
         const double k = double(d);
         if (have) {
             if (certainly_below(double(pc.up_to.h[vs]), w, k, double(v), f)) { ended = true; break; }
