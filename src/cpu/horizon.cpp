@@ -87,6 +87,12 @@ struct HorizonWorkspace {
 std::shared_ptr<HorizonWorkspace> make_horizon_workspace() { return std::make_shared<HorizonWorkspace>(); }
 
 namespace {
+std::size_t device_band_points = std::size_t(1) << 22;  // 128 MB of the device's rays a band
+}  // namespace
+
+void cpu::set_horizon_device_band_points(std::size_t points) { device_band_points = std::max<std::size_t>(points, 1); }
+
+namespace {
 
 /// A real-Earth frame's terrain for its grid rows: the heights' region lowered by the frame's
 /// drop from its anchor (region coordinates in the width-wide grid).
@@ -218,54 +224,63 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
     if (!tilt.earth && !heights) throw Error("horizon: a flat frame's angles need its heights");
     const cpu::CanonicalRect rect =
         cpu::canonical_rect(block.x0, block.y0, block.width, block.height, width, height, light.octant);
-    std::vector<vulkan::DeviceRay> device;
-    if (options.engine == HorizonEngine::Vulkan)
-        horizon_device(options).rays(fg.canonical, fg.steps, fg.sheared, {rect.u0, rect.v0, rect.W, rect.N},
-                                     options.above_ground, device);
+    vulkan::HorizonDevice* device = nullptr;
+    if (options.engine == HorizonEngine::Vulkan) {
+        device = &horizon_device(options);
+        device->load(fg.canonical, fg.steps, fg.sheared);
+    }
+    // The device's rays a band of rows at a time (32 bytes a point); the CPU's rows in one go.
+    const int band = device ? int(std::clamp<std::size_t>(device_band_points / std::size_t(rect.W), 1, std::size_t(rect.N)))
+                            : rect.N;
+    std::vector<vulkan::DeviceRay> on_device;
     std::atomic<int> done{0};
+    for (int r0 = 0; r0 < rect.N; r0 += band) {
+        const int r1 = std::min(rect.N, r0 + band);
+        if (device) device->rays({rect.u0, rect.v0 + r0, rect.W, r1 - r0}, options.above_ground, on_device);
 #pragma omp parallel num_threads(cpu::resolve_threads(options.threads))
-    {
-        std::vector<core::HorizonRay> rays(std::size_t(rect.W));
+        {
+            std::vector<core::HorizonRay> rays(std::size_t(rect.W));
 #pragma omp for schedule(dynamic, 16)
-        for (int r = 0; r < rect.N; ++r) {
-            const int v = rect.v0 + r;
-            if (options.engine == HorizonEngine::Sweep) {
-                core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W, options.above_ground,
-                                  rays);
-            } else if (options.engine == HorizonEngine::Brute) {
+            for (int r = r0; r < r1; ++r) {
+                const int v = rect.v0 + r;
+                if (options.engine == HorizonEngine::Sweep) {
+                    core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W,
+                                      options.above_ground, rays);
+                } else if (options.engine == HorizonEngine::Brute) {
+                    for (int i = 0; i < rect.W; ++i) {
+                        const float h = fg.canonical.row(v)[rect.u0 + i];
+                        const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + options.above_ground};
+                        core::horizon_slope(fg.canonical, nullptr, light.Lu, P, rays[std::size_t(i)]);
+                        if (std::isnan(h)) rays[std::size_t(i)].slope = NAN;
+                    }
+                }
                 for (int i = 0; i < rect.W; ++i) {
-                    const float h = fg.canonical.row(v)[rect.u0 + i];
-                    const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + options.above_ground};
-                    core::horizon_slope(fg.canonical, nullptr, light.Lu, P, rays[std::size_t(i)]);
-                    if (std::isnan(h)) rays[std::size_t(i)].slope = NAN;
-                }
-            }
-            for (int i = 0; i < rect.W; ++i) {
-                int x = 0, y = 0;
-                core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
-                float& angle = out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)];
-                const double w = tilt.earth ? 0.0
-                                            : double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) +
-                                                  options.above_ground;
-                if (!device.empty()) {  // the device's ray, where it settles the angle
-                    if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) {
-                        angle = kNaNf;
-                        continue;
+                    int x = 0, y = 0;
+                    core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
+                    float& angle = out[std::size_t(y - block.y0) * stride + std::size_t(x - block.x0)];
+                    const double w = tilt.earth ? 0.0
+                                                : double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) +
+                                                      options.above_ground;
+                    if (device) {  // the device's ray, where it settles the angle
+                        if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) {
+                            angle = kNaNf;
+                            continue;
+                        }
+                        const vulkan::DeviceRay& d = on_device[std::size_t(r - r0) * std::size_t(rect.W) + std::size_t(i)];
+                        if (const std::optional<float> settled = settled_angle(d, tilt.at(x, y), w, tilt.earth, rule)) {
+                            angle = *settled;
+                            continue;
+                        }
+                        rays[std::size_t(i)] = host_ray(fg, rect.u0 + i, v, options.above_ground);
                     }
-                    const vulkan::DeviceRay& d = device[std::size_t(r) * std::size_t(rect.W) + std::size_t(i)];
-                    if (const std::optional<float> settled = settled_angle(d, tilt.at(x, y), w, tilt.earth, rule)) {
-                        angle = *settled;
-                        continue;
-                    }
-                    rays[std::size_t(i)] = host_ray(fg, rect.u0 + i, v, options.above_ground);
+                    const core::HorizonRay& ray = rays[std::size_t(i)];
+                    angle = std::isnan(ray.slope) ? kNaNf
+                            : tilt.earth          ? tilted_angle(ray.slope, tilt.at(x, y), rule)
+                                                  : exact_angle(ray, w, rule);
                 }
-                const core::HorizonRay& ray = rays[std::size_t(i)];
-                angle = std::isnan(ray.slope) ? kNaNf
-                        : tilt.earth          ? tilted_angle(ray.slope, tilt.at(x, y), rule)
-                                              : exact_angle(ray, w, rule);
+                const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
+                if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
             }
-            const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
-            if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
         }
     }
 }

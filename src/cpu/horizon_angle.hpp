@@ -43,4 +43,8 @@ float tilted_angle(double slope, double tilt, const AngleRule& rule);
 std::optional<float> settled_angle(const vulkan::DeviceRay& d, double tilt, double w, bool earth,
                                    const AngleRule& rule);
 
+/// The points of one band of a Vulkan device's horizon rays (default 2^22, 128 MB of them);
+/// for the tests, which make it small to walk a grid in several bands.
+void set_horizon_device_band_points(std::size_t points);
+
 }  // namespace hillshadow::cpu

@@ -35,6 +35,8 @@ struct HorizonDevice::Impl {
     ComputePipeline walk;
     Buffer grid, shift, frac, up_to, levels, offsets, rays, status;
     Buffer upload_staging, readback_staging;
+    HorizonPush push{};   ///< the loaded grid's part of the push constants
+    bool loaded = false;
     explicit Impl(int device_index)
         : ctx(device_index), walk(ctx, horizon_spirv(), sc::kHorizonGroupSize, sizeof(HorizonPush)) {}
 
@@ -51,15 +53,11 @@ HorizonDevice::~HorizonDevice() = default;
 
 std::string HorizonDevice::device_name() const { return impl_->ctx.physical().name; }
 
-void HorizonDevice::rays(const core::CanonicalGrid& g, const core::LineSteps& steps,
-                         const core::ShearedPyramid& pyramid, const PointRect& rect, double above_ground,
-                         std::vector<DeviceRay>& out) {
+void HorizonDevice::load(const core::CanonicalGrid& g, const core::LineSteps& steps,
+                         const core::ShearedPyramid& pyramid) {
     Impl& m = *impl_;
-    const std::size_t points = std::size_t(rect.W) * std::size_t(rect.N);
-    out.resize(points);  // every element downloaded below
-    if (points == 0) return;
-    if (std::uint64_t(g.W) * std::uint64_t(g.N) >= std::numeric_limits<std::uint32_t>::max() ||
-        4 * std::uint64_t(points) >= std::numeric_limits<std::uint32_t>::max())
+    m.loaded = false;
+    if (std::uint64_t(g.W) * std::uint64_t(g.N) >= std::numeric_limits<std::uint32_t>::max())
         throw Error("Vulkan: the grid is too large for the Vulkan horizon (more than 2^32 cells)");
     if (steps.shift.size() < std::size_t(g.N) || pyramid.up_to.size() != std::size_t(g.N))
         throw Error("Vulkan horizon: the line steps or the pyramid do not match the grid");
@@ -94,31 +92,44 @@ void HorizonDevice::rays(const core::CanonicalGrid& g, const core::LineSteps& st
         throw Error("Vulkan: the grid is too large for the Vulkan horizon (its pyramid)");
     m.put(m.levels, levels);
     m.put(m.offsets, offsets);
-    reserve(m.ctx, m.rays, 4 * points * sizeof(double), Memory::Device);
     reserve(m.ctx, m.status, 2 * sizeof(std::int32_t), Memory::Device);
 
-    HorizonPush push{};
+    HorizonPush& push = m.push;
+    push = HorizonPush{};
     push.grid = m.grid.address();
     push.shift = m.shift.address();
     push.frac = m.frac.address();
     push.up_to = m.up_to.address();
     push.levels = m.levels.address();
     push.offsets = m.offsets.address();
-    push.rays = m.rays.address();
     push.status = m.status.address();
-    push.above_ground = above_ground;
     push.highest = double(g.max_height);
     push.W = g.W;
     push.N = g.N;
-    push.u0 = rect.u0;
-    push.v0 = rect.v0;
-    push.rect_W = rect.W;
-    push.rect_N = rect.N;
     push.F = pyramid.F;
     push.columns = pyramid.columns;
     push.stride = pyramid.stride;
     push.first_level_and_top = pyramid.levels.empty() ? pyramid.first_level | (pyramid.first_level - 1) << 16
                                                       : pyramid.first_level | pyramid.top_level() << 16;
+    m.loaded = true;
+}
+
+void HorizonDevice::rays(const PointRect& rect, double above_ground, std::vector<DeviceRay>& out) {
+    Impl& m = *impl_;
+    if (!m.loaded) throw Error("Vulkan horizon: no grid loaded");
+    const std::size_t points = std::size_t(rect.W) * std::size_t(rect.N);
+    out.resize(points);  // every element downloaded below
+    if (points == 0) return;
+    if (4 * std::uint64_t(points) >= std::numeric_limits<std::uint32_t>::max())
+        throw Error("Vulkan: too many points for one Vulkan horizon dispatch (more than 2^30)");
+    reserve(m.ctx, m.rays, points * sizeof(DeviceRay), Memory::Device);
+    HorizonPush push = m.push;
+    push.rays = m.rays.address();
+    push.above_ground = above_ground;
+    push.u0 = rect.u0;
+    push.v0 = rect.v0;
+    push.rect_W = rect.W;
+    push.rect_N = rect.N;
     m.ctx.run([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, m.status.handle(), 0, 2 * sizeof(std::int32_t), 0);
         memory_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,

@@ -46,11 +46,16 @@ public:
     HorizonDevice(const HorizonDevice&) = delete;
     HorizonDevice& operator=(const HorizonDevice&) = delete;
 
-    /// The rays of rect's points over grid g (its sheared pyramid and line steps as the sweep
-    /// builds them), each point at its cell's height + above_ground, into out (row-major in
-    /// the rectangle). @exception Error device failure, or a loop the device cut short.
-    void rays(const core::CanonicalGrid& g, const core::LineSteps& steps, const core::ShearedPyramid& pyramid,
-              const PointRect& rect, double above_ground, std::vector<DeviceRay>& out);
+    /// Puts a frame's grid g on the device, with its sheared pyramid and line steps as the
+    /// sweep builds them: what rays() walks until the next load.
+    /// @exception Error device failure, or a grid too large for 32-bit indices.
+    void load(const core::CanonicalGrid& g, const core::LineSteps& steps, const core::ShearedPyramid& pyramid);
+
+    /// The rays of rect's points over the loaded grid, each point at its cell's height +
+    /// above_ground, into out (row-major in the rectangle). The host takes a large grid's
+    /// points a band of rows at a time, so that their rays (32 bytes each) stay bounded.
+    /// @exception Error nothing loaded, a device failure, or a loop the device cut short.
+    void rays(const PointRect& rect, double above_ground, std::vector<DeviceRay>& out);
 
     std::string device_name() const;
 

@@ -13,8 +13,10 @@ struct HorizonDevice::Impl {};
 HorizonDevice::HorizonDevice(int) { throw Error("this hillshadow was built without Vulkan"); }
 HorizonDevice::~HorizonDevice() = default;
 std::string HorizonDevice::device_name() const { return {}; }
-void HorizonDevice::rays(const core::CanonicalGrid&, const core::LineSteps&, const core::ShearedPyramid&, const PointRect&,
-                         double, std::vector<DeviceRay>&) {
+void HorizonDevice::load(const core::CanonicalGrid&, const core::LineSteps&, const core::ShearedPyramid&) {
+    throw Error("this hillshadow was built without Vulkan");
+}
+void HorizonDevice::rays(const PointRect&, double, std::vector<DeviceRay>&) {
     throw Error("this hillshadow was built without Vulkan");
 }
 }  // namespace vulkan

@@ -11,6 +11,7 @@
 
 #include "core/horizon.hpp"
 #include "cpu/cpu_backend.hpp"
+#include "cpu/horizon_angle.hpp"
 #include "hillshadow/horizon.hpp"
 #include "hillshadow/io.hpp"
 #include "shared_data.hpp"
@@ -89,9 +90,10 @@ TEST_F(VulkanHorizon, EachRayIsTheCpusOrMarkedForTheHost) {
             const core::CanonicalGrid g = cpu::make_canonical_grid(t.h, t.width, t.height, light.octant, nullptr);
             const core::LineSteps steps = core::line_steps(light.Lu, g.N);
             const core::ShearedPyramid pyramid = core::build_sheared_pyramid(g, steps);
+            device.load(g, steps, pyramid);
             for (double above : {0.0, 1.25}) {
                 std::vector<vulkan::DeviceRay> on_device;
-                device.rays(g, steps, pyramid, {0, 0, g.W, g.N}, above, on_device);
+                device.rays({0, 0, g.W, g.N}, above, on_device);
                 std::vector<core::HorizonRay> row;
                 std::size_t wrong = 0, loose = 0;
                 for (int v = 0; v < g.N; ++v) {
@@ -151,10 +153,14 @@ TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnTheRealEarth) {
     for (double az : {35.0, 100.0, 181.0, 300.0}) {
         const std::vector<EarthFrame> frames = earth_horizon_frames(dem.georef, all, az, {}, {});
         std::vector<float> on_device, on_cpu;
-        earth_horizon_angles(dem.heights, w, h, 0, 0, all, frames, gpu, on_device);
         earth_horizon_angles(dem.heights, w, h, 0, 0, all, frames, cpu, on_cpu);
-        EXPECT_EQ(bitwise_differences(on_device, on_cpu), 0u) << "azimuth " << az;
+        for (std::size_t band : {std::size_t(1) << 22, std::size_t(997)}) {  // one band; bands of a few rows
+            cpu::set_horizon_device_band_points(band);
+            earth_horizon_angles(dem.heights, w, h, 0, 0, all, frames, gpu, on_device);
+            EXPECT_EQ(bitwise_differences(on_device, on_cpu), 0u) << "azimuth " << az << " band " << band;
+        }
     }
+    cpu::set_horizon_device_band_points(std::size_t(1) << 22);
 }
 
 TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnTheSharedDems) {
