@@ -28,10 +28,10 @@
 // block maxima; Brute visits every sample up to the early exit above the highest cell. They
 // give the same result bit for bit (core/horizon.hpp derives why). Vulkan walks the sweep's
 // samples on a Vulkan device (one invocation per pixel) and gives the same bits again: the
-// device orders samples by products, never by its own division, and every ray it cannot
-// order with certainty is cast again on the CPU (vulkan/horizon_device.hpp); points
-// (horizon_at_points) always take the CPU's sweep. Without a usable device or a Vulkan build,
-// Vulkan is an Error.
+// device orders samples by products, never by its own division (Vulkan does not bound a
+// double division's rounding below single precision's), and every ray it cannot order with
+// certainty is cast again on the CPU (vulkan/horizon_device.hpp); points (horizon_at_points)
+// always take the CPU's sweep. Without a usable device or a Vulkan build, Vulkan is an Error.
 //
 // Sky view (from the horizons of n directions phi_i, equally spaced from true north):
 //  * svf = 1 - (1/n) sum sin(max(H_i, 0)), the sky-view factor of Zaksek et al. 2011 (RVT);

@@ -12,6 +12,7 @@
 #include "core/canonical.hpp"
 #include "hillshadow/error.hpp"
 #include "hillshadow/shadow.hpp"
+#include "vulkan/arithmetic_check.hpp"
 #include "vulkan/line_records.hpp"
 
 namespace hillshadow::vulkan {
@@ -63,7 +64,9 @@ Engine::Engine(int device_index, int threads_hint)
       transform_(ctx_, canonical_spirv(), sc::kTransformGroupSize, sizeof(TransformPush)),
       sweep_(ctx_, smap_links_spirv(), sc::kSweepGroupSize, sizeof(SweepPush)),
       query_(ctx_, query_spirv(), sc::kQueryGroupSize, sizeof(QueryPush)),
-      threads_(threads_hint > 0 ? threads_hint : omp_get_max_threads()) {}
+      threads_(threads_hint > 0 ? threads_hint : omp_get_max_threads()) {
+    check_double_arithmetic(ctx_);  // the exact shaders' premise, before any of them runs
+}
 
 void Engine::compute(const std::vector<float>& heights, int width, int height, const CanonicalLight& light,
                      std::vector<std::uint8_t>& mask, double above_ground) {

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "hillshadow/error.hpp"
+#include "vulkan/arithmetic_check.hpp"
 #include "vulkan/buffer.hpp"
 #include "vulkan/context.hpp"
 #include "vulkan/pipeline.hpp"
@@ -38,7 +39,9 @@ struct HorizonDevice::Impl {
     HorizonPush push{};   ///< the loaded grid's part of the push constants
     bool loaded = false;
     explicit Impl(int device_index)
-        : ctx(device_index), walk(ctx, horizon_spirv(), sc::kHorizonGroupSize, sizeof(HorizonPush)) {}
+        : ctx(device_index), walk(ctx, horizon_spirv(), sc::kHorizonGroupSize, sizeof(HorizonPush)) {
+        check_double_arithmetic(ctx);  // the walk's premise (shaders/horizon.comp), before it runs
+    }
 
     template <typename T>
     void put(Buffer& dst, const std::vector<T>& v) {

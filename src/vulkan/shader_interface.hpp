@@ -65,6 +65,12 @@ struct HorizonPush {
     std::int32_t F, columns, stride, first_level_and_top;
 };
 
+/// shaders/arithmetic_check.comp
+struct ArithmeticPush {
+    VkDeviceAddress a, b, results;
+    std::uint32_t count;
+};
+
 static_assert(offsetof(HorizonPush, W) == 80 && sizeof(HorizonPush) == 120,
               "HorizonPush must match its GLSL declaration");
 static_assert(offsetof(TransformPush, width) == 16 && offsetof(SweepPush, W) == 80 && offsetof(QueryPush, width) == 64,

@@ -11,7 +11,7 @@ endif()
 set(HILLSHADOW_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/spirv)
 set(_hillshadow_shader_dir ${CMAKE_CURRENT_LIST_DIR}/shaders)
 set(_hillshadow_spirv)
-foreach(_shader canonical smap_links query horizon)
+foreach(_shader canonical smap_links query horizon arithmetic_check)
   set(_out ${HILLSHADOW_SPIRV_DIR}/${_shader}.spv.inc)
   add_custom_command(
     OUTPUT ${_out}
@@ -32,6 +32,7 @@ list(APPEND HILLSHADOW_SOURCES
   src/vulkan/context.cpp
   src/vulkan/buffer.cpp
   src/vulkan/pipeline.cpp
+  src/vulkan/arithmetic_check.cpp
   src/vulkan/spirv_blobs.cpp
   src/vulkan/line_records.cpp
   src/vulkan/engine.cpp

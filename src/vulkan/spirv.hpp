@@ -15,5 +15,6 @@ Spirv canonical_spirv();   ///< shaders/canonical.comp
 Spirv smap_links_spirv();  ///< shaders/smap_links.comp
 Spirv query_spirv();       ///< shaders/query.comp
 Spirv horizon_spirv();     ///< shaders/horizon.comp
+Spirv arithmetic_check_spirv();  ///< shaders/arithmetic_check.comp
 
 }  // namespace hillshadow::vulkan

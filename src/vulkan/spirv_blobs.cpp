@@ -18,6 +18,9 @@ constexpr std::uint32_t kQuery[] =
 constexpr std::uint32_t kHorizon[] =
 #include "horizon.spv.inc"
     ;
+constexpr std::uint32_t kArithmeticCheck[] =
+#include "arithmetic_check.spv.inc"
+    ;
 
 template <std::size_t N>
 Spirv blob(const std::uint32_t (&words)[N]) {
@@ -30,5 +33,6 @@ Spirv canonical_spirv() { return blob(kCanonical); }
 Spirv smap_links_spirv() { return blob(kSmapLinks); }
 Spirv query_spirv() { return blob(kQuery); }
 Spirv horizon_spirv() { return blob(kHorizon); }
+Spirv arithmetic_check_spirv() { return blob(kArithmeticCheck); }
 
 }  // namespace hillshadow::vulkan

@@ -4,8 +4,12 @@
 //
 // Exactness: the sample arithmetic is done in double precision on `precise` variables (SPIR-V
 // NoContraction: no fused multiply-add), with the expressions of core/ray.hpp in the same
-// order, so that a sample gives the same double here as on the CPU (IEEE-754 add, subtract,
-// multiply and floor are exact or correctly rounded on every device with shaderFloat64).
+// order, so that a sample gives the same double here as on the CPU. That rests on the device's
+// double-precision add, subtract and multiply being IEEE-754's correctly rounded ones (floor
+// is exact): what GPUs with shaderFloat64 and llvmpipe do, though Vulkan itself asks of double
+// precision only that it be at least as precise as single. So every engine first checks its
+// device (vulkan/arithmetic_check.hpp) and refuses one that rounds otherwise; the tests compare
+// the device's bits with the CPU's. Division is never relied on (shaders/horizon.comp).
 // Nodata is recognised from the bits of the stored float, never from NaN arithmetic, which
 // Vulkan does not require to follow IEEE-754.
 #ifndef HILLSHADOW_COMMON_GLSL

@@ -4,8 +4,10 @@
 // one invocation per grid point of a canonical rectangle. core/horizon.hpp derives the walk;
 // vulkan/horizon_device.hpp says what the host does with the answer.
 //
-// Exactness without the device's division. Vulkan promises correctly rounded add, subtract and
-// multiply in double precision, but not divide. So the device never decides with a quotient:
+// Exactness without the device's division. The shaders take the device's double-precision add,
+// subtract and multiply to be correctly rounded (common.glsl), and nothing of its division,
+// which Vulkan asks to be only as precise as single precision. So the device never decides
+// with a quotient:
 //  * which sample has the highest slope (h - w) / k is decided by the products a K and A k
 //    (a = h - w, k > 0), each within 2^-53 of its value: a difference beyond 2^-50 of their
 //    sizes is certain; anything closer is a tie, and the host casts that ray itself;
