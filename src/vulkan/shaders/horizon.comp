@@ -84,6 +84,57 @@ double sample_height(int line, int cell, double frac, out bool valid) {
     return h;
 }
 
+// The largest aligned run of lines from line vs (k steps from the point) in which no sample of
+// the ray, whose sheared columns are lo .. hi, can reach the floor f; 0 for none (the CPU's
+// skippable_run, with `reach` the level to try first, carried between calls).
+int skippable_run(int vs, double k, double w, double f, int lo, int hi, inout int reach) {
+    const int first = pc.first_level_and_top & 0xffff, top = pc.first_level_and_top >> 16;
+    const int j_top = min(min(findLSB(uint(vs + 1)), top), reach);
+    for (int j = j_top; j >= first; --j) {
+        const int r = vs >> j;
+        float M = level_at(j, r, lo);
+        for (int col = lo + 1; col <= hi; ++col) M = max(M, level_at(j, r, col));
+        if (certainly_below(double(M), w, k, k + double((1 << j) - 1), f)) {
+            reach = j + 1;
+            return 1 << j;
+        }
+    }
+    reach = max(first, j_top);
+    return 0;
+}
+
+// What a walk has found: the highest sample's rise A at distance K (have: one was kept), whether
+// another came within the products' rounding of it, the floor, and the kept samples' bounds.
+struct Best {
+    bool have, tie;
+    double A, K, f, nearest, tallest;
+};
+
+// Sample h at distance k into the walk (it is not certainly below the floor).
+void take_sample(inout Best b, double h, double k, double w) {
+    precise double a = h - w;
+    if (!b.have) {
+        b.have = true;
+        b.A = a;
+        b.K = k;
+        b.f = floor_of(a, k, w);
+    } else {
+        precise double mine = a * b.K, best = b.A * k;
+        precise double size = abs(mine) + abs(best);
+        if (a == 0.0 && b.A == 0.0) {
+            // both level with the point: the same slope, 0, exactly
+        } else if (mine - best > size * kRelativeProduct) {
+            b.A = a;
+            b.K = k;
+            b.f = max(b.f, floor_of(a, k, w));
+        } else if (!(best - mine > size * kRelativeProduct)) {
+            b.tie = true;
+        }
+    }
+    b.nearest = min(b.nearest, k);
+    b.tallest = max(b.tallest, abs(h));
+}
+
 void main() {
     const uint id = linear_id();
     if (id >= uint(pc.rect_W) * uint(pc.rect_N)) return;
@@ -95,14 +146,12 @@ void main() {
         return;
     }
     precise double w = double(own) + pc.above_ground;
-    const int first = pc.first_level_and_top & 0xffff, top = pc.first_level_and_top >> 16;
     const int centre = u + pc.F - pc.shift.i[v];
     const int lo = max(0, centre - 2), hi = min(pc.columns - 1, centre + 2);
 
-    bool have = false, tie = false, ended = false;
-    double A = 0.0, K = 0.0, f = 0.0;
-    double nearest = double(pc.N) + 1.0, tallest = 0.0;
-    int reach = first + 2;
+    Best b = Best(false, false, 0.0, 0.0, 0.0, double(pc.N) + 1.0, 0.0);
+    bool ended = false;
+    int reach = (pc.first_level_and_top & 0xffff) + 2;
     int d = 1;
     // Each turn samples a line or skips a run, so N turns always suffice: leaving by the
     // bound means the device cut the loop short (kStatusLoopCut).
@@ -116,54 +165,19 @@ void main() {
             break;
         }
         const double k = double(d);
-        if (have) {
-            if (certainly_below(double(pc.up_to.h[vs]), w, k, double(v), f)) { ended = true; break; }
-            // The largest aligned run from line vs that no sample can reach (skippable_run).
-            const int j_top = min(min(findLSB(uint(vs + 1)), top), reach);
-            int run = 0;
-            for (int j = j_top; j >= first; --j) {
-                const int r = vs >> j;
-                float M = level_at(j, r, lo);
-                for (int col = lo + 1; col <= hi; ++col) M = max(M, level_at(j, r, col));
-                if (certainly_below(double(M), w, k, k + double((1 << j) - 1), f)) {
-                    reach = j + 1;
-                    run = 1 << j;
-                    break;
-                }
-            }
-            if (run == 0) reach = max(first, j_top);
+        if (b.have) {
+            if (certainly_below(double(pc.up_to.h[vs]), w, k, double(v), b.f)) { ended = true; break; }
+            const int run = skippable_run(vs, k, w, b.f, lo, hi, reach);
             if (run > 0) { d += run; continue; }
         }
         bool valid;
         precise double h = sample_height(vs, cell, fr, valid);
-        precise double a = h - w;
-        if (valid && !(have && certainly_below(h, w, k, k, f))) {
-            if (!have) {
-                have = true;
-                A = a;
-                K = k;
-                f = floor_of(A, K, w);
-            } else {
-                precise double mine = a * K, best = A * k;
-                precise double size = abs(mine) + abs(best);
-                if (a == 0.0 && A == 0.0) {
-                    // both level with the point: the same slope, 0, exactly
-                } else if (mine - best > size * kRelativeProduct) {
-                    A = a;
-                    K = k;
-                    f = max(f, floor_of(A, K, w));
-                } else if (!(best - mine > size * kRelativeProduct)) {
-                    tie = true;
-                }
-            }
-            nearest = min(nearest, k);
-            tallest = max(tallest, abs(h));
-        }
+        if (valid && !(b.have && certainly_below(h, w, k, k, b.f))) take_sample(b, h, k, w);
         ++d;
     }
     if (!ended) atomicOr(pc.status.i[kStatusLoopCut], 1);
-    pc.rays.d[slot] = A;
-    pc.rays.d[slot + 1u] = have ? (tie ? -K : K) : 0.0;
-    pc.rays.d[slot + 2u] = nearest;
-    pc.rays.d[slot + 3u] = tallest;
+    pc.rays.d[slot] = b.A;
+    pc.rays.d[slot + 1u] = b.have ? (b.tie ? -b.K : b.K) : 0.0;
+    pc.rays.d[slot + 2u] = b.nearest;
+    pc.rays.d[slot + 3u] = b.tallest;
 }
