@@ -212,12 +212,35 @@ core::HorizonRay host_ray(const FrameGrid& fg, int u, int v, double above_ground
     return one.front();
 }
 
+/// Row v's rays on the CPU for the points [u0, u0 + W) of rect: the sweep's row at once, or
+/// the brute force point by point (a nodata point's slope NaN).
+void cpu_row_rays(const FrameGrid& fg, double Lu, HorizonEngine engine, int v, const cpu::CanonicalRect& rect,
+                  double above_ground, std::vector<core::HorizonRay>& rays) {
+    if (engine == HorizonEngine::Sweep) {
+        core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W, above_ground, rays);
+        return;
+    }
+    for (int i = 0; i < rect.W; ++i) {
+        const float h = fg.canonical.row(v)[rect.u0 + i];
+        const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + above_ground};
+        core::horizon_slope(fg.canonical, nullptr, Lu, P, rays[std::size_t(i)]);
+        if (std::isnan(h)) rays[std::size_t(i)].slope = NAN;
+    }
+}
+
+/// A ray's angle as written: NaN for nodata, the tilted angle on the real Earth, the flat one
+/// (the query height w) otherwise.
+float ray_angle(const core::HorizonRay& ray, const Tilt& tilt, double x, double y, double w, const AngleRule& rule) {
+    if (std::isnan(ray.slope)) return kNaNf;
+    return tilt.earth ? tilted_angle(ray.slope, tilt.at(x, y), rule) : exact_angle(ray, w, rule);
+}
+
 /// The horizons of `block` (a window of the width x height grid whose canonical copy fg
 /// holds) into out, row r of the block at out + r * stride: canonical rows in parallel, each a
-/// row at once (core::horizon_row) or, for the brute force, point by point, or all on the
-/// Vulkan device first; progress from the calling thread. heights: the grid in its own layout,
-/// for the flat angle's query heights (a real-Earth frame, whose angle is tilted_angle, needs
-/// none).
+/// row at once (core::horizon_row) or, for the brute force, point by point, or on the Vulkan
+/// device first, a band of rows at a time (its rays are 32 bytes a point); progress from the
+/// calling thread. heights: the grid in its own layout, for the flat angle's query heights
+/// (a real-Earth frame, whose angle is tilted_angle, needs none).
 void block_horizons(const FrameGrid& fg, const float* heights, int width, int height, const CanonicalLight& light,
                     const AngleRule& rule, const Tilt& tilt, const PixelWindow& block, const HorizonOptions& options,
                     float* out, std::size_t stride, const std::function<void(double)>& progress) {
@@ -229,7 +252,6 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
         device = &horizon_device(options);
         device->load(fg.canonical, fg.steps, fg.sheared);
     }
-    // The device's rays a band of rows at a time (32 bytes a point); the CPU's rows in one go.
     const int band = device ? int(std::clamp<std::size_t>(device_band_points / std::size_t(rect.W), 1, std::size_t(rect.N)))
                             : rect.N;
     std::vector<vulkan::DeviceRay> on_device;
@@ -243,17 +265,7 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
 #pragma omp for schedule(dynamic, 16)
             for (int r = r0; r < r1; ++r) {
                 const int v = rect.v0 + r;
-                if (options.engine == HorizonEngine::Sweep) {
-                    core::horizon_row(fg.canonical, fg.sheared, fg.steps, v, rect.u0, rect.u0 + rect.W,
-                                      options.above_ground, rays);
-                } else if (options.engine == HorizonEngine::Brute) {
-                    for (int i = 0; i < rect.W; ++i) {
-                        const float h = fg.canonical.row(v)[rect.u0 + i];
-                        const core::QueryPoint P{double(rect.u0 + i), double(v), double(h) + options.above_ground};
-                        core::horizon_slope(fg.canonical, nullptr, light.Lu, P, rays[std::size_t(i)]);
-                        if (std::isnan(h)) rays[std::size_t(i)].slope = NAN;
-                    }
-                }
+                if (!device) cpu_row_rays(fg, light.Lu, options.engine, v, rect, options.above_ground, rays);
                 for (int i = 0; i < rect.W; ++i) {
                     int x = 0, y = 0;
                     core::canonical_to_original(rect.u0 + i, v, width, height, light.octant, x, y);
@@ -261,22 +273,18 @@ void block_horizons(const FrameGrid& fg, const float* heights, int width, int he
                     const double w = tilt.earth ? 0.0
                                                 : double(heights[std::size_t(y) * std::size_t(width) + std::size_t(x)]) +
                                                       options.above_ground;
-                    if (device) {  // the device's ray, where it settles the angle
-                        if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) {
-                            angle = kNaNf;
-                            continue;
-                        }
+                    if (device) {  // the device's ray where it settles the angle, else the CPU's cast
                         const vulkan::DeviceRay& d = on_device[std::size_t(r - r0) * std::size_t(rect.W) + std::size_t(i)];
-                        if (const std::optional<float> settled = settled_angle(d, tilt.at(x, y), w, tilt.earth, rule)) {
+                        std::optional<float> settled;
+                        if (std::isnan(fg.canonical.row(v)[rect.u0 + i])) settled = kNaNf;
+                        else settled = settled_angle(d, tilt.at(x, y), w, tilt.earth, rule);
+                        if (settled) {
                             angle = *settled;
                             continue;
                         }
                         rays[std::size_t(i)] = host_ray(fg, rect.u0 + i, v, options.above_ground);
                     }
-                    const core::HorizonRay& ray = rays[std::size_t(i)];
-                    angle = std::isnan(ray.slope) ? kNaNf
-                            : tilt.earth          ? tilted_angle(ray.slope, tilt.at(x, y), rule)
-                                                  : exact_angle(ray, w, rule);
+                    angle = ray_angle(rays[std::size_t(i)], tilt, x, y, w, rule);
                 }
                 const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
                 if (progress && omp_get_thread_num() == 0) progress(double(finished) / rect.N);
@@ -469,7 +477,7 @@ void point_horizons(const std::vector<float>& heights, int width, int height, co
             const GroundPoint& p = placed.points[i];
             const core::QueryPoint P = canonical(i);
             core::horizon_slope(fg.canonical, fg.sweep(options.engine), light.Lu, P, ray);
-            sorted[std::size_t(k)] = tilt.earth ? tilted_angle(ray.slope, tilt.at(p.col, p.row), rule) : exact_angle(ray, P.w, rule);
+            sorted[std::size_t(k)] = ray_angle(ray, tilt, p.col, p.row, P.w, rule);
         }
     }
     for (std::size_t k = 0; k < order.size(); ++k) out[order[k].second] = sorted[k];
