@@ -40,6 +40,10 @@ std::vector<VulkanDeviceInfo> vulkan_devices();
 /// Whether vulkan_devices() is not empty.
 bool vulkan_available();
 
+/// Whether some usable device is a real GPU (discrete or integrated, not a CPU device such as
+/// lavapipe): where Backend::Auto, and series' sky view under it, take the device.
+bool vulkan_gpu_available();
+
 /// Wall-clock times of the last VulkanShadowEngine::compute, in milliseconds.
 struct VulkanTimings {
     double prepare_ms = 0;   ///< DEM upload (a new DEM) and canonical transform (a new octant)

@@ -366,10 +366,7 @@ void set_up_light(Wanted& w, std::vector<DayPlan>& days, const SeriesOptions& o,
 HorizonEngine sky_engine(const EngineOptions& engine) {
     const Backend b = backend_from_name(engine.backend);
     if (b == Backend::Vulkan) return HorizonEngine::Vulkan;
-    if (b == Backend::Auto)
-        for (const VulkanDeviceInfo& d : vulkan_devices())
-            if (d.type == "discrete" || d.type == "integrated") return HorizonEngine::Vulkan;
-    return HorizonEngine::Sweep;
+    return b == Backend::Auto && vulkan_gpu_available() ? HorizonEngine::Vulkan : HorizonEngine::Sweep;
 }
 
 /// The target's sky view (skyview's skyfactor and the horizon band, from the --above-ground

@@ -145,9 +145,8 @@ inline core::QueryPoint canonical_point(double col, double row, double w, int wi
     return {o.flip_u ? double(size.W - 1) - uu : uu, o.flip_v ? double(size.N - 1) - vv : vv, w};
 }
 
-/// Backend::Auto's choice of the Vulkan device: a real GPU (not a CPU implementation such as
-/// lavapipe) is present.
-bool real_gpu_present();
+/// For --backend vulkan: an Error with one line when there is no usable Vulkan device.
+void require_vulkan_device();
 
 /// The mask of rect under light (not below the horizon) by a CPU backend (brute, smap,
 /// smap-paper: options.backend; Auto and Vulkan take the SMap), into rows: what ShadowEngine

@@ -18,6 +18,7 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/tiles.hpp"
+#include "hillshadow/vulkan.hpp"
 
 namespace hillshadow {
 
@@ -133,7 +134,7 @@ private:
 /// ShadowEngine on the lowered region.
 bool lowers_where_it_copies(const ShadowOptions& o) {
     return o.backend == Backend::SMap || o.backend == Backend::SMapPaper || o.backend == Backend::Brute ||
-           (o.backend == Backend::Auto && !cpu::real_gpu_present());
+           (o.backend == Backend::Auto && !vulkan_gpu_available());
 }
 
 }  // namespace

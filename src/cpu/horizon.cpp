@@ -21,7 +21,6 @@
 #include "hillshadow/error.hpp"
 #include "hillshadow/points.hpp"
 #include "hillshadow/tiles.hpp"
-#include "hillshadow/vulkan.hpp"
 #include "vulkan/horizon_device.hpp"
 
 namespace hillshadow {
@@ -192,7 +191,7 @@ vulkan::HorizonDevice& horizon_device(const HorizonOptions& options) {
     HorizonWorkspace* ws = options.workspace.get();
     if (!ws) throw Error("horizon: the Vulkan engine needs a workspace");  // horizon_angles gives one
     if (!ws->device) {
-        if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
+        cpu::require_vulkan_device();
         ws->device = std::make_unique<vulkan::HorizonDevice>(options.device);
     }
     return *ws->device;

@@ -14,10 +14,8 @@ namespace hillshadow {
 
 namespace cpu {
 
-bool real_gpu_present() {
-    for (const VulkanDeviceInfo& d : vulkan_devices())
-        if (d.type == "discrete" || d.type == "integrated") return true;
-    return false;
+void require_vulkan_device() {
+    if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
 }
 
 }  // namespace cpu
@@ -26,10 +24,10 @@ namespace {
 
 std::unique_ptr<VulkanShadowEngine> make_gpu_engine(const ShadowOptions& o) {
     if (o.backend == Backend::Vulkan) {
-        if (!vulkan_available()) throw Error("--backend vulkan: no Vulkan device is available (see hillshadow devices)");
+        cpu::require_vulkan_device();
         return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
     }
-    if (o.backend == Backend::Auto && cpu::real_gpu_present()) return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
+    if (o.backend == Backend::Auto && vulkan_gpu_available()) return std::make_unique<VulkanShadowEngine>(o.device, o.threads);
     return nullptr;  // the CPU
 }
 

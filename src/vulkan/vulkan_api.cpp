@@ -22,6 +22,12 @@ std::vector<VulkanDeviceInfo> vulkan_devices() {
 
 bool vulkan_available() { return !vulkan_devices().empty(); }
 
+bool vulkan_gpu_available() {
+    for (const VulkanDeviceInfo& d : vulkan_devices())
+        if (d.type == "discrete" || d.type == "integrated") return true;
+    return false;
+}
+
 VulkanShadowEngine::VulkanShadowEngine(int device_index, int threads_hint)
     : engine_(std::make_unique<vulkan::Engine>(device_index, threads_hint)) {}
 

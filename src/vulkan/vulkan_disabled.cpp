@@ -25,6 +25,8 @@ std::vector<VulkanDeviceInfo> vulkan_devices() { return {}; }
 
 bool vulkan_available() { return false; }
 
+bool vulkan_gpu_available() { return false; }
+
 VulkanShadowEngine::VulkanShadowEngine(int, int) { throw Error("this hillshadow was built without Vulkan"); }
 
 VulkanShadowEngine::~VulkanShadowEngine() = default;
