@@ -10,8 +10,9 @@ namespace hillshadow::core {
 /// The extreme of the valid (non-NaN) cells p[0, n) under `further` (which of two is further
 /// out), `none` if there is none: eight independent lanes, so that the loop runs on vectors
 /// (one accumulator made each cell wait for the last: the frames' line scans were 4 % of a
-/// real-Earth mask on 3601^2, a whole DEM's scan 1 ms per Mpx). NaN never compares true, so it is skipped; the extreme of the
-/// values is the same in any order (a zero's sign aside, which no comparison with it sees).
+/// real-Earth mask on 3601^2, a whole DEM's scan 1 ms per Mpx). NaN never compares true, so
+/// it is skipped; the extreme of the values is the same in any order (a zero's sign aside,
+/// which no comparison with it sees).
 template <class Further>
 float extreme_valid(const float* p, std::size_t n, float none, Further further) {
     constexpr std::size_t kLanes = 8;

@@ -32,12 +32,13 @@ void operands(std::vector<double>& a, std::vector<double>& b) {
         b.push_back(random_value());
     }
     for (int i = 0; i < 64; ++i) {
-        // (1 + 2^-52 k) (1 + 2^-1): an exact product with a 54th bit, rounded to even.
+        // (1 + (2i + 1) 2^-52) x 1.5 = 1.5 + (3i + 1.5) 2^-52: exactly halfway between two
+        // doubles, rounded to the even one.
         a.push_back(1.0 + std::ldexp(double(2 * i + 1), -52));
         b.push_back(1.5);
-        // 1 + 2^-53 exactly halfway: the sum rounds to even.
-        a.push_back(std::ldexp(double(1 + 2 * i), 0) + 1.0);
-        b.push_back(std::ldexp(1.0, -53) * (std::ldexp(double(1 + 2 * i), 0) + 1.0));
+        // 2^e + 2^(e - 53): exactly halfway between 2^e and the next double, rounded to 2^e.
+        a.push_back(std::ldexp(1.0, i - 20));
+        b.push_back(std::ldexp(1.0, i - 20 - 53));
     }
 }
 
@@ -50,6 +51,7 @@ void check_double_arithmetic(Context& ctx) {
     operands(a, b);
     const std::uint32_t n = std::uint32_t(a.size());
     const std::size_t bytes = n * sizeof(double);
+    // One invocation per pair, in groups the size of the canonical transform's (any size works).
     const ComputePipeline pipeline(ctx, arithmetic_check_spirv(), sc::kTransformGroupSize, sizeof(ArithmeticPush));
     Buffer da(ctx, bytes, Memory::Device), db(ctx, bytes, Memory::Device), out(ctx, 4 * bytes, Memory::Device);
     Buffer staging;

@@ -1,11 +1,10 @@
 #include "vulkan/horizon_device.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 
 #include "hillshadow/error.hpp"
