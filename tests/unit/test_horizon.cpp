@@ -16,6 +16,7 @@
 #include "hillshadow/io.hpp"
 #include "hillshadow/shadow.hpp"
 #include "shared_data.hpp"
+#include "horizon_support.hpp"
 #include "terrains.hpp"
 #include "test_geodesy_support.hpp"
 
@@ -24,29 +25,12 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// Grid diagonals, off-diagonal and transposed octants, both senses.
-const std::vector<double>& directions() {
-    static const std::vector<double> d = {0.0, 45.0, 63.4, 90.0, 137.0, 225.0, 251.3, 315.0};
-    return d;
-}
 /// Float32 numbers all (the flat comparison is exact for those).
 const std::vector<double>& altitudes() {
     static const std::vector<double> a = {0.5, 2.0, 5.25, 10.0, 20.5, 45.0};
     return a;
 }
 
-std::vector<Terrain> terrains() {
-    return {fbm(157, 131, 3, 300.0), with_voids(fbm(120, 140, 9), 4), knife_ridges(96), spike(80), steps(90),
-            tilted_plane(70, 0.3, -0.7)};
-}
-
-LightParams direction(double azimuth, double px = 30.0, double py = 30.0) {
-    LightParams p;
-    p.azimuth_deg = azimuth;
-    p.pixel_size_x = px;
-    p.pixel_size_y = py;
-    return p;
-}
 
 std::vector<float> horizons(const Terrain& t, const LightParams& d, HorizonEngine e, double above = 0.0) {
     HorizonOptions o;
@@ -57,11 +41,6 @@ std::vector<float> horizons(const Terrain& t, const LightParams& d, HorizonEngin
     return out;
 }
 
-std::size_t bitwise_differences(const std::vector<float>& a, const std::vector<float>& b) {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
-    return n;
-}
 
 /// Pixels where "horizon > altitude" is not the mask's shadow.
 std::size_t inconsistent(const std::vector<float>& horizon, const std::vector<std::uint8_t>& mask, double altitude) {
@@ -77,10 +56,10 @@ std::size_t inconsistent(const std::vector<float>& horizon, const std::vector<st
 }
 
 TEST(Horizon, TheSweepEqualsTheBruteForceBitForBit) {
-    for (const Terrain& t : terrains())
-        for (double az : directions())
+    for (const Terrain& t : horizon_terrains())
+        for (double az : horizon_directions())
             for (double above : {0.0, 3.5}) {
-                const LightParams d = direction(az, 30.0, 20.0);
+                const LightParams d = horizon_direction(az, 30.0, 20.0);
                 EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep, above),
                                               horizons(t, d, HorizonEngine::Brute, above)),
                           0u)
@@ -92,7 +71,7 @@ TEST(Horizon, TheSweepEqualsTheBruteForceBitForBit) {
 /// centres and points between them, on the ground and above it, bit for bit, with one
 /// workspace for all the directions as a sky view of points shares it.
 TEST(Horizon, ThePointSweepEqualsTheBruteForceBitForBit) {
-    for (const Terrain& t : terrains()) {
+    for (const Terrain& t : horizon_terrains()) {
         std::vector<GroundPoint> points;
         for (int k = 0; k < 150; ++k) {
             const double col = std::fmod(k * 7.31, t.width - 1.0), row = std::fmod(k * 3.17 + 0.5, t.height - 1.0);
@@ -101,8 +80,8 @@ TEST(Horizon, ThePointSweepEqualsTheBruteForceBitForBit) {
         HorizonOptions sweep, brute;
         sweep.workspace = make_horizon_workspace();
         brute.engine = HorizonEngine::Brute;
-        for (double az : directions()) {
-            const LightParams d = direction(az, 30.0, 20.0);
+        for (double az : horizon_directions()) {
+            const LightParams d = horizon_direction(az, 30.0, 20.0);
             EXPECT_EQ(bitwise_differences(horizon_at_points(t.h, t.width, t.height, points, d, sweep),
                                           horizon_at_points(t.h, t.width, t.height, points, d, brute)),
                       0u)
@@ -115,9 +94,9 @@ TEST(Horizon, ThePortableSweepEqualsTheBruteForceBitForBit) {
     // The near lines run as AVX2 where the CPU has it (as the SMap's pass 0): the portable
     // machine code must give the same bits.
     core::set_pass0_kernel(core::Pass0Kernel::Portable);
-    for (const Terrain& t : terrains())
-        for (double az : directions()) {
-            const LightParams d = direction(az, 30.0, 20.0);
+    for (const Terrain& t : horizon_terrains())
+        for (double az : horizon_directions()) {
+            const LightParams d = horizon_direction(az, 30.0, 20.0);
             EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep), horizons(t, d, HorizonEngine::Brute)), 0u)
                 << t.name << " azimuth " << az;
         }
@@ -125,10 +104,10 @@ TEST(Horizon, ThePortableSweepEqualsTheBruteForceBitForBit) {
 }
 
 TEST(Horizon, AboveTheAltitudeExactlyWhereTheMaskSaysShadow) {
-    for (const Terrain& t : terrains())
-        for (double az : directions())
+    for (const Terrain& t : horizon_terrains())
+        for (double az : horizon_directions())
             for (double above : {0.0, 2.0}) {
-                const LightParams d = direction(az, 30.0, 25.0);
+                const LightParams d = horizon_direction(az, 30.0, 25.0);
                 const std::vector<float> h = horizons(t, d, HorizonEngine::Sweep, above);
                 for (double alt : altitudes()) {
                     LightParams lp = d;
@@ -146,7 +125,7 @@ TEST(Horizon, TheThresholdItselfIsExact) {
     // At the horizon's own value the mask is lit, one float32 step below it is shadow: the
     // search lands on the mask's own rounding, not beside it.
     const Terrain t = fbm(120, 100, 11, 400.0);
-    const LightParams d = direction(200.0);
+    const LightParams d = horizon_direction(200.0);
     const std::vector<float> h = horizons(t, d, HorizonEngine::Sweep);
     std::size_t checked = 0;
     for (std::size_t i = 0; i < h.size() && checked < 40; i += 97) {
@@ -170,7 +149,7 @@ TEST(Horizon, AVValleyFloorSeesItsWallsAnalytically) {
         for (int x = 0; x < n; ++x) t.at(x, y) = float(wall * std::abs(x - n / 2) * 10.0);  // 10 m pixels
     const std::size_t floor_pixel = std::size_t(n / 2) * n + n / 2;
     for (double phi : {0.0, 10.0, 30.0, 45.0, 80.0, 90.0, 135.0, 200.0, 290.0}) {
-        const std::vector<float> h = horizons(t, direction(phi, 10.0, 10.0), HorizonEngine::Sweep);
+        const std::vector<float> h = horizons(t, horizon_direction(phi, 10.0, 10.0), HorizonEngine::Sweep);
         const double expected = std::atan(wall * std::abs(std::sin(phi * kDeg))) / kDeg;
         EXPECT_NEAR(h[floor_pixel], expected, 1e-4) << "phi " << phi;
     }
@@ -178,8 +157,8 @@ TEST(Horizon, AVValleyFloorSeesItsWallsAnalytically) {
 
 TEST(Horizon, APlainIsLevelAndFullyOpen) {
     const Terrain t = blank("plain", 60, 50, 120.0f);
-    for (double az : directions()) {
-        const std::vector<float> h = horizons(t, direction(az), HorizonEngine::Sweep);
+    for (double az : horizon_directions()) {
+        const std::vector<float> h = horizons(t, horizon_direction(az), HorizonEngine::Sweep);
         for (int y = 1; y < t.height - 1; ++y)
             for (int x = 1; x < t.width - 1; ++x) EXPECT_EQ(h[std::size_t(y) * t.width + x], 0.0f);
     }
@@ -187,7 +166,7 @@ TEST(Horizon, APlainIsLevelAndFullyOpen) {
 
 TEST(Horizon, TheEdgeFacingTheDirectionIsOpenSky) {
     const Terrain t = fbm(40, 40, 5);
-    const std::vector<float> h = horizons(t, direction(0.0), HorizonEngine::Sweep);  // north: row 0 has no line beyond
+    const std::vector<float> h = horizons(t, horizon_direction(0.0), HorizonEngine::Sweep);  // north: row 0 has no line beyond
     for (int x = 0; x < t.width; ++x) EXPECT_EQ(h[std::size_t(x)], kHorizonOpenSky);
 }
 
@@ -330,7 +309,7 @@ TEST(Horizon, TheSweepEqualsTheBruteForceOnTheSharedDems) {
         // A 300 x 300 crop from the middle: the brute force visits every sample of it.
         const Terrain t = centre_crop(name, dem.heights, dem.width, dem.height, 300);
         for (double az : {30.0, 135.0, 260.0}) {
-            const LightParams d = direction(az, 30.0, 30.0);
+            const LightParams d = horizon_direction(az, 30.0, 30.0);
             EXPECT_EQ(bitwise_differences(horizons(t, d, HorizonEngine::Sweep), horizons(t, d, HorizonEngine::Brute)), 0u)
                 << name << " azimuth " << az;
         }

@@ -15,6 +15,7 @@
 #include "hillshadow/horizon.hpp"
 #include "hillshadow/io.hpp"
 #include "shared_data.hpp"
+#include "horizon_support.hpp"
 #include "terrains.hpp"
 #include "test_geodesy_support.hpp"
 #include "test_vulkan_device.hpp"
@@ -27,21 +28,6 @@ class VulkanHorizon : public ::testing::Test {
 protected:
     void SetUp() override { HILLSHADOW_NEED_VULKAN(); }
 };
-
-std::size_t bitwise_differences(const std::vector<float>& a, const std::vector<float>& b) {
-    if (a.size() != b.size()) return std::max(a.size(), b.size());
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
-    return n;
-}
-
-LightParams direction(double azimuth, double px = 30.0, double py = 20.0) {
-    LightParams p;
-    p.azimuth_deg = azimuth;
-    p.pixel_size_x = px;
-    p.pixel_size_y = py;
-    return p;
-}
 
 /// One workspace (and so one device) for every call of a test, as a sky view shares it.
 HorizonOptions engine(HorizonEngine e, double above = 0.0) {
@@ -58,17 +44,14 @@ std::vector<float> flat_horizons(const Terrain& t, const LightParams& d, const H
     return out;
 }
 
-/// Grid diagonals, off-diagonal and transposed octants, both senses.
-const double kDirections[] = {0.0, 45.0, 63.4, 90.0, 137.0, 225.0, 251.3, 315.0};
-
 TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnAdversarialTerrain) {
-    const Terrain terrains[] = {fbm(157, 131, 3, 300.0), with_voids(fbm(120, 140, 9), 4), knife_ridges(96), spike(80),
-                                steps(90), tilted_plane(70, 0.3, -0.7), blank("plain", 60, 50, 120.0f)};
+    std::vector<Terrain> terrains = horizon_terrains();
+    terrains.push_back(blank("plain", 60, 50, 120.0f));
     for (double above : {0.0, 3.5}) {
         const HorizonOptions gpu = engine(HorizonEngine::Vulkan, above), cpu = engine(HorizonEngine::Sweep, above);
         for (const Terrain& t : terrains)
-            for (double az : kDirections) {
-                const LightParams d = direction(az);
+            for (double az : horizon_directions()) {
+                const LightParams d = horizon_direction(az, 30.0, 20.0);
                 EXPECT_EQ(bitwise_differences(flat_horizons(t, d, gpu), flat_horizons(t, d, cpu)), 0u)
                     << t.name << " azimuth " << az << " above " << above;
             }
@@ -83,8 +66,8 @@ TEST_F(VulkanHorizon, EachRayIsTheCpusOrMarkedForTheHost) {
     const Terrain terrains[] = {tilted_plane(70, 0.3, -0.7), fbm(90, 80, 5, 300.0), with_voids(steps(60), 2)};
     std::size_t ties = 0, rays = 0;
     for (const Terrain& t : terrains)
-        for (double az : kDirections) {
-            LightParams lp = direction(az);
+        for (double az : horizon_directions()) {
+            LightParams lp = horizon_direction(az, 30.0, 20.0);
             lp.altitude_deg = 45.0;
             const CanonicalLight light = canonical_light(lp);
             const core::CanonicalGrid g = cpu::make_canonical_grid(t.h, t.width, t.height, light.octant, nullptr);
@@ -133,7 +116,7 @@ TEST_F(VulkanHorizon, RandomTerrainsAndDirectionsGiveTheSweepsBits) {
         // A quarter of the directions within a hundredth of a degree of an axis or a diagonal.
         const double az =
             trial % 4 == 0 ? 45.0 * std::floor(unit(rng) * 8) + 0.01 * (unit(rng) - 0.5) : 360.0 * unit(rng);
-        LightParams d = direction(az, 5.0 + 50.0 * unit(rng), 5.0 + 50.0 * unit(rng));
+        LightParams d = horizon_direction(az, 5.0 + 50.0 * unit(rng), 5.0 + 50.0 * unit(rng));
         HorizonOptions g = gpu, c = cpu;
         g.above_ground = c.above_ground = trial % 2 ? 0.0 : 20.0 * unit(rng);
         EXPECT_EQ(bitwise_differences(flat_horizons(t, d, g), flat_horizons(t, d, c)), 0u)
@@ -171,7 +154,7 @@ TEST_F(VulkanHorizon, TheDeviceGivesTheSweepsBitsOnTheSharedDems) {
         // A 200 x 200 crop from the middle (llvmpipe runs the tests: small grids).
         const Terrain t = centre_crop(name, dem.heights, dem.width, dem.height, 200);
         for (double az : {30.0, 135.0, 260.0}) {
-            const LightParams d = direction(az, 30.0, 30.0);
+            const LightParams d = horizon_direction(az, 30.0, 30.0);
             EXPECT_EQ(bitwise_differences(flat_horizons(t, d, gpu), flat_horizons(t, d, cpu)), 0u)
                 << name << " azimuth " << az;
         }
@@ -182,7 +165,7 @@ TEST_F(VulkanHorizon, ASkyViewOnTheDeviceIsTheCpusSkyView) {
     const Terrain t = with_voids(fbm(110, 90, 17, 500.0), 3);
     SkyViewRequest r;
     r.directions = 8;
-    r.ground = direction(0.0);
+    r.ground = horizon_direction(0.0, 30.0, 20.0);
     const PixelWindow all{0, 0, t.width, t.height};
     const SkyView gpu = sky_view(t.h, t.width, t.height, 0, 0, all, r, engine(HorizonEngine::Vulkan));
     const SkyView cpu = sky_view(t.h, t.width, t.height, 0, 0, all, r, engine(HorizonEngine::Sweep));
